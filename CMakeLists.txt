@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(meshbrep VERSION 0.1.0 DESCRIPTION "Boundary representation from meshes, handed to TetGen" LANGUAGES CXX)
+
+option(MESHBREP_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(MESHBREP_TESTS "Build the test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(ZLIB REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+add_library(TetGen::tet UNKNOWN IMPORTED)
+set_target_properties(TetGen::tet PROPERTIES IMPORTED_LOCATION "${TETGEN_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}" INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+
+# Warnings and the sanitizer configuration, applied per target.
+add_library(meshbrep_build_flags INTERFACE)
+target_compile_options(meshbrep_build_flags INTERFACE -Wall -Wextra)
+if(MESHBREP_SANITIZE)
+  target_compile_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(meshbrep)
+add_library(meshbrep::meshbrep ALIAS meshbrep)
+target_compile_features(meshbrep PUBLIC cxx_std_20)
+target_include_directories(meshbrep
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(meshbrep PRIVATE meshbrep_build_flags ZLIB::ZLIB CGAL::CGAL TetGen::tet nlohmann_json::nlohmann_json)
+target_sources(meshbrep PRIVATE src/io/file_bytes.cpp src/io/read.cpp src/io/readers_pending.cpp)
+
+# Each area lists its own sources (and tests) in a fragment of its own.
+include(src/io/surface_formats.cmake)
+include(src/io/volume_formats.cmake)
+include(src/surface_brep.cmake)
+include(src/volume.cmake)
+include(src/shells.cmake)
+include(src/remesh.cmake)
+include(src/outputs.cmake)
+
+add_executable(meshbrep_cli src/cli/main.cpp src/cli/info.cpp src/cli/extract.cpp src/cli/remesh.cpp)
+set_target_properties(meshbrep_cli PROPERTIES OUTPUT_NAME meshbrep)
+target_include_directories(meshbrep_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(meshbrep_cli PRIVATE meshbrep meshbrep_build_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(MESHBREP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

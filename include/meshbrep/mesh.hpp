@@ -1,0 +1,96 @@
+// Mesh data model (DESIGN.md): a polygon soup, an (oriented or raw) surface triangulation, and a
+// volume mesh with region-tagged cells. Plain tables; no behaviour beyond accessors.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "meshbrep/ids.hpp"
+
+namespace meshbrep {
+
+using Point = std::array<double, 3>;
+
+// Input tags (region/material tags of cells, surface tags of faces). Not ids: any int32 value.
+using Tag = std::int32_t;
+inline constexpr Tag kNoTag = std::numeric_limits<Tag>::min();
+
+using PolygonId = Id<struct PolygonTag>;
+using FacetId = Id<struct FacetTag>;  // tagged surface element given with a volume mesh
+
+// The region (TR) on each side of a mesh triangle; an invalid id means "outside".
+struct RegionPair {
+    RegionId front;  // the side the triangle's normal points to
+    RegionId back;
+    friend bool operator==(const RegionPair&, const RegionPair&) = default;
+};
+
+// Polygons given by the coordinates of their corners (paper §2: "polygonal surface model").
+// Corners may be shared through indices (OBJ, OFF, PLY) or not at all (STL).
+struct PolygonSoup {
+    IdVector<MeshVertexId, Point> points;
+    CsrList<PolygonId, MeshVertexId> polygons;  // >= 3 corners each
+    IdVector<PolygonId, Tag> polygon_tag;       // empty, or one per polygon (kNoTag: none)
+    std::map<Tag, std::string> tag_names;       // STL solid names, OBJ group names, ...
+};
+
+// A surface triangulation: MV coordinates and MF triangles (paper §1).
+struct SurfaceMesh {
+    IdVector<MeshVertexId, Point> points;
+    IdVector<MeshFaceId, std::array<MeshVertexId, 3>> triangles;
+    IdVector<MeshFaceId, Tag> surface_tag;  // empty, or one per MF (kNoTag: none)
+    IdVector<MeshFaceId, RegionPair> sides; // empty (sides unknown), or one per MF
+    std::map<Tag, std::string> tag_names;
+
+    std::size_t num_vertices() const { return points.size(); }
+    std::size_t num_triangles() const { return triangles.size(); }
+    bool has_sides() const { return !sides.empty(); }
+    bool has_surface_tags() const { return !surface_tag.empty(); }
+};
+
+// Linear cell kinds. Quadratic cells are read and reduced to their corner nodes.
+// Corner order is the Gmsh/VTK one: tet 0-3; hex bottom 0-3, top 4-7 (4 above 0);
+// wedge triangles 0-2 and 3-5 (3 above 0); pyramid base 0-3, apex 4.
+enum class CellType : std::uint8_t { tet, hex, wedge, pyramid };
+
+inline constexpr int corner_count(CellType t) {
+    switch (t) {
+        case CellType::tet: return 4;
+        case CellType::hex: return 8;
+        case CellType::wedge: return 6;
+        case CellType::pyramid: return 5;
+    }
+    return 0;
+}
+
+inline constexpr const char* cell_type_name(CellType t) {
+    switch (t) {
+        case CellType::tet: return "tet";
+        case CellType::hex: return "hex";
+        case CellType::wedge: return "wedge";
+        case CellType::pyramid: return "pyramid";
+    }
+    return "?";
+}
+
+// A volume mesh: nodes, cells with one region tag each, and optional tagged surface elements
+// (triangles and quads, corner nodes only) such as Gmsh physical surfaces or MFEM boundary elements.
+struct VolumeMesh {
+    IdVector<MeshVertexId, Point> points;
+    IdVector<CellId, CellType> cell_type;
+    CsrList<CellId, MeshVertexId> cell_nodes;  // corner nodes, order as in CellType
+    IdVector<CellId, Tag> cell_tag;            // one per cell (kNoTag when the file had none)
+    CsrList<FacetId, MeshVertexId> facet_nodes; // 3 or 4 corner nodes
+    IdVector<FacetId, Tag> facet_tag;
+    std::map<Tag, std::string> region_names;   // e.g. $PhysicalNames of dimension 3
+    std::map<Tag, std::string> surface_names;  // dimension 2
+
+    std::size_t num_cells() const { return cell_type.size(); }
+    std::size_t num_facets() const { return facet_tag.size(); }
+};
+
+}  // namespace meshbrep

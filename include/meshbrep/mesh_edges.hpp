@@ -1,0 +1,24 @@
+// Mesh edges (ME) of a surface triangulation with ALL their incident triangles (paper §1):
+// built once by sorting integer edge keys, so non-manifold edges keep every face. O(#MF log #MF).
+#pragma once
+
+#include <array>
+
+#include "meshbrep/ids.hpp"
+#include "meshbrep/mesh.hpp"
+
+namespace meshbrep {
+
+struct MeshEdges {
+    IdVector<MeshEdgeId, std::array<MeshVertexId, 2>> ends;      // ends[0] < ends[1]
+    CsrList<MeshEdgeId, MeshFaceId> faces;                        // incident MFs, ascending
+    IdVector<MeshFaceId, std::array<MeshEdgeId, 3>> face_edges;   // edge k joins corners k, k+1
+
+    std::size_t size() const { return ends.size(); }
+    std::size_t face_count(MeshEdgeId e) const { return faces.row_size(e); }
+};
+
+// Edge ids follow the sorted (min MV, max MV) key order, so they are deterministic.
+MeshEdges build_mesh_edges(const SurfaceMesh& mesh);
+
+}  // namespace meshbrep

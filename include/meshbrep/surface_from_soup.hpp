@@ -1,0 +1,32 @@
+// Polygon model -> raw triangulation (paper §2): weld coincident vertices, triangulate polygons
+// (non-convex ones too), drop degenerate triangles and merge duplicates. O(n log n).
+#pragma once
+
+#include <cstdint>
+
+#include "meshbrep/mesh.hpp"
+
+namespace meshbrep {
+
+struct WeldOptions {
+    double tolerance = 0.0;  // relative to the bounding-box diagonal; 0 = exact coordinates
+};
+
+struct SoupReport {
+    std::uint64_t input_points = 0, welded_points = 0;  // welded = merged away
+    std::uint64_t input_polygons = 0, triangles = 0;
+    std::uint64_t degenerate_dropped = 0;   // zero-area or repeated-vertex triangles
+    std::uint64_t duplicate_merged = 0;     // same three vertices (any orientation) as another
+    std::uint64_t unused_points = 0;        // referenced by no triangle (removed)
+};
+
+struct SoupResult {
+    SurfaceMesh mesh;
+    SoupReport report;
+    // For each output triangle, the polygon it came from (so tags and reports map back).
+    IdVector<MeshFaceId, PolygonId> triangle_polygon;
+};
+
+SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options = {});
+
+}  // namespace meshbrep

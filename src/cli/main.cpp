@@ -1,0 +1,47 @@
+// meshbrep command-line tool: info, extract, remesh. Every failure ends in one line
+// "meshbrep: error: WHAT" on stderr and a non-zero exit status (1: bad input, 2: bad usage).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "cli/commands.hpp"
+#include "meshbrep/errors.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"meshbrep: boundary representation (BRep) of meshes after Krysl & Ortiz, handed to TetGen "
+                 "for remeshing"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "meshbrep 0.1.0");
+    meshbrep::cli::add_info_command(app);
+    meshbrep::cli::add_extract_command(app);
+    meshbrep::cli::add_remesh_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "meshbrep: error: " << e.what() << " (see meshbrep --help)\n";
+        return 2;
+    } catch (const meshbrep::IoError& e) {
+        std::cerr << "meshbrep: error: " << e.what() << "\n";
+        return 1;
+    } catch (const meshbrep::InvalidInput& e) {
+        std::cerr << "meshbrep: error: " << e.what() << "\n";
+        return 1;
+    } catch (const meshbrep::TetgenError& e) {
+        std::cerr << "meshbrep: error: TetGen: " << e.what() << "\n";
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "meshbrep: error: out of memory\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "meshbrep: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,101 @@
+// Format dispatch: forced (--format), else by extension, else by content. `.gz` is handled by
+// load_file for every format.
+#include <algorithm>
+#include <chrono>
+
+#include "io/file_bytes.hpp"
+#include "io/readers.hpp"
+#include "meshbrep/errors.hpp"
+#include "meshbrep/read.hpp"
+
+namespace meshbrep {
+
+namespace {
+
+using Reader = MeshInput (*)(const std::string&, std::string_view, const ReadOptions&);
+
+struct Format {
+    const char* name;
+    Reader reader;
+};
+
+const Format kFormats[] = {
+    {"stl", io::read_stl},       {"obj", io::read_obj},       {"off", io::read_off},
+    {"ply", io::read_ply},       {"msh", io::read_msh},       {"medit", io::read_medit},
+    {"mfem", io::read_mfem},     {"vtk", io::read_vtk},       {"vtu", io::read_vtu},
+    {"abaqus", io::read_abaqus}, {"tetgen", io::read_tetgen},
+};
+
+Reader reader_for(const std::string& name) {
+    for (const auto& f : kFormats)
+        if (name == f.name) return f.reader;
+    return nullptr;
+}
+
+bool starts_with_word(std::string_view data, std::string_view word) {
+    std::size_t i = 0;
+    while (i < data.size() && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n')) ++i;
+    return data.substr(i, word.size()) == word;
+}
+
+// The format named by the content, or "" when the content says nothing clear.
+std::string format_from_content(std::string_view data) {
+    if (starts_with_word(data, "MFEM mesh")) return "mfem";
+    if (starts_with_word(data, "$MeshFormat")) return "msh";
+    if (starts_with_word(data, "ply")) return "ply";
+    if (starts_with_word(data, "# vtk DataFile")) return "vtk";
+    if (data.find("<VTKFile") != std::string_view::npos && data.find("UnstructuredGrid") != std::string_view::npos)
+        return "vtu";
+    if (starts_with_word(data, "OFF") || starts_with_word(data, "COFF") || starts_with_word(data, "NOFF"))
+        return "off";
+    if (data.find("MeshVersionFormatted") != std::string_view::npos) return "medit";
+    if (starts_with_word(data, "*HEADING") || starts_with_word(data, "*Heading") || starts_with_word(data, "*NODE") ||
+        starts_with_word(data, "*Node"))
+        return "abaqus";
+    return "";
+}
+
+std::string format_from_extension(const std::string& ext, std::string_view data) {
+    if (ext == "stl") return "stl";
+    if (ext == "obj") return "obj";
+    if (ext == "off") return "off";
+    if (ext == "ply") return "ply";
+    if (ext == "msh") return "msh";
+    if (ext == "mesh") return starts_with_word(data, "MFEM mesh") ? "mfem" : "medit";
+    if (ext == "vtk") return "vtk";
+    if (ext == "vtu") return "vtu";
+    if (ext == "inp") return "abaqus";
+    if (ext == "node" || ext == "ele" || ext == "face") return "tetgen";
+    return "";
+}
+
+}  // namespace
+
+const std::vector<std::string>& format_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v;
+        for (const auto& f : kFormats) v.emplace_back(f.name);
+        return v;
+    }();
+    return names;
+}
+
+MeshInput read_mesh(const std::string& path, const ReadOptions& options) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::string data = io::load_file(path);
+    std::string name = options.format;
+    if (name.empty()) name = format_from_extension(io::extension_of(path), data);
+    if (name.empty()) name = format_from_content(data);
+    if (name.empty())
+        throw IoError(path, 0, "unknown mesh format (use --format: stl, obj, off, ply, msh, medit, mfem, vtk, vtu, "
+                               "abaqus, tetgen)");
+    Reader reader = reader_for(name);
+    if (!reader) throw IoError(path, 0, "unknown format name '" + name + "'");
+    MeshInput in = reader(path, data, options);
+    in.report.path = path;
+    in.report.bytes = data.size();
+    in.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return in;
+}
+
+}  // namespace meshbrep

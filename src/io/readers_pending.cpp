@@ -1,0 +1,22 @@
+// Readers not written yet. Each reader's author removes its function from here.
+#include "io/readers.hpp"
+#include "meshbrep/errors.hpp"
+
+namespace meshbrep::io {
+
+#define MESHBREP_PENDING(fn) \
+    MeshInput fn(const std::string& file, std::string_view, const ReadOptions&) { throw IoError(file, 0, #fn " pending"); }
+
+MESHBREP_PENDING(read_stl)
+MESHBREP_PENDING(read_obj)
+MESHBREP_PENDING(read_off)
+MESHBREP_PENDING(read_ply)
+MESHBREP_PENDING(read_msh)
+MESHBREP_PENDING(read_medit)
+MESHBREP_PENDING(read_mfem)
+MESHBREP_PENDING(read_vtk)
+MESHBREP_PENDING(read_vtu)
+MESHBREP_PENDING(read_abaqus)
+MESHBREP_PENDING(read_tetgen)
+
+}  // namespace meshbrep::io

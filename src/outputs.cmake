@@ -1,0 +1,1 @@
+# Library sources of this area: target_sources(meshbrep PRIVATE ...)
