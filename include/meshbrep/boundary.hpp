@@ -1,0 +1,34 @@
+// Boundary and interface extraction from a tagged volume mesh (paper §2): a cell face is on the
+// surface when one cell has it or two cells of different tags share it; tagged facets between cells
+// of one region are kept as sheets. Regions (TRs) are the connected sets of cells of one tag,
+// connected through faces not on the surface. Each MF faces out of its adjacent region of smaller
+// id (DESIGN.md). Linear: cell faces are keyed and sorted once.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "meshbrep/mesh.hpp"
+
+namespace meshbrep {
+
+struct BoundaryReport {
+    std::uint64_t cells = 0, boundary_faces = 0, interface_faces = 0, sheet_faces = 0;
+    std::uint64_t inverted_cells = 0, degenerate_cells = 0, duplicate_cells = 0, unused_nodes = 0;
+    std::uint64_t overshared_faces = 0;   // faces shared by 3+ cells
+    std::uint64_t unmatched_facets = 0;   // tagged facets matching no cell face
+    std::vector<std::string> notes;       // human-readable, with element ids
+};
+
+struct VolumeBoundary {
+    SurfaceMesh surface;                    // sides and surface_tag filled
+    IdVector<CellId, RegionId> cell_region; // every cell in exactly one TR
+    IdVector<RegionId, Tag> region_tag;
+    IdVector<RegionId, double> region_volume;  // from the cells
+    BoundaryReport report;
+};
+
+VolumeBoundary extract_boundary(const VolumeMesh& mesh);
+
+}  // namespace meshbrep

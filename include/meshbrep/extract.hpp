@@ -1,0 +1,41 @@
+// The whole pipeline (DESIGN.md data flow): surface or volume mesh in, verified BRep out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meshbrep/brep.hpp"
+#include "meshbrep/mesh.hpp"
+#include "meshbrep/surface_from_soup.hpp"
+#include "meshbrep/verify.hpp"
+
+namespace meshbrep {
+
+struct ExtractOptions {
+    double crease_deg = 30.0;
+    double corner_deg = 45.0;
+    WeldOptions weld;               // polygon soups only
+    bool group_levels = false;      // surface path: one region id per level of the containment tree
+};
+
+struct StageTime {
+    std::string stage;  // read, weld, adjacency, orient, faces, edges, loops, shells, regions, verify, write
+    double seconds = 0;
+};
+
+struct ExtractResult {
+    Brep brep;
+    VerifyReport verify;
+    std::vector<StageTime> timings;
+    std::vector<std::string> notes;  // what was dropped or repaired, and why (never silent)
+};
+
+// Surface path. When mesh.sides is filled (it came from a volume), shells and regions come from the
+// known sides (§7.1); otherwise from radial ordering and containment (§7.2).
+ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options = {});
+// Polygon soup: weld, triangulate, drop degenerate/duplicate triangles, then the surface path.
+ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options = {});
+// Volume path: boundary and interface faces, regions from the cell tags (§2, §7.1).
+ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options = {});
+
+}  // namespace meshbrep
