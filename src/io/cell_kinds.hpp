@@ -1,0 +1,150 @@
+// Shared pieces of the volume readers: element kinds (corner count, name), a VolumeMesh builder that
+// counts what it keeps and skips, and a file-index -> node map for sparse node tags. O(1) per item.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "meshbrep/errors.hpp"
+#include "meshbrep/read.hpp"
+
+namespace meshbrep::io {
+
+// What one element of a file becomes: a cell, a facet (tri/quad), or something skipped.
+enum class ElementClass : std::uint8_t { cell, facet, skipped };
+
+struct ElementKind {
+    ElementClass cls = ElementClass::skipped;
+    CellType cell = CellType::tet;  // when cls == cell
+    int corners = 0;                // corner nodes kept (cells, facets)
+    int nodes = 0;                  // nodes stored in the file (>= corners); 0: unknown
+    const char* name = "?";         // e.g. "tet10", "tri3", "line2"
+};
+
+inline ElementKind cell_kind(CellType t, int nodes, const char* name) {
+    return {ElementClass::cell, t, corner_count(t), nodes, name};
+}
+inline ElementKind facet_kind(int corners, int nodes, const char* name) {
+    return {ElementClass::facet, CellType::tet, corners, nodes, name};
+}
+inline ElementKind skipped_kind(int nodes, const char* name) { return {ElementClass::skipped, CellType::tet, 0, nodes, name}; }
+
+// Minimal bytes one record of N numbers can occupy in ASCII ("d " per number) — bounds reserves.
+inline std::uint64_t bound_count(std::uint64_t count, std::uint64_t remaining_bytes, std::uint64_t min_bytes_per_record) {
+    if (min_bytes_per_record == 0) min_bytes_per_record = 1;
+    return std::min(count, remaining_bytes / min_bytes_per_record + 1);
+}
+
+// Builds a VolumeMesh; file nodes are addressed by their 0-based position in the points table.
+class VolumeBuilder {
+public:
+    VolumeMesh mesh;
+    std::map<std::string, std::uint64_t> counts;    // element counts per type name as read
+    std::map<std::string, std::uint64_t> skipped;   // skipped element counts per type name
+
+    void reserve_points(std::uint64_t n) { mesh.points.reserve(static_cast<std::size_t>(n)); }
+    void add_point(double x, double y, double z) { mesh.points.push_back({x, y, z}); }
+
+    // nodes: 0-based point indices, already checked against the points table.
+    void add_cell(CellType t, const std::uint32_t* nodes, Tag tag) {
+        int n = corner_count(t);
+        mesh.cell_type.push_back(t);
+        for (int i = 0; i < n; ++i) mesh.cell_nodes.push_item(MeshVertexId(nodes[i]));
+        mesh.cell_nodes.close_row();
+        mesh.cell_tag.push_back(tag);
+    }
+    void add_facet(int corners, const std::uint32_t* nodes, Tag tag) {
+        for (int i = 0; i < corners; ++i) mesh.facet_nodes.push_item(MeshVertexId(nodes[i]));
+        mesh.facet_nodes.close_row();
+        mesh.facet_tag.push_back(tag);
+    }
+    // Adds an element of the given kind (corner nodes first in `nodes`).
+    void add(const ElementKind& k, const std::uint32_t* nodes, Tag tag) {
+        if (k.cls == ElementClass::cell) add_cell(k.cell, nodes, tag);
+        else if (k.cls == ElementClass::facet) add_facet(k.corners, nodes, tag);
+        count(k);
+    }
+    void count(const ElementKind& k, std::uint64_t n = 1) {
+        counts[k.name] += n;
+        if (k.cls == ElementClass::skipped) skipped[k.name] += n;
+    }
+
+    // Moves the mesh and counts into a MeshInput; notes the skipped element kinds.
+    MeshInput finish(std::string format, std::vector<std::string> notes = {}) {
+        MeshInput in;
+        in.report.format = std::move(format);
+        in.report.elements = std::move(counts);
+        in.report.notes = std::move(notes);
+        for (const auto& [name, n] : skipped)
+            in.report.notes.push_back("skipped " + std::to_string(n) + " " + name + " element" + (n == 1 ? "" : "s") +
+                                      " (not a volume cell or surface facet)");
+        in.mesh = std::move(mesh);
+        return in;
+    }
+};
+
+// Maps the node numbers used in a file (any int64, possibly sparse) to 0-based point positions.
+// Dense table when the numbers are compact, else a sorted table searched by bisection.
+class NodeMap {
+public:
+    void add(std::int64_t file_id, std::uint32_t index) { pairs_.emplace_back(file_id, index); }
+    void reserve(std::size_t n) { pairs_.reserve(n); }
+    std::size_t size() const { return pairs_.size(); }
+
+    // Returns false (and the duplicated id) when a node number occurs twice.
+    bool finalize(std::int64_t& duplicate) {
+        if (pairs_.empty()) return true;
+        std::int64_t lo = pairs_[0].first, hi = pairs_[0].first;
+        bool sorted = true;
+        for (std::size_t i = 1; i < pairs_.size(); ++i) {
+            lo = std::min(lo, pairs_[i].first);
+            hi = std::max(hi, pairs_[i].first);
+            if (pairs_[i].first <= pairs_[i - 1].first) sorted = false;
+        }
+        std::uint64_t span = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo);
+        if (span < 4 * static_cast<std::uint64_t>(pairs_.size()) + 1024) {
+            base_ = lo;
+            dense_.assign(static_cast<std::size_t>(span + 1), kNone);
+            for (auto [id, ix] : pairs_) {
+                auto& slot = dense_[static_cast<std::size_t>(id - lo)];
+                if (slot != kNone) { duplicate = id; return false; }
+                slot = ix;
+            }
+            pairs_.clear();
+            pairs_.shrink_to_fit();
+            is_dense_ = true;
+            return true;
+        }
+        if (!sorted) std::sort(pairs_.begin(), pairs_.end());
+        for (std::size_t i = 1; i < pairs_.size(); ++i)
+            if (pairs_[i].first == pairs_[i - 1].first) { duplicate = pairs_[i].first; return false; }
+        return true;
+    }
+    // The 0-based point of a file node number, or kNone.
+    std::uint32_t find(std::int64_t id) const {
+        if (is_dense_) {
+            if (id < base_) return kNone;
+            std::uint64_t off = static_cast<std::uint64_t>(id) - static_cast<std::uint64_t>(base_);
+            return off < dense_.size() ? dense_[static_cast<std::size_t>(off)] : kNone;
+        }
+        auto it = std::lower_bound(pairs_.begin(), pairs_.end(), std::pair<std::int64_t, std::uint32_t>(id, 0));
+        return it != pairs_.end() && it->first == id ? it->second : kNone;
+    }
+    static constexpr std::uint32_t kNone = 0xffffffffu;
+
+private:
+    std::vector<std::pair<std::int64_t, std::uint32_t>> pairs_;
+    std::vector<std::uint32_t> dense_;
+    std::int64_t base_ = 0;
+    bool is_dense_ = false;
+};
+
+// Largest number of points/cells a table may hold (ids are 32-bit, one value is "invalid").
+inline constexpr std::uint64_t kMaxTableSize = 0xfffffffeull;
+
+}  // namespace meshbrep::io
