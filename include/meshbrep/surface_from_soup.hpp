@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "meshbrep/mesh.hpp"
 
@@ -18,6 +19,10 @@ struct SoupReport {
     std::uint64_t degenerate_dropped = 0;   // zero-area or repeated-vertex triangles
     std::uint64_t duplicate_merged = 0;     // same three vertices (any orientation) as another
     std::uint64_t unused_points = 0;        // referenced by no triangle (removed)
+    // Polygons that are not simple in their best-fit plane (self-intersecting, folded, or without a
+    // plane): triangulated as a fan from their first corner instead, and listed here.
+    std::uint64_t nonsimple_polygons = 0;
+    std::vector<PolygonId> nonsimple_polygon_ids;
 };
 
 struct SoupResult {

@@ -1,1 +1,2 @@
-# Library sources of this area: target_sources(meshbrep PRIVATE ...)
+# Library sources of this area: surface readers, polygon soup -> surface.
+target_sources(meshbrep PRIVATE src/io/stl.cpp src/surface_from_soup.cpp)

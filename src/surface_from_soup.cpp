@@ -1,0 +1,411 @@
+// Polygon model -> raw triangulation (paper §2): weld coincident corners (flat open-addressing hash of
+// exact coordinate bits, or a tolerance grid), triangulate polygons (exact-predicate diagonal test
+// for quads, CGAL constrained Delaunay in the Newell plane for n-gons), drop degenerate and
+// duplicate triangles, remove unused points. O(n) expected, deterministic: output follows input.
+#include "meshbrep/surface_from_soup.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "meshbrep/errors.hpp"
+
+namespace meshbrep {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+inline std::uint64_t mix(std::uint64_t h) {  // splitmix64 finaliser
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebULL;
+    h ^= h >> 31;
+    return h;
+}
+
+inline std::uint64_t bits_of(double x) { return std::bit_cast<std::uint64_t>(x + 0.0); }  // -0.0 -> +0.0
+
+inline std::uint64_t hash_point(const Point& p) {
+    return mix(bits_of(p[0]) * 0x9e3779b97f4a7c15ULL ^ mix(bits_of(p[1]) + 0x632be59bd9b4e019ULL) ^
+               mix(bits_of(p[2]) ^ 0x2545f4914f6cdd1dULL) * 31);
+}
+
+inline bool same_point(const Point& a, const Point& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];  // == treats -0.0 and 0.0 alike
+}
+
+std::size_t table_size_for(std::size_t n) { return std::bit_ceil(std::max<std::size_t>(2 * n, 64)); }
+
+// Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i.
+std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_t>& map,
+                         std::vector<std::uint32_t>& rep) {
+    struct Slot {
+        std::uint32_t id;   // welded index, kNone = empty
+        std::uint32_t tag;  // high hash bits
+    };
+    std::size_t cap = table_size_for(std::max<std::size_t>(pts.size() / 4, 1024));
+    std::vector<Slot> table(cap, Slot{kNone, 0});
+    std::vector<std::uint64_t> rep_hash;
+    map.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (2 * rep.size() >= cap) {  // grow: rehash the representatives
+            cap *= 2;
+            table.assign(cap, Slot{kNone, 0});
+            for (std::uint32_t r = 0; r < rep.size(); ++r) {
+                std::size_t s = rep_hash[r] & (cap - 1);
+                while (table[s].id != kNone) s = (s + 1) & (cap - 1);
+                table[s] = {r, static_cast<std::uint32_t>(rep_hash[r] >> 32)};
+            }
+        }
+        std::uint64_t h = hash_point(pts[i]);
+        std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+        std::size_t s = h & (cap - 1);
+        while (true) {
+            Slot& slot = table[s];
+            if (slot.id == kNone) {
+                slot = {static_cast<std::uint32_t>(rep.size()), tag};
+                map[i] = static_cast<std::uint32_t>(rep.size());
+                rep.push_back(static_cast<std::uint32_t>(i));
+                rep_hash.push_back(h);
+                break;
+            }
+            if (slot.tag == tag && same_point(pts[rep[slot.id]], pts[i])) {
+                map[i] = slot.id;
+                break;
+            }
+            s = (s + 1) & (cap - 1);
+        }
+    }
+    return static_cast<std::uint32_t>(rep.size());
+}
+
+// Tolerance weld: a point joins the earliest representative within eps (Euclidean), looked up in
+// its grid cell (size eps) and the 26 neighbours; otherwise it becomes a representative.
+std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, double eps,
+                             std::vector<std::uint32_t>& map, std::vector<std::uint32_t>& rep) {
+    struct Cell {
+        std::int64_t k[3];
+        std::uint32_t head;  // first representative in the cell (chain through next), kNone = empty
+    };
+    auto cell_of = [&](const Point& p, int a) { return static_cast<std::int64_t>(std::floor((p[a] - lo[a]) / eps)); };
+    auto hash_cell = [](const std::int64_t* k) {
+        return mix(static_cast<std::uint64_t>(k[0]) * 0x9e3779b97f4a7c15ULL ^
+                   mix(static_cast<std::uint64_t>(k[1]) + 0x632be59bd9b4e019ULL) ^
+                   static_cast<std::uint64_t>(k[2]) * 0x2545f4914f6cdd1dULL);
+    };
+    std::size_t cap = table_size_for(pts.size());
+    std::vector<Cell> table(cap, Cell{{0, 0, 0}, kNone});
+    std::vector<std::uint32_t> next;
+    auto find_cell = [&](const std::int64_t* k) -> Cell& {
+        std::size_t s = hash_cell(k) & (cap - 1);
+        while (table[s].head != kNone && !(table[s].k[0] == k[0] && table[s].k[1] == k[1] && table[s].k[2] == k[2]))
+            s = (s + 1) & (cap - 1);
+        return table[s];
+    };
+    const double eps2 = eps * eps;
+    map.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Point& p = pts[i];
+        std::int64_t c[3] = {cell_of(p, 0), cell_of(p, 1), cell_of(p, 2)};
+        std::uint32_t best = kNone;
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dz = -1; dz <= 1; ++dz) {
+                    std::int64_t k[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+                    const Cell& cell = find_cell(k);
+                    for (std::uint32_t r = cell.head; r != kNone; r = next[r]) {
+                        if (r >= best) continue;
+                        const Point& q = pts[rep[r]];
+                        double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                    (p[2] - q[2]) * (p[2] - q[2]);
+                        if (d2 <= eps2) best = r;
+                    }
+                }
+        if (best != kNone) {
+            map[i] = best;
+            continue;
+        }
+        auto r = static_cast<std::uint32_t>(rep.size());
+        rep.push_back(static_cast<std::uint32_t>(i));
+        Cell& cell = find_cell(c);
+        if (cell.head == kNone) std::copy(c, c + 3, cell.k);
+        next.push_back(cell.head);  // chains are newest first; best = smallest id is kept anyway
+        cell.head = r;
+        map[i] = r;
+    }
+    return static_cast<std::uint32_t>(rep.size());
+}
+
+// Triangulates one polygon (welded corner ids, consecutive repeats removed, >= 4 corners) in the
+// plane that drops the dominant axis of its Newell normal (an exact projection of the doubles).
+class PolygonTriangulator {
+public:
+    explicit PolygonTriangulator(const std::vector<Point>& points) : points_(points) {}
+
+    // Appends triangles; returns false when the polygon is not simple in projection (then nothing
+    // is appended and the caller falls back to a fan).
+    bool triangulate(const std::vector<std::uint32_t>& poly, std::vector<std::array<std::uint32_t, 3>>& out) {
+        const std::size_t n = poly.size();
+        double nrm[3] = {0, 0, 0};
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point& a = points_[poly[i]];
+            const Point& b = points_[poly[(i + 1) % n]];
+            nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
+            nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
+            nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        }
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (std::abs(nrm[a]) > std::abs(nrm[axis])) axis = a;
+        if (!(std::abs(nrm[axis]) > 0)) return false;  // no plane: collinear or zero area
+        // (u, v) right-handed around the dominant axis; flipped when the normal points down it.
+        u_ = (axis + 1) % 3;
+        v_ = (axis + 2) % 3;
+        if (nrm[axis] < 0) std::swap(u_, v_);
+        if (n == 4) return quad(poly, out);
+        return cdt(poly, out);
+    }
+
+private:
+    K::Point_2 p2(std::uint32_t v) const { return {points_[v][u_], points_[v][v_]}; }
+    bool ccw(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+        return CGAL::orientation(p2(a), p2(b), p2(c)) == CGAL::LEFT_TURN;
+    }
+
+    bool quad(const std::vector<std::uint32_t>& q, std::vector<std::array<std::uint32_t, 3>>& out) {
+        if (ccw(q[0], q[1], q[2]) && ccw(q[0], q[2], q[3])) {
+            out.push_back({q[0], q[1], q[2]});
+            out.push_back({q[0], q[2], q[3]});
+            return true;
+        }
+        if (ccw(q[1], q[2], q[3]) && ccw(q[1], q[3], q[0])) {
+            out.push_back({q[1], q[2], q[3]});
+            out.push_back({q[1], q[3], q[0]});
+            return true;
+        }
+        return cdt(q, out);
+    }
+
+    using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
+    using Fbi = CGAL::Triangulation_face_base_with_info_2<int, K>;
+    using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+    using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+    using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+
+    bool cdt(const std::vector<std::uint32_t>& poly, std::vector<std::array<std::uint32_t, 3>>& out) {
+        try {
+            Cdt t;
+            std::vector<Cdt::Vertex_handle> vh;
+            vh.reserve(poly.size());
+            for (std::uint32_t v : poly) {
+                std::size_t before = t.number_of_vertices();
+                auto h = t.insert(p2(v));
+                if (t.number_of_vertices() == before) return false;  // two corners project to one point
+                h->info() = v;
+                vh.push_back(h);
+            }
+            for (std::size_t i = 0; i < vh.size(); ++i) t.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
+            if (t.number_of_vertices() != poly.size()) return false;
+            // Nesting level by an explicit-stack flood from the infinite face; inside = odd level.
+            for (auto f = t.all_faces_begin(); f != t.all_faces_end(); ++f) f->info() = -1;
+            std::vector<Cdt::Face_handle> stack, next_ring{t.infinite_face()};
+            int level = 0;
+            while (!next_ring.empty()) {
+                stack.swap(next_ring);
+                next_ring.clear();
+                while (!stack.empty()) {
+                    auto f = stack.back();
+                    stack.pop_back();
+                    if (f->info() != -1) continue;
+                    f->info() = level;
+                    for (int e = 0; e < 3; ++e) {
+                        auto g = f->neighbor(e);
+                        if (g->info() != -1) continue;
+                        (t.is_constrained({f, e}) ? next_ring : stack).push_back(g);
+                    }
+                }
+                ++level;
+            }
+            std::size_t first = out.size();
+            for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f)
+                if (f->info() % 2 == 1)
+                    out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+            if (out.size() - first != poly.size() - 2) {  // not a simple polygon
+                out.resize(first);
+                return false;
+            }
+            return true;
+        } catch (const std::exception&) {  // intersecting constraints: self-intersecting polygon
+            return false;
+        }
+    }
+
+    const std::vector<Point>& points_;
+    int u_ = 0, v_ = 1;
+};
+
+// Flat hash set of triangles keyed by their sorted corners; insert() returns false for a repeat.
+class TriangleSet {
+public:
+    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(cap_, kNone) {}
+    bool insert(const std::array<std::uint32_t, 3>& t, std::vector<std::array<std::uint32_t, 3>>& keys) {
+        std::array<std::uint32_t, 3> k = t;
+        std::sort(k.begin(), k.end());
+        std::uint64_t h = mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
+        std::size_t s = h & (cap_ - 1);
+        while (slots_[s] != kNone) {
+            if (keys[slots_[s]] == k) return false;
+            s = (s + 1) & (cap_ - 1);
+        }
+        slots_[s] = static_cast<std::uint32_t>(keys.size());
+        keys.push_back(k);
+        return true;
+    }
+
+private:
+    std::size_t cap_;
+    std::vector<std::uint32_t> slots_;
+};
+
+}  // namespace
+
+SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options) {
+    const auto& pts = soup.points.raw();
+    const std::size_t np = pts.size();
+    const std::size_t npoly = soup.polygons.size();
+    if (np >= kNone) throw InvalidInput("polygon soup: too many points for 32-bit ids");
+    if (!soup.polygon_tag.empty() && soup.polygon_tag.size() != npoly)
+        throw InvalidInput("polygon soup: " + std::to_string(soup.polygon_tag.size()) + " polygon tags for " +
+                           std::to_string(npoly) + " polygons");
+    for (std::size_t i = 0; i < soup.polygons.items().size(); ++i)
+        if (soup.polygons.items()[i].value >= np)
+            throw InvalidInput("polygon soup: corner " + std::to_string(i) + " refers to point " +
+                               std::to_string(soup.polygons.items()[i].value) + " of " + std::to_string(np));
+    for (std::size_t i = 0; i < np; ++i)
+        if (!std::isfinite(pts[i][0]) || !std::isfinite(pts[i][1]) || !std::isfinite(pts[i][2]))
+            throw InvalidInput("polygon soup: point " + std::to_string(i) + " has a non-finite coordinate");
+
+    SoupResult result;
+    SoupReport& rep = result.report;
+    rep.input_points = np;
+    rep.input_polygons = npoly;
+
+    // 1. Weld.
+    std::vector<std::uint32_t> map, first;  // input point -> welded id; welded id -> its first input point
+    std::uint32_t nw = 0;
+    double eps = 0;
+    Point lo{0, 0, 0};
+    if (!(options.tolerance >= 0 && options.tolerance < 1))
+        throw InvalidInput("weld tolerance must be a number in [0, 1) (relative to the bounding-box diagonal)");
+    if (options.tolerance > 0 && np > 0) {
+        Point hi = pts[0];
+        lo = pts[0];
+        for (const auto& p : pts)
+            for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+        double diag = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+        eps = options.tolerance * diag;
+        if (!(diag / eps < 1e15)) eps = 0;  // finer than the coordinates' resolution: exact
+    }
+    nw = eps > 0 ? weld_tolerance(pts, lo, eps, map, first) : weld_exact(pts, map, first);
+    rep.welded_points = np - nw;
+    std::vector<Point> wpts(nw);
+    for (std::uint32_t w = 0; w < nw; ++w) wpts[w] = pts[first[w]];
+
+    // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
+    std::vector<std::array<std::uint32_t, 3>> tris, keys, pieces;
+    std::vector<std::uint32_t> tri_poly;
+    tris.reserve(soup.polygons.items().size() / 3 + 1);
+    tri_poly.reserve(tris.capacity());
+    TriangleSet seen(soup.polygons.items().size() / 3 + 1);
+    keys.reserve(tris.capacity());
+    PolygonTriangulator triangulator(wpts);
+    std::vector<std::uint32_t> poly;
+    auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
+        const Point &a = wpts[t[0]], &b = wpts[t[1]], &c = wpts[t[2]];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+            CGAL::collinear(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]))) {
+            ++rep.degenerate_dropped;
+            return;
+        }
+        if (!seen.insert(t, keys)) {
+            ++rep.duplicate_merged;
+            return;
+        }
+        tris.push_back(t);
+        tri_poly.push_back(pid);
+    };
+    for (std::uint32_t p = 0; p < npoly; ++p) {
+        auto corners = soup.polygons[PolygonId(p)];
+        if (corners.size() == 3) {
+            emit({map[corners[0].value], map[corners[1].value], map[corners[2].value]}, p);
+            continue;
+        }
+        if (corners.size() < 3) {
+            rep.degenerate_dropped += 1;
+            continue;
+        }
+        poly.clear();
+        for (auto c : corners) {
+            std::uint32_t w = map[c.value];
+            if (poly.empty() || poly.back() != w) poly.push_back(w);
+        }
+        while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+        if (poly.size() < 3) {
+            rep.degenerate_dropped += corners.size() - 2;
+            continue;
+        }
+        if (poly.size() == 3) {
+            emit({poly[0], poly[1], poly[2]}, p);
+            continue;
+        }
+        pieces.clear();
+        if (!triangulator.triangulate(poly, pieces)) {
+            // Not simple in its plane (self-intersecting, folded or without a plane): a fan keeps
+            // the surface closed; reported so the caller can say so.
+            rep.nonsimple_polygon_ids.push_back(PolygonId(p));
+            for (std::size_t i = 1; i + 1 < poly.size(); ++i) pieces.push_back({poly[0], poly[i], poly[i + 1]});
+        }
+        for (const auto& t : pieces) emit(t, p);
+    }
+    rep.nonsimple_polygons = rep.nonsimple_polygon_ids.size();
+
+    // 3. Remove unused points; keep the welded (first-occurrence) order.
+    std::vector<std::uint32_t> renum(nw, kNone);
+    for (const auto& t : tris)
+        for (auto v : t) renum[v] = 0;
+    std::uint32_t nv = 0;
+    for (std::uint32_t w = 0; w < nw; ++w)
+        if (renum[w] == 0) renum[w] = nv++;
+    rep.unused_points = nw - nv;
+    SurfaceMesh& mesh = result.mesh;
+    mesh.points.resize(nv);
+    for (std::uint32_t w = 0; w < nw; ++w)
+        if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
+    mesh.triangles.resize(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        mesh.triangles[MeshFaceId(static_cast<std::uint32_t>(i))] = {
+            MeshVertexId(renum[tris[i][0]]), MeshVertexId(renum[tris[i][1]]), MeshVertexId(renum[tris[i][2]])};
+    rep.triangles = tris.size();
+    result.triangle_polygon.resize(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+        result.triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i))] = PolygonId(tri_poly[i]);
+    if (!soup.polygon_tag.empty()) {
+        mesh.surface_tag.resize(tris.size());
+        for (std::size_t i = 0; i < tris.size(); ++i)
+            mesh.surface_tag[MeshFaceId(static_cast<std::uint32_t>(i))] = soup.polygon_tag[PolygonId(tri_poly[i])];
+    }
+    mesh.tag_names = soup.tag_names;
+    return result;
+}
+
+}  // namespace meshbrep

@@ -1,0 +1,247 @@
+// surface_from_soup: welding, polygon triangulation (non-convex too), degenerate and duplicate
+// removal, unused points, tags. Tiny soups built in code; expected values argued from geometry.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "meshbrep/errors.hpp"
+#include "meshbrep/surface_from_soup.hpp"
+
+using namespace meshbrep;
+
+namespace {
+
+PolygonSoup make_soup(const std::vector<Point>& pts, const std::vector<std::vector<std::uint32_t>>& polys,
+                      const std::vector<Tag>& tags = {}) {
+    PolygonSoup s;
+    for (const auto& p : pts) s.points.push_back(p);
+    for (const auto& poly : polys) {
+        for (auto v : poly) s.polygons.push_item(MeshVertexId(v));
+        s.polygons.close_row();
+    }
+    for (auto t : tags) s.polygon_tag.push_back(t);
+    return s;
+}
+
+double tri_area_z(const SurfaceMesh& m, MeshFaceId f) {  // signed area of the xy projection
+    const auto& t = m.triangles[f];
+    const Point &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+}
+
+double polygon_area_z(const std::vector<Point>& pts) {
+    double a = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Point &p = pts[i], &q = pts[(i + 1) % pts.size()];
+        a += p[0] * q[1] - q[0] * p[1];
+    }
+    return 0.5 * a;
+}
+
+// Point strictly inside (or on the boundary of) a simple polygon, by crossing number.
+bool inside_polygon(const std::vector<Point>& poly, double x, double y) {
+    bool in = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Point &a = poly[i], &b = poly[j];
+        if ((a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+    }
+    return in;
+}
+
+void check_exact_cover(const std::vector<Point>& poly) {
+    std::vector<std::uint32_t> idx(poly.size());
+    for (std::uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    auto r = surface_from_soup(make_soup(poly, {idx}));
+    REQUIRE(r.mesh.num_triangles() == poly.size() - 2);
+    CHECK(r.report.nonsimple_polygons == 0);
+    double sum = 0;
+    for (std::uint32_t f = 0; f < r.mesh.num_triangles(); ++f) {
+        double a = tri_area_z(r.mesh, MeshFaceId(f));
+        CHECK(a > 0);  // same orientation as the polygon, none flipped
+        sum += a;
+        const auto& t = r.mesh.triangles[MeshFaceId(f)];
+        double cx = 0, cy = 0;
+        for (auto v : t) cx += r.mesh.points[v][0] / 3, cy += r.mesh.points[v][1] / 3;
+        CHECK(inside_polygon(poly, cx, cy));  // no triangle outside
+    }
+    CHECK(sum == Approx(polygon_area_z(poly)).epsilon(1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("two triangles given by six corners weld into a 4-vertex square", "[soup]") {
+    //  3---2
+    //  | / |    triangles (0,1,2) and (0,2,3) with unshared corners
+    //  0---1
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {3, 4, 5}});
+    auto r = surface_from_soup(s);
+    CHECK(r.mesh.num_vertices() == 4);
+    CHECK(r.mesh.num_triangles() == 2);
+    CHECK(r.report.input_points == 6);
+    CHECK(r.report.welded_points == 2);
+    CHECK(r.report.triangles == 2);
+    // Output follows input order: the first triangle keeps its corners 0,1,2.
+    CHECK(r.mesh.triangles[MeshFaceId(0)] == std::array{MeshVertexId(0), MeshVertexId(1), MeshVertexId(2)});
+    CHECK(r.mesh.triangles[MeshFaceId(1)] == std::array{MeshVertexId(0), MeshVertexId(2), MeshVertexId(3)});
+    CHECK(r.triangle_polygon[MeshFaceId(1)] == PolygonId(1));
+}
+
+TEST_CASE("exact weld treats -0.0 and 0.0 as one coordinate, and nearly equal as distinct", "[soup]") {
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.0, -0.0, 0}, {0, 1, 0}, {0, 0, 1e-300}},
+                       {{0, 1, 2}, {3, 4, 5}});
+    auto r = surface_from_soup(s);
+    CHECK(r.report.welded_points == 2);  // -0.0 joins 0.0; 1e-300 stays apart
+    CHECK(r.mesh.num_vertices() == 4);
+}
+
+TEST_CASE("tolerance weld joins points closer than tolerance x diagonal, deterministically", "[soup]") {
+    // Unit square diagonal sqrt(2); tolerance 1e-6 -> eps ~ 1.4e-6. Corner 4 is 1e-7 off corner 0.
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1e-7, 0, 0}, {1, 1, 1e-7}},
+                       {{0, 1, 2}, {4, 5, 3}});
+    auto exact = surface_from_soup(s);
+    CHECK(exact.mesh.num_vertices() == 6);
+    auto r = surface_from_soup(s, {.tolerance = 1e-6});
+    CHECK(r.report.welded_points == 2);
+    REQUIRE(r.mesh.num_vertices() == 4);
+    CHECK(r.mesh.points[MeshVertexId(0)] == Point{0, 0, 0});  // the first occurrence represents
+    CHECK(r.mesh.triangles[MeshFaceId(1)] == std::array{MeshVertexId(0), MeshVertexId(2), MeshVertexId(3)});
+}
+
+TEST_CASE("degenerate triangles are dropped and counted: repeated corner and zero area", "[soup]") {
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {0, 0, 0}},
+                       {{0, 1, 2}, {0, 1, 4}, {0, 1, 3}});  // (0,1,4): 4 welds onto 0; (0,1,3): collinear
+    auto r = surface_from_soup(s);
+    CHECK(r.mesh.num_triangles() == 1);
+    CHECK(r.report.degenerate_dropped == 2);
+    CHECK(r.report.unused_points == 1);  // point (2,0,0) only in the collinear triangle
+    CHECK(r.mesh.num_vertices() == 3);
+}
+
+TEST_CASE("duplicate triangles in either orientation are merged, keeping the first", "[soup]") {
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {2, 1, 0}, {1, 2, 0}});
+    auto r = surface_from_soup(s);
+    REQUIRE(r.mesh.num_triangles() == 1);
+    CHECK(r.report.duplicate_merged == 2);
+    CHECK(r.mesh.triangles[MeshFaceId(0)] == std::array{MeshVertexId(0), MeshVertexId(1), MeshVertexId(2)});
+}
+
+TEST_CASE("points referenced by no polygon are removed and counted", "[soup]") {
+    auto s = make_soup({{5, 5, 5}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {7, 7, 7}}, {{1, 2, 3}});
+    auto r = surface_from_soup(s);
+    CHECK(r.report.unused_points == 2);
+    CHECK(r.mesh.num_vertices() == 3);
+    CHECK(r.mesh.points[MeshVertexId(0)] == Point{0, 0, 0});
+}
+
+TEST_CASE("polygon tags become surface tags with their names", "[soup]") {
+    // a quad (tag 7) and a triangle (tag 9)
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}, {0, 4, 1}}, {7, 9});
+    s.tag_names[7] = "bottom";
+    auto r = surface_from_soup(s);
+    REQUIRE(r.mesh.num_triangles() == 3);
+    REQUIRE(r.mesh.has_surface_tags());
+    CHECK(r.mesh.surface_tag[MeshFaceId(0)] == 7);
+    CHECK(r.mesh.surface_tag[MeshFaceId(1)] == 7);
+    CHECK(r.mesh.surface_tag[MeshFaceId(2)] == 9);
+    CHECK(r.mesh.tag_names.at(7) == "bottom");
+    CHECK(r.triangle_polygon[MeshFaceId(2)] == PolygonId(1));
+}
+
+TEST_CASE("a non-convex quad (dart) is split along its inner diagonal", "[soup][triangulate]") {
+    //  2
+    //  | .          reflex corner 1 at (0.5,0.5): diagonal 0-2 leaves the quad, 1-3 is inside;
+    //  |  1         area = 1 (shoelace)
+    //  |    .
+    //  3-----0
+    std::vector<Point> dart = {{2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0}, {0, 0, 0}};
+    CHECK(polygon_area_z(dart) == 1);
+    check_exact_cover(dart);
+}
+
+TEST_CASE("an L-shaped hexagon triangulates into 4 triangles covering exactly its area", "[soup][triangulate]") {
+    //  5--4
+    //  |  |
+    //  |  3-----2
+    //  |        |
+    //  0--------1      area = 2x1 + 1x1 = 3
+    std::vector<Point> L = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+    check_exact_cover(L);
+    CHECK(polygon_area_z(L) == 3);
+}
+
+TEST_CASE("a five-pointed star (10-gon) triangulates into 8 triangles covering exactly its area", "[soup][triangulate]") {
+    std::vector<Point> star;
+    for (int i = 0; i < 10; ++i) {
+        double r = i % 2 ? 0.4 : 1.0, a = M_PI / 2 + i * M_PI / 5;
+        star.push_back({r * std::cos(a), r * std::sin(a), 0});
+    }
+    check_exact_cover(star);
+}
+
+TEST_CASE("a tilted non-planar polygon uses its Newell plane; orientation kept", "[soup][triangulate]") {
+    // L-hexagon lifted onto the plane z = x + y (normal (-1,-1,1)), listed clockwise seen from +z
+    // would flip; here ccw, so every triangle normal has a positive z component.
+    std::vector<Point> L = {{0, 0, 0}, {2, 0, 2}, {2, 1, 3}, {1, 1, 2}, {1, 2, 3}, {0, 2, 2}};
+    std::vector<std::uint32_t> idx = {0, 1, 2, 3, 4, 5};
+    auto r = surface_from_soup(make_soup(L, {idx}));
+    REQUIRE(r.mesh.num_triangles() == 4);
+    double sum = 0;
+    for (std::uint32_t f = 0; f < 4; ++f) {
+        double a = tri_area_z(r.mesh, MeshFaceId(f));
+        CHECK(a > 0);
+        sum += a;
+    }
+    CHECK(sum == Approx(3));
+}
+
+TEST_CASE("a self-intersecting polygon is triangulated as a fan and reported", "[soup][triangulate]") {
+    // bow tie 0-1-2-3 with crossing edges 1-2 and 3-0
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 1}}, {{0, 1, 2, 3}, {0, 1, 4}});
+    auto r = surface_from_soup(s);
+    CHECK(r.report.nonsimple_polygons == 1);
+    REQUIRE(r.report.nonsimple_polygon_ids.size() == 1);
+    CHECK(r.report.nonsimple_polygon_ids[0] == PolygonId(0));
+    CHECK(r.mesh.num_triangles() == 3);  // never silently dropped
+}
+
+TEST_CASE("a polygon with a corner repeated after welding loses the repeat", "[soup]") {
+    // square 0,1,2,3 given with corner 1 twice (and a copy of it, index 4)
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1, 0, 0}}, {{0, 1, 4, 2, 3}});
+    auto r = surface_from_soup(s);
+    CHECK(r.mesh.num_triangles() == 2);
+    CHECK(r.report.degenerate_dropped == 0);
+    CHECK(r.report.nonsimple_polygons == 0);
+}
+
+TEST_CASE("bad soups are rejected: index out of range, bad tolerance", "[soup]") {
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 3}});
+    CHECK_THROWS_AS(surface_from_soup(s), InvalidInput);
+    auto ok = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+    CHECK_THROWS_AS(surface_from_soup(ok, {.tolerance = -1}), InvalidInput);
+    CHECK_THROWS_AS(surface_from_soup(ok, {.tolerance = NAN}), InvalidInput);
+}
+
+TEST_CASE("exact weld of a large grid soup is fast and exact", "[soup][speed]") {
+    // n x n grid of unit squares, each as two triangles with private corners: (n+1)^2 vertices.
+    const std::uint32_t n = 300;
+    PolygonSoup s;
+    for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = 0; j < n; ++j) {
+            double x = i, y = j;
+            Point a{x, y, 0}, b{x + 1, y, 0}, c{x + 1, y + 1, 0}, d{x, y + 1, 0};
+            for (const auto& tri : {std::array{a, b, c}, std::array{a, c, d}}) {
+                for (const auto& p : tri) {
+                    s.polygons.push_item(s.points.next_id());
+                    s.points.push_back(p);
+                }
+                s.polygons.close_row();
+            }
+        }
+    auto r = surface_from_soup(s);
+    CHECK(r.mesh.num_vertices() == (n + 1) * (n + 1));
+    CHECK(r.mesh.num_triangles() == 2 * n * n);
+    auto rt = surface_from_soup(s, {.tolerance = 1e-9});
+    CHECK(rt.mesh.num_vertices() == (n + 1) * (n + 1));
+    CHECK(rt.mesh.triangles == r.mesh.triangles);
+}
