@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -52,6 +53,26 @@ bool points_close(const VolumeMesh& a, const VolumeMesh& b, double rel = 1e-14) 
             if (std::abs(x - y) > rel * std::max({1.0, std::abs(x), std::abs(y)})) return false;
         }
     return true;
+}
+
+// Signed volume of the corner tet (0, a, b, c) of cell C: positive when the cell follows the
+// Gmsh/VTK orientation (tet 0123; hex/pyramid 0,1,3,4; wedge 0,1,2,3).
+double corner_volume(const VolumeMesh& m, std::uint32_t c) {
+    auto n = m.cell_nodes[CellId(c)];
+    int a = 1, bb = 2, cc = 3;
+    if (m.cell_type[CellId(c)] == CellType::hex || m.cell_type[CellId(c)] == CellType::pyramid) bb = 3, cc = 4;
+    const Point& p0 = m.points[n[0]];
+    const Point& p1 = m.points[n[a]];
+    const Point& p2 = m.points[n[bb]];
+    const Point& p3 = m.points[n[cc]];
+    double u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k) u[k] = p1[k] - p0[k], v[k] = p2[k] - p0[k], w[k] = p3[k] - p0[k];
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+std::size_t positive_cells(const VolumeMesh& m, CellType t) {
+    std::size_t n = 0;
+    for (std::uint32_t c = 0; c < m.num_cells(); ++c) n += m.cell_type[CellId(c)] == t && corner_volume(m, c) > 0;
+    return n;
 }
 
 // Same points (to print precision), cells (types, nodes, tags).
@@ -137,4 +158,65 @@ TEST_CASE("MSH 2.2/4.1 ascii/binary of one mesh read identically", "[volume_form
     CHECK(r.format == "msh-2.2-binary");
     read_volume("two_boxes_41b.msh", &r);
     CHECK(r.format == "msh-4.1-binary");
+}
+
+TEST_CASE("MSH: Gmsh prisms, pyramids and hexes are positively oriented", "[volume_formats][msh]") {
+    auto m = read_volume("pripyrtet.msh");
+    CHECK(positive_cells(m, CellType::wedge) == 135);
+    CHECK(positive_cells(m, CellType::pyramid) == 15);
+    CHECK(positive_cells(read_volume("hex.msh"), CellType::hex) == 192);
+}
+
+TEST_CASE("Medit: compsolid.mesh", "[volume_formats][medit]") {
+    ReadReport r;
+    auto m = read_volume("compsolid.mesh", &r);
+    CHECK(r.format == "medit");
+    CHECK(m.points.size() == 1703);
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{1, 4935}, {2, 2055}});
+    CHECK(m.num_facets() == 0);
+}
+
+TEST_CASE("MFEM: beam-tet.mesh and beam-hex.mesh", "[volume_formats][mfem]") {
+    ReadReport r;
+    auto m = read_volume("beam-tet.mesh", &r);
+    CHECK(r.format == "mfem-1.0");
+    CHECK(m.points.size() == 36);
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{1, 24}, {2, 24}});
+    CHECK(facets_per_tag(m) == std::map<Tag, std::size_t>{{1, 2}, {2, 2}, {3, 64}});
+    auto h = read_volume("beam-hex.mesh");
+    CHECK(h.points.size() == 36);
+    CHECK(cells_per_type(h) == std::map<CellType, std::size_t>{{CellType::hex, 8}});
+    CHECK(cells_per_tag(h) == std::map<Tag, std::size_t>{{1, 4}, {2, 4}});
+    CHECK(facets_with_corners(h, 4) == 34);
+    CHECK(positive_cells(h, CellType::hex) == 8);
+}
+
+TEST_CASE("MFEM: fichera-mixed.mesh, prisms reordered to the VTK/Gmsh orientation", "[volume_formats][mfem]") {
+    auto m = read_volume("fichera-mixed.mesh");
+    CHECK(m.points.size() == 26);
+    CHECK(cells_per_type(m) ==
+          std::map<CellType, std::size_t>{{CellType::tet, 5}, {CellType::hex, 3}, {CellType::wedge, 6}});
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{1, 14}});
+    CHECK(facets_with_corners(m, 4) == 18);
+    CHECK(facets_with_corners(m, 3) == 12);
+    CHECK(facets_per_tag(m).size() == 24);
+    CHECK(positive_cells(m, CellType::hex) == 3);
+    CHECK(positive_cells(m, CellType::wedge) == 6);
+}
+
+TEST_CASE("Medit dialects: Dimension on its own line, comments, skipped blocks, no End", "[volume_formats][medit]") {
+    // unit tet 1234 (ref 7) with its bottom face 1 3 2 (ref 3); Corners and Normals are skipped
+    const char* text =
+        "# comment\nMeshVersionFormatted\n1\nDimension\n3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+        "Corners\n2\n1\n2\nNormals\n1\n0 0 1\nEdges\n1\n1 2 5\nTriangles\n1\n1 3 2 3\nTetrahedra\n1\n1 2 3 4 7\n";
+    std::string path = "/tmp/meshbrep_medit_dialect_test.mesh";
+    { FILE* f = std::fopen(path.c_str(), "w"); REQUIRE(f); std::fputs(text, f); std::fclose(f); }
+    MeshInput in = read_mesh(path);
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    CHECK(m.points.size() == 4);
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{7, 1}});
+    CHECK(facets_per_tag(m) == std::map<Tag, std::size_t>{{3, 1}});
+    CHECK(m.facet_nodes[FacetId(0)][1] == MeshVertexId(2));
+    CHECK(in.report.elements.at("line2") == 1);
+    CHECK(in.report.notes.size() == 3);  // Corners, Normals, Edges
 }

@@ -53,3 +53,28 @@ TEST_CASE("bad MSH files fail with file, line and defect", "[volume_formats][bad
     expect_error("msh_bin_huge_blocks.msh", 5, "number of node blocks 1099511627776 is more than the remaining");
     expect_error("msh_bin_nan.msh", 5, "non-finite node coordinate");
 }
+
+TEST_CASE("bad Medit files fail with file, line and defect", "[volume_formats][bad][medit]") {
+    expect_error("medit_empty.mesh", 1, "empty file");
+    expect_error("medit_garbage.mesh", 1, "not a Medit mesh");
+    expect_error("medit_huge_count.mesh", 4, "number of vertices 4000000000 is more than the remaining");
+    expect_error("medit_index_range.mesh", 11, "vertex index 5 out of range [1, 4]");
+    expect_error("medit_index_zero.mesh", 11, "vertex index 0 out of range [1, 4]");
+    expect_error("medit_nan.mesh", 6, "non-finite number 'NaN'");
+    expect_error("medit_overlong_block.mesh", 12, "expected a Medit keyword, found the number");
+    expect_error("medit_token.mesh", 11, "expected a vertex index, found 'x'");
+    expect_error("medit_truncated.mesh", 12, "unexpected end of file");
+    expect_error("medit_unknown_keyword.mesh", 9, "unknown Medit keyword 'FancyStuff'");
+    expect_error("medit_version.mesh", 1, "Medit version (MeshVersionFormatted) 9 out of range");
+}
+
+TEST_CASE("bad MFEM files fail with file, line and defect", "[volume_formats][bad][mfem]") {
+    expect_error("mfem_version.mesh", 1, "unsupported MFEM mesh version 'MFEM mesh v1.3'");
+    expect_error("mfem_nc.mesh", 1, "unsupported MFEM mesh variant 'MFEM NC mesh v1.0'");
+    expect_error("mfem_index_range.mesh", 8, "vertex index 4 out of range [0, 4)");
+    expect_error("mfem_huge_count.mesh", 7, "number of elements 4000000000 is more than the remaining");
+    expect_error("mfem_truncated.mesh", 12, "number of vertices 4 is more than the remaining");
+    expect_error("mfem_geometry.mesh", 8, "unknown MFEM geometry type 9");
+    expect_error("mfem_curved.mesh", 11, "curved MFEM mesh");
+    expect_error("mfem_inf.mesh", 15, "non-finite number '-inf'");
+}

@@ -15,6 +15,12 @@
 
 namespace meshbrep::io {
 
+// Corner orders (mesh.hpp): tet, hex and pyramid are the same in Gmsh and VTK. The wedge is stored
+// in Gmsh's orientation (triangle 0,1,2 seen from 3,4,5 is counter-clockwise: positive volume of
+// the corner tet 0123), which MFEM, Medit and Abaqus share; VTK's wedge has 0,1,2 clockwise seen
+// from the top, so VTK/VTU wedges are read through kVtkWedgeToGmsh.
+inline constexpr int kVtkWedgeToGmsh[6] = {0, 2, 1, 3, 5, 4};
+
 // What one element of a file becomes: a cell, a facet (tri/quad), or something skipped.
 enum class ElementClass : std::uint8_t { cell, facet, skipped };
 

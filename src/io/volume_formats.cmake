@@ -1,3 +1,5 @@
 # Library sources of this area: target_sources(meshbrep PRIVATE ...)
 target_sources(meshbrep PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/msh.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/msh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/medit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mfem.cpp)

@@ -37,3 +37,30 @@ w("msh_bin_huge_blocks.msh", b)                                                 
 b = b"$MeshFormat\n2.2 1 8\n" + struct.pack(">i", 1) + b"\n$EndMeshFormat\n$Nodes\n1\n"
 b += struct.pack(">iddd", 1, 0, float("nan"), 0) + b"\n$EndNodes\n"
 w("msh_bin_nan.msh", b)                                                          # line 5
+
+# --- Medit ---
+MH = "MeshVersionFormatted 2\nDimension 3\n"
+MV = "Vertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+w("medit_empty.mesh", "")
+w("medit_truncated.mesh", MH + MV + "Tetrahedra\n2\n1 2 3 4 1\n1 2 3")               # line 10
+w("medit_index_zero.mesh", MH + MV + "Tetrahedra\n1\n0 2 3 4 1\nEnd\n")              # line 9
+w("medit_index_range.mesh", MH + MV + "Triangles\n1\n1 2 5 3\nEnd\n")               # line 9
+w("medit_huge_count.mesh", MH + "Vertices\n4000000000\n0 0 0 1\nEnd\n")            # line 4
+w("medit_nan.mesh", MH + "Vertices\n4\n0 0 0 1\n1 NaN 0 1\n0 1 0 1\n0 0 1 1\nEnd\n")  # line 6
+w("medit_token.mesh", MH + MV + "Tetrahedra\n1\n1 2 x 4 1\nEnd\n")                   # line 9
+w("medit_unknown_keyword.mesh", MH + MV + "FancyStuff\n2\n1 2\n3 4\nEnd\n")        # line 8
+w("medit_version.mesh", "MeshVersionFormatted 9\nDimension 3\n")                  # line 1
+w("medit_garbage.mesh", bytes(range(1, 256)) * 3)
+w("medit_overlong_block.mesh", MH + MV + "Tetrahedra\n1\n1 2 3 4 1\n1 2 3 4 1\nEnd\n")  # line 10
+
+# --- MFEM ---
+FH = "MFEM mesh v1.0\n\ndimension\n3\n\n"
+FV = "vertices\n4\n3\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+w("mfem_version.mesh", "MFEM mesh v1.3\n\ndimension\n3\n")                         # line 1
+w("mfem_nc.mesh", "MFEM NC mesh v1.0\n\ndimension\n3\n")                           # line 1
+w("mfem_index_range.mesh", FH + "elements\n1\n1 4 0 1 2 4\n\n" + FV)               # line 8
+w("mfem_huge_count.mesh", FH + "elements\n4000000000\n1 4 0 1 2 3\n")              # line 7
+w("mfem_truncated.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n3\n0 0 0\n1 0")  # line 13
+w("mfem_geometry.mesh", FH + "elements\n1\n1 9 0 1 2 3\n\n" + FV)                 # line 8
+w("mfem_curved.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n\nnodes\nFiniteElementSpace\n")  # line 11
+w("mfem_inf.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n3\n0 0 0\n1 0 0\n0 -inf 0\n0 0 1\n")  # line 15
