@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 #include <string>
 
+#include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 
 using namespace meshbrep;
@@ -219,4 +221,95 @@ TEST_CASE("Medit dialects: Dimension on its own line, comments, skipped blocks, 
     CHECK(m.facet_nodes[FacetId(0)][1] == MeshVertexId(2));
     CHECK(in.report.elements.at("line2") == 1);
     CHECK(in.report.notes.size() == 3);  // Corners, Normals, Edges
+}
+
+TEST_CASE("VTK legacy: beam-tet.vtk equals the MFEM beam-tet.mesh", "[volume_formats][vtk]") {
+    ReadReport r;
+    auto v = read_volume("beam-tet.vtk", &r);
+    CHECK(r.format == "vtk-legacy-ascii");
+    CHECK(v.points.size() == 36);
+    CHECK(cells_per_tag(v) == std::map<Tag, std::size_t>{{1, 24}, {2, 24}});
+    auto m = read_volume("beam-tet.mesh");
+    // MFEM's VTK writer starts each tet at another corner (an even permutation): same cells, same
+    // orientation, same tags, same order.
+    REQUIRE(v.num_cells() == m.num_cells());
+    CHECK(v.points == m.points);
+    CHECK(v.cell_tag == m.cell_tag);
+    std::size_t same = 0;
+    for (std::uint32_t c = 0; c < v.num_cells(); ++c) {
+        auto a = v.cell_nodes[CellId(c)], b = m.cell_nodes[CellId(c)];
+        std::vector<MeshVertexId> sa(a.begin(), a.end()), sb(b.begin(), b.end());
+        std::sort(sa.begin(), sa.end());
+        std::sort(sb.begin(), sb.end());
+        same += sa == sb && (corner_volume(v, c) > 0) == (corner_volume(m, c) > 0);
+    }
+    CHECK(same == 48);
+}
+
+TEST_CASE("VTU ascii: t5.vtu equals t5.msh", "[volume_formats][vtu]") {
+    ReadReport r;
+    auto v = read_volume("t5.vtu", &r);
+    CHECK(r.format == "vtu-ascii");
+    CHECK(v.points.size() == 2857);
+    CHECK(cells_per_tag(v) ==
+          std::map<Tag, std::size_t>{{10, 12839}, {1, 110}, {2, 110}, {3, 112}, {4, 112}, {5, 108}});
+    auto m = read_volume("t5.msh");
+    REQUIRE(points_close(v, m, 1e-11));  // t5.vtu prints 12 significant digits
+    CHECK(v.cell_type == m.cell_type);
+    CHECK(v.cell_nodes == m.cell_nodes);
+    CHECK(v.cell_tag == m.cell_tag);
+}
+
+TEST_CASE("VTK 5.1 ascii, VTK 4.2 binary and VTU of pripyrtet.msh read like the MSH", "[volume_formats][vtk][vtu]") {
+    auto m = read_volume("pripyrtet.msh");
+    for (const char* name : {"pripyrtet_51.vtk", "pripyrtet_42b.vtk", "pripyrtet.vtu"}) {
+        INFO(name);
+        ReadReport r;
+        auto v = read_volume(name, &r);
+        // meshio writes Gmsh's entity tags as gmsh:geometrical, the first integer array here
+        REQUIRE(points_close(m, v, 1e-11));  // meshio's ASCII writers print 12 digits
+        CHECK(m.cell_type == v.cell_type);
+        CHECK(m.cell_nodes == v.cell_nodes);
+        CHECK(m.cell_tag == v.cell_tag);
+        CHECK(m.facet_nodes == v.facet_nodes);
+        CHECK(m.facet_tag == v.facet_tag);
+        CHECK(positive_cells(v, CellType::wedge) == 135);  // VTK wedges were reordered to Gmsh's
+        CHECK(r.elements.at("line2") == 38);
+        CHECK(r.elements.at("point") == 6);
+    }
+    ReadReport r;
+    read_volume("pripyrtet_42b.vtk", &r);
+    CHECK(r.format == "vtk-legacy-binary");
+}
+
+TEST_CASE("VTU base64 (UInt64 headers), zlib and appended raw read like the MSH", "[volume_formats][vtu]") {
+    auto m = read_volume("two_boxes_41b.msh");
+    for (const char* name : {"two_boxes_b64.vtu", "two_boxes_zlib.vtu", "two_boxes_raw.vtu"}) {
+        INFO(name);
+        ReadReport r;
+        auto v = read_volume(name, &r);
+        require_identical(m, v);
+        CHECK(v.points == m.points);
+        if (std::string(name) != "two_boxes_raw.vtu") {
+            CHECK(m.facet_nodes == v.facet_nodes);
+            CHECK(m.facet_tag == v.facet_tag);
+        }
+    }
+    ReadReport r;
+    read_volume("two_boxes_zlib.vtu", &r);
+    CHECK(r.format == "vtu-base64-zlib");
+    read_volume("two_boxes_b64.vtu", &r);
+    CHECK(r.format == "vtu-base64");
+    read_volume("two_boxes_raw.vtu", &r);
+    CHECK(r.format == "vtu-appended");
+}
+
+TEST_CASE("VTK: --region-array selects the array; a missing name is an error", "[volume_formats][vtk]") {
+    ReadOptions opt;
+    opt.region_array = "gmsh:geometrical";
+    auto v = read_volume("pripyrtet_51.vtk", nullptr, opt);
+    CHECK(v.num_cells() == 162);
+    CHECK(cells_per_tag(v) == cells_per_tag(read_volume("pripyrtet.msh")));
+    opt.region_array = "nosuch";
+    CHECK_THROWS_AS(read_mesh(kDir + "pripyrtet_51.vtk", opt), IoError);
 }
