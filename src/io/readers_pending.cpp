@@ -10,10 +10,6 @@ namespace meshbrep::io {
 MESHBREP_PENDING(read_obj)
 MESHBREP_PENDING(read_off)
 MESHBREP_PENDING(read_ply)
-MESHBREP_PENDING(read_medit)
-MESHBREP_PENDING(read_mfem)
-MESHBREP_PENDING(read_vtk)
-MESHBREP_PENDING(read_vtu)
 MESHBREP_PENDING(read_abaqus)
 MESHBREP_PENDING(read_tetgen)
 
