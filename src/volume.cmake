@@ -1,2 +1,2 @@
 # Library sources of this area: target_sources(meshbrep PRIVATE ...)
-target_sources(meshbrep PRIVATE src/shell_checks.cpp)
+target_sources(meshbrep PRIVATE src/shell_checks.cpp src/boundary.cpp src/regions_known.cpp)

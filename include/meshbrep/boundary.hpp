@@ -13,11 +13,14 @@
 
 namespace meshbrep {
 
+// Face counts are MFs (triangles, a quad counts two); cell and node ids are 0-based input positions.
 struct BoundaryReport {
     std::uint64_t cells = 0, boundary_faces = 0, interface_faces = 0, sheet_faces = 0;
     std::uint64_t inverted_cells = 0, degenerate_cells = 0, duplicate_cells = 0, unused_nodes = 0;
     std::uint64_t overshared_faces = 0;   // faces shared by 3+ cells
     std::uint64_t unmatched_facets = 0;   // tagged facets matching no cell face
+    // non-conforming interfaces (a cell face matched by no face of its neighbour), where detectable:
+    std::uint64_t hanging_nodes = 0;  // surface MVs inside a surface ME whose ends are both their neighbours
     std::vector<std::string> notes;       // human-readable, with element ids
 };
 

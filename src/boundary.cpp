@@ -1,0 +1,570 @@
+// Boundary and interface faces of a tagged volume mesh (paper §2) and its regions (TRs, DESIGN.md):
+// every cell face and tagged facet is keyed by its sorted corner ids and the keys are sorted once;
+// a union-find over the interior faces gives the TRs. O(N log N) in the number of cell faces.
+#include "meshbrep/boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <tuple>
+
+#include "meshbrep/errors.hpp"
+
+namespace meshbrep {
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr std::uint32_t kFacetBit = 0x80000000u;  // owner of a face record that is a tagged facet
+constexpr std::size_t kMaxListed = 8;            // element ids listed in one note
+
+// Local faces of each cell kind, outward for a positively oriented cell (Gmsh/VTK corner order).
+struct LocalFace {
+    int n;
+    int c[4];
+};
+constexpr LocalFace kTetFaces[] = {{3, {0, 2, 1}}, {3, {0, 1, 3}}, {3, {0, 3, 2}}, {3, {1, 2, 3}}};
+constexpr LocalFace kHexFaces[] = {{4, {0, 3, 2, 1}}, {4, {4, 5, 6, 7}}, {4, {0, 1, 5, 4}},
+                                   {4, {1, 2, 6, 5}}, {4, {2, 3, 7, 6}}, {4, {3, 0, 4, 7}}};
+constexpr LocalFace kWedgeFaces[] = {{3, {0, 2, 1}}, {3, {3, 4, 5}}, {4, {0, 1, 4, 3}}, {4, {1, 2, 5, 4}},
+                                     {4, {2, 0, 3, 5}}};
+constexpr LocalFace kPyramidFaces[] = {{4, {0, 3, 2, 1}}, {3, {0, 1, 4}}, {3, {1, 2, 4}}, {3, {2, 3, 4}},
+                                       {3, {3, 0, 4}}};
+
+std::span<const LocalFace> local_faces(CellType t) {
+    switch (t) {
+        case CellType::tet: return kTetFaces;
+        case CellType::hex: return kHexFaces;
+        case CellType::wedge: return kWedgeFaces;
+        case CellType::pyramid: return kPyramidFaces;
+    }
+    return {};
+}
+
+// A cell face or a tagged facet: its sorted corner ids (a triangle has kNone as 4th) and its owner
+// (cell * 8 + local face, or kFacetBit | facet id).
+struct FaceRecord {
+    std::uint32_t k[4];
+    std::uint32_t owner;
+};
+
+bool same_key(const FaceRecord& a, const FaceRecord& b) {
+    return a.k[0] == b.k[0] && a.k[1] == b.k[1] && a.k[2] == b.k[2] && a.k[3] == b.k[3];
+}
+
+bool record_less(const FaceRecord& a, const FaceRecord& b) {
+    if (a.k[0] != b.k[0]) return a.k[0] < b.k[0];
+    if (a.k[1] != b.k[1]) return a.k[1] < b.k[1];
+    if (a.k[2] != b.k[2]) return a.k[2] < b.k[2];
+    if (a.k[3] != b.k[3]) return a.k[3] < b.k[3];
+    return a.owner < b.owner;
+}
+
+void sort4(std::uint32_t* k, int n) {
+    if (n == 3) {
+        if (k[0] > k[1]) std::swap(k[0], k[1]);
+        if (k[1] > k[2]) std::swap(k[1], k[2]);
+        if (k[0] > k[1]) std::swap(k[0], k[1]);
+        k[3] = kNone;
+    } else {
+        if (k[0] > k[1]) std::swap(k[0], k[1]);
+        if (k[2] > k[3]) std::swap(k[2], k[3]);
+        if (k[0] > k[2]) std::swap(k[0], k[2]);
+        if (k[1] > k[3]) std::swap(k[1], k[3]);
+        if (k[1] > k[2]) std::swap(k[1], k[2]);
+    }
+}
+
+struct UnionFind {
+    std::vector<std::uint32_t> parent;
+    explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+    std::uint32_t find(std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    }
+    void unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Point cross(const Point& a, const Point& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double det(const Point& a, const Point& b, const Point& c) { return dot(a, cross(b, c)); }
+
+template <class T>
+std::string id_list(const std::vector<T>& ids, std::uint64_t total) {
+    std::string s;
+    for (std::size_t i = 0; i < ids.size() && i < kMaxListed; ++i) (s += i ? ", " : "") += std::to_string(ids[i]);
+    if (total > kMaxListed) s += ", ...";
+    return s;
+}
+
+class Extractor {
+public:
+    explicit Extractor(const VolumeMesh& mesh) : mesh_(mesh) {}
+
+    VolumeBoundary run() {
+        validate();
+        measure_cells();
+        std::vector<char> dropped(mesh_.num_cells(), 0);
+        for (int attempt = 0;; ++attempt) {
+            build_records(dropped);
+            if (!scan_groups() || attempt > 0) break;
+            drop_duplicates(dropped);  // duplicated cells found: drop the copies and start over
+        }
+        make_regions(dropped);
+        make_surface();
+        check_nodes(dropped);
+        check_conformity();
+        out_.report.cells = mesh_.num_cells();
+        return std::move(out_);
+    }
+
+private:
+    const VolumeMesh& mesh_;
+    VolumeBoundary out_;
+    std::vector<FaceRecord> records_;
+    std::vector<double> cell_volume_;  // signed
+    // Surface faces from the scan: the two cell owners (second kNone on the boundary) and the facet.
+    struct SurfaceFace {
+        std::uint32_t first, second, facet;
+        std::uint32_t key_index;  // into records_
+    };
+    std::vector<SurfaceFace> faces_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> interior_;  // cell pairs to unite
+    std::vector<std::uint32_t> surface_node_;  // input node of each surface MV
+
+    Tag cell_tag(std::uint32_t c) const { return mesh_.cell_tag.empty() ? kNoTag : mesh_.cell_tag[CellId(c)]; }
+    std::span<const MeshVertexId> nodes(std::uint32_t c) const { return mesh_.cell_nodes[CellId(c)]; }
+    const Point& point(MeshVertexId v) const { return mesh_.points[v]; }
+
+    void validate() {
+        const auto nc = mesh_.num_cells();
+        if (mesh_.cell_nodes.size() != nc) throw InvalidInput("volume mesh: cell node lists do not match the cell count");
+        if (!mesh_.cell_tag.empty() && mesh_.cell_tag.size() != nc)
+            throw InvalidInput("volume mesh: cell tags do not match the cell count");
+        if (nc >= (1u << 28)) throw InvalidInput("volume mesh: more than 2^28 cells");
+        if (mesh_.num_facets() >= (1u << 31) || mesh_.facet_nodes.size() != mesh_.num_facets())
+            throw InvalidInput("volume mesh: facet node lists do not match the facet count");
+        const auto np = mesh_.points.size();
+        for (std::uint32_t c = 0; c < nc; ++c) {
+            auto t = mesh_.cell_type[CellId(c)];
+            auto ns = nodes(c);
+            if (ns.size() != std::size_t(corner_count(t)))
+                throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") has " +
+                                   std::to_string(ns.size()) + " nodes, expected " + std::to_string(corner_count(t)));
+            for (std::size_t i = 0; i < ns.size(); ++i) {
+                if (ns[i].value >= np)
+                    throw InvalidInput("cell " + std::to_string(c) + " references node " + std::to_string(ns[i].value) +
+                                       " of " + std::to_string(np));
+                for (std::size_t j = 0; j < i; ++j)
+                    if (ns[i] == ns[j])
+                        throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") references node " +
+                                           std::to_string(ns[i].value) + " twice: its faces are undefined");
+            }
+        }
+        for (std::uint32_t f = 0; f < mesh_.num_facets(); ++f) {
+            auto ns = mesh_.facet_nodes[FacetId(f)];
+            if (ns.size() != 3 && ns.size() != 4)
+                throw InvalidInput("facet " + std::to_string(f) + " has " + std::to_string(ns.size()) + " nodes");
+            for (auto v : ns)
+                if (v.value >= np)
+                    throw InvalidInput("facet " + std::to_string(f) + " references node " + std::to_string(v.value) +
+                                       " of " + std::to_string(np));
+        }
+    }
+
+    Point centroid(std::uint32_t c) const {
+        Point p{0, 0, 0};
+        auto ns = nodes(c);
+        for (auto v : ns)
+            for (int d = 0; d < 3; ++d) p[d] += point(v)[d];
+        for (int d = 0; d < 3; ++d) p[d] /= double(ns.size());
+        return p;
+    }
+
+    // Signed volume: tets by their determinant; other cells by the divergence theorem over their
+    // outward faces from the centroid, quads split into four triangles at their centre (exact for
+    // planar faces). Negative: the cell is inverted.
+    double signed_volume(std::uint32_t c) const {
+        auto ns = nodes(c);
+        auto t = mesh_.cell_type[CellId(c)];
+        if (t == CellType::tet) {
+            const Point& a = point(ns[0]);
+            return det(sub(point(ns[1]), a), sub(point(ns[2]), a), sub(point(ns[3]), a)) / 6.0;
+        }
+        Point o = centroid(c);
+        double six = 0;
+        for (const auto& f : local_faces(t)) {
+            if (f.n == 3) {
+                six += det(sub(point(ns[f.c[0]]), o), sub(point(ns[f.c[1]]), o), sub(point(ns[f.c[2]]), o));
+                continue;
+            }
+            Point m{0, 0, 0};
+            for (int i = 0; i < 4; ++i)
+                for (int d = 0; d < 3; ++d) m[d] += point(ns[f.c[i]])[d] / 4.0;
+            Point mo = sub(m, o);
+            for (int i = 0; i < 4; ++i)
+                six += det(sub(point(ns[f.c[i]]), o), sub(point(ns[f.c[(i + 1) % 4]]), o), mo);
+        }
+        return six / 6.0;
+    }
+
+    void measure_cells() {
+        const auto nc = mesh_.num_cells();
+        cell_volume_.resize(nc);
+        std::vector<std::uint32_t> inverted, degenerate;
+        for (std::uint32_t c = 0; c < nc; ++c) {
+            double v = signed_volume(c);
+            cell_volume_[c] = v;
+            // degenerate: volume negligible against the cube of the cell's extent
+            Point lo = point(nodes(c)[0]), hi = lo;
+            for (auto n : nodes(c))
+                for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], point(n)[d]), hi[d] = std::max(hi[d], point(n)[d]);
+            double ext = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+            if (!(std::abs(v) > 1e-12 * ext * ext * ext)) degenerate.push_back(c);
+            else if (v < 0) inverted.push_back(c);
+        }
+        auto& r = out_.report;
+        r.inverted_cells = inverted.size();
+        r.degenerate_cells = degenerate.size();
+        if (!inverted.empty())
+            r.notes.push_back(std::to_string(inverted.size()) + " inverted cells (negative volume; orientation taken "
+                              "from the geometry, volume counted positive): cells " + id_list(inverted, inverted.size()));
+        if (!degenerate.empty())
+            r.notes.push_back(std::to_string(degenerate.size()) + " degenerate cells (zero volume): cells " +
+                              id_list(degenerate, degenerate.size()));
+    }
+
+    void build_records(const std::vector<char>& dropped) {
+        records_.clear();
+        std::size_t n = mesh_.num_facets();
+        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c) n += local_faces(mesh_.cell_type[CellId(c)]).size();
+        records_.reserve(n);
+        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c) {
+            if (dropped[c]) continue;
+            auto ns = nodes(c);
+            auto lf = local_faces(mesh_.cell_type[CellId(c)]);
+            for (std::uint32_t f = 0; f < lf.size(); ++f) {
+                FaceRecord r;
+                for (int i = 0; i < lf[f].n; ++i) r.k[i] = ns[lf[f].c[i]].value;
+                sort4(r.k, lf[f].n);
+                r.owner = c * 8 + f;
+                records_.push_back(r);
+            }
+        }
+        for (std::uint32_t f = 0; f < mesh_.num_facets(); ++f) {
+            auto ns = mesh_.facet_nodes[FacetId(f)];
+            FaceRecord r;
+            for (std::size_t i = 0; i < ns.size(); ++i) r.k[i] = ns[i].value;
+            sort4(r.k, int(ns.size()));
+            r.owner = kFacetBit | f;
+            records_.push_back(r);
+        }
+        std::sort(records_.begin(), records_.end(), record_less);
+    }
+
+    bool duplicates(std::uint32_t a, std::uint32_t b) const {
+        if (mesh_.cell_type[CellId(a)] != mesh_.cell_type[CellId(b)]) return false;
+        auto na = nodes(a), nb = nodes(b);
+        std::uint64_t sa = 0, sb = 0;
+        for (auto v : na) sa += v.value;
+        for (auto v : nb) sb += v.value;
+        if (sa != sb) return false;
+        std::vector<std::uint32_t> x, y;
+        for (auto v : na) x.push_back(v.value);
+        for (auto v : nb) y.push_back(v.value);
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        return x == y;
+    }
+
+    // Classifies every group of equal keys. Returns true when duplicated cells were seen (the
+    // caller drops them and scans again); throws on faces shared by 3+ cells.
+    bool scan_groups() {
+        faces_.clear();
+        interior_.clear();
+        auto& r = out_.report;
+        r.unmatched_facets = 0;
+        r.overshared_faces = 0;
+        std::vector<std::uint32_t> unmatched;
+        std::vector<std::string> overshared;
+        std::vector<std::uint32_t> repeated_facets;
+        bool saw_duplicates = false;
+        const std::size_t n = records_.size();
+        for (std::size_t i = 0; i < n;) {
+            std::size_t j = i + 1;
+            while (j < n && same_key(records_[j], records_[i])) ++j;
+            std::size_t cells = 0;
+            while (i + cells < j && !(records_[i + cells].owner & kFacetBit)) ++cells;
+            const std::size_t facets = j - i - cells;
+            const std::uint32_t facet = facets ? (records_[i + cells].owner & ~kFacetBit) : kNone;
+            if (facets > 1) repeated_facets.push_back(records_[i + cells + 1].owner & ~kFacetBit);
+            if (cells == 0) {
+                r.unmatched_facets += facets;
+                for (std::size_t k = i; k < j; ++k) unmatched.push_back(records_[k].owner & ~kFacetBit);
+            } else if (cells == 1) {
+                faces_.push_back({records_[i].owner, kNone, facet, std::uint32_t(i)});
+            } else if (cells == 2) {
+                std::uint32_t a = records_[i].owner / 8, b = records_[i + 1].owner / 8;
+                if (duplicates(a, b)) saw_duplicates = true;
+                if (cell_tag(a) != cell_tag(b) || facet != kNone)
+                    faces_.push_back({records_[i].owner, records_[i + 1].owner, facet, std::uint32_t(i)});
+                else
+                    interior_.push_back({a, b});
+            } else {
+                for (std::size_t x = i; x < i + cells; ++x)
+                    for (std::size_t y = i; y < x; ++y)
+                        if (duplicates(records_[x].owner / 8, records_[y].owner / 8)) saw_duplicates = true;
+                ++r.overshared_faces;
+                if (overshared.size() < kMaxListed) {
+                    std::string s = "cells";
+                    for (std::size_t x = i; x < i + cells; ++x) (s += ' ') += std::to_string(records_[x].owner / 8);
+                    s += " (nodes";
+                    for (int k = 0; k < 4 && records_[i].k[k] != kNone; ++k) (s += ' ') += std::to_string(records_[i].k[k]);
+                    overshared.push_back(s + ")");
+                }
+            }
+            i = j;
+        }
+        if (saw_duplicates) return true;
+        if (r.overshared_faces) {
+            std::string s = std::to_string(r.overshared_faces) + " faces are shared by 3 or more cells, so the regions "
+                            "around them are undefined: ";
+            for (std::size_t k = 0; k < overshared.size(); ++k) s += (k ? "; " : "") + overshared[k];
+            if (r.overshared_faces > overshared.size()) s += "; ...";
+            throw InvalidInput(s);
+        }
+        if (!unmatched.empty())
+            r.notes.push_back(std::to_string(unmatched.size()) + " tagged facets match no cell face and were ignored: facets " +
+                              id_list(unmatched, unmatched.size()));
+        if (!repeated_facets.empty())
+            r.notes.push_back(std::to_string(repeated_facets.size()) + " tagged facets repeat another facet (the first "
+                              "one's tag is kept): facets " + id_list(repeated_facets, repeated_facets.size()));
+        return false;
+    }
+
+    // Sorted (nodes, cell) keys of all cells: copies end up next to each other, the first one first.
+    std::vector<std::array<std::uint32_t, 9>> cell_keys() const {
+        const auto nc = mesh_.num_cells();
+        std::vector<std::array<std::uint32_t, 9>> keys(nc);
+        for (std::uint32_t c = 0; c < nc; ++c) {
+            auto& k = keys[c];
+            k.fill(kNone);
+            auto ns = nodes(c);
+            for (std::size_t i = 0; i < ns.size(); ++i) k[i] = ns[i].value;
+            std::sort(k.begin(), k.begin() + ns.size());
+            k[8] = c;
+        }
+        std::sort(keys.begin(), keys.end());
+        return keys;
+    }
+    static bool same_nodes(const std::array<std::uint32_t, 9>& a, const std::array<std::uint32_t, 9>& b) {
+        return std::equal(a.begin(), a.begin() + 8, b.begin());
+    }
+
+    // Keeps the first of each group of cells with the same nodes; a copy with another tag makes the
+    // region of that volume undefined.
+    void drop_duplicates(std::vector<char>& dropped) {
+        auto keys = cell_keys();
+        std::vector<std::uint32_t> copies;
+        std::uint32_t keep = kNone;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            if (i == 0 || !same_nodes(keys[i], keys[i - 1])) {
+                keep = keys[i][8];
+                continue;
+            }
+            std::uint32_t copy = keys[i][8];
+            if (cell_tag(keep) != cell_tag(copy))
+                throw InvalidInput("cells " + std::to_string(keep) + " and " + std::to_string(copy) +
+                                   " have the same nodes but different tags (" + std::to_string(cell_tag(keep)) + ", " +
+                                   std::to_string(cell_tag(copy)) + ")");
+            dropped[copy] = 1;
+            copies.push_back(copy);
+        }
+        std::sort(copies.begin(), copies.end());
+        out_.report.duplicate_cells = copies.size();
+        out_.report.notes.push_back(std::to_string(copies.size()) + " duplicated cells (same nodes as an earlier cell) "
+                                    "were dropped: cells " + id_list(copies, copies.size()));
+    }
+
+    void make_regions(const std::vector<char>& dropped) {
+        const auto nc = static_cast<std::uint32_t>(mesh_.num_cells());
+        UnionFind uf(nc);
+        for (auto [a, b] : interior_) uf.unite(a, b);
+        std::vector<std::uint32_t> root_region(nc, kNone);
+        out_.cell_region.resize(nc);
+        for (std::uint32_t c = 0; c < nc; ++c) {
+            if (dropped[c]) continue;
+            std::uint32_t root = uf.find(c);
+            if (root_region[root] == kNone) {
+                root_region[root] = static_cast<std::uint32_t>(out_.region_tag.size());
+                out_.region_tag.push_back(cell_tag(c));
+                out_.region_volume.push_back(0.0);
+            }
+            RegionId r(root_region[root]);
+            out_.cell_region[CellId(c)] = r;
+            out_.region_volume[r] += std::abs(cell_volume_[c]);
+        }
+        if (!out_.report.duplicate_cells) return;
+        // a dropped copy gets the region of the kept cell with its nodes
+        auto keys = cell_keys();
+        RegionId current;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            std::uint32_t c = keys[i][8];
+            if (i == 0 || !same_nodes(keys[i], keys[i - 1])) current = out_.cell_region[CellId(c)];
+            else out_.cell_region[CellId(c)] = current;
+        }
+    }
+
+    void make_surface() {
+        const auto np = mesh_.points.size();
+        std::vector<std::uint32_t> new_id(np, kNone);
+        for (const auto& f : faces_) {
+            const auto& k = records_[f.key_index].k;
+            for (int i = 0; i < 4 && k[i] != kNone; ++i) new_id[k[i]] = 0;
+        }
+        auto& s = out_.surface;
+        for (std::uint32_t v = 0; v < np; ++v)
+            if (new_id[v] == 0) {
+                new_id[v] = static_cast<std::uint32_t>(s.points.size());
+                s.points.push_back(mesh_.points[MeshVertexId(v)]);
+                surface_node_.push_back(v);
+            }
+        const bool tagged = mesh_.num_facets() > 0;
+        s.tag_names = mesh_.surface_names;
+        auto& r = out_.report;
+        for (const auto& f : faces_) {
+            std::uint32_t c1 = f.first / 8, c2 = f.second == kNone ? kNone : f.second / 8;
+            RegionId r1 = out_.cell_region[CellId(c1)];
+            RegionId r2 = c2 == kNone ? RegionId() : out_.cell_region[CellId(c2)];
+            // the normal points out of the region of smaller id (out of the first cell on a tie)
+            bool second_owns = c2 != kNone && r2 < r1;
+            std::uint32_t owner = second_owns ? f.second : f.first;
+            RegionPair sides = second_owns ? RegionPair{r1, r2} : RegionPair{r2, r1};
+            Tag tag = f.facet == kNone ? kNoTag : mesh_.facet_tag[FacetId(f.facet)];
+            std::uint64_t& count = c2 == kNone ? r.boundary_faces
+                                   : cell_tag(c1) != cell_tag(c2) ? r.interface_faces
+                                                                  : r.sheet_faces;
+            count += emit(owner, sides, tag, tagged, new_id);
+        }
+    }
+
+    // Appends the triangles of one cell face, facing out of the cell; returns how many.
+    std::uint64_t emit(std::uint32_t owner, RegionPair sides, Tag tag, bool tagged,
+                       const std::vector<std::uint32_t>& new_id) {
+        const std::uint32_t c = owner / 8;
+        const auto ns = nodes(c);
+        const auto t = mesh_.cell_type[CellId(c)];
+        const LocalFace& lf = local_faces(t)[owner % 8];
+        std::uint32_t v[4];
+        for (int i = 0; i < lf.n; ++i) v[i] = ns[lf.c[i]].value;
+        // inside reference: the opposite corner of a tet, the centroid otherwise
+        Point inside = t == CellType::tet ? point(ns[6 - lf.c[0] - lf.c[1] - lf.c[2]]) : centroid(c);
+        // the face's normal (Newell's for a quad) against the inside point; a degenerate cell falls
+        // back on its corner order and the sign of its volume
+        Point n{0, 0, 0}, m{0, 0, 0};
+        for (int i = 0; i < lf.n; ++i) {
+            const Point& a = point(MeshVertexId(v[i]));
+            const Point& b = point(MeshVertexId(v[(i + 1) % lf.n]));
+            n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+            n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+            n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+            for (int d = 0; d < 3; ++d) m[d] += a[d] / lf.n;
+        }
+        if (lf.n == 3) n = cross(sub(point(MeshVertexId(v[1])), point(MeshVertexId(v[0]))),
+                                 sub(point(MeshVertexId(v[2])), point(MeshVertexId(v[0]))));
+        double side = dot(n, sub(inside, lf.n == 3 ? point(MeshVertexId(v[0])) : m));
+        bool flip = side > 0 || (side == 0 && cell_volume_[c] < 0);
+        if (flip) std::reverse(v, v + lf.n);
+        auto push = [&](std::uint32_t a, std::uint32_t b, std::uint32_t d) {
+            // smallest corner first (same rotation whatever the cell's corner order)
+            if (b < a && b < d) std::tie(a, b, d) = std::tuple(b, d, a);
+            else if (d < a && d < b) std::tie(a, b, d) = std::tuple(d, a, b);
+            out_.surface.triangles.push_back({MeshVertexId(new_id[a]), MeshVertexId(new_id[b]), MeshVertexId(new_id[d])});
+            out_.surface.sides.push_back(sides);
+            if (tagged) out_.surface.surface_tag.push_back(tag);
+        };
+        if (lf.n == 3) {
+            push(v[0], v[1], v[2]);
+            return 1;
+        }
+        // split along the diagonal from the smallest node id: both cells of the face agree
+        int s = int(std::min_element(v, v + 4) - v);
+        push(v[s], v[(s + 1) % 4], v[(s + 2) % 4]);
+        push(v[s], v[(s + 2) % 4], v[(s + 3) % 4]);
+        return 2;
+    }
+
+    void check_nodes(const std::vector<char>& dropped) {
+        std::vector<char> used(mesh_.points.size(), 0);
+        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c)
+            if (!dropped[c])
+                for (auto v : nodes(c)) used[v.value] = 1;
+        std::vector<std::uint32_t> unused;
+        for (std::uint32_t v = 0; v < used.size(); ++v)
+            if (!used[v]) unused.push_back(v);
+        out_.report.unused_nodes = unused.size();
+        if (!unused.empty())
+            out_.report.notes.push_back(std::to_string(unused.size()) + " nodes are used by no cell and were left out: nodes " +
+                                        id_list(unused, unused.size()));
+    }
+
+    // Non-conforming interfaces, where the surface shows them: no surface MV of a conforming mesh lies
+    // inside a surface ME whose ends are both its neighbours (a hanging node). (Open MEs cannot show
+    // them: the boundary of any set of cells is closed.) O(sum of squared surface MV degrees).
+    void check_conformity() {
+        const auto& s = out_.surface;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // both directions, for adjacency
+        edges.reserve(6 * s.num_triangles());
+        for (const auto& tri : s.triangles)
+            for (int k = 0; k < 3; ++k) {
+                auto a = tri[k].value, b = tri[(k + 1) % 3].value;
+                edges.push_back({a, b});
+                edges.push_back({b, a});
+            }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        std::vector<std::uint32_t> hanging;
+        std::vector<std::uint32_t> first(s.num_vertices() + 1, 0);
+        for (const auto& e : edges) ++first[e.first + 1];
+        for (std::size_t v = 0; v < s.num_vertices(); ++v) first[v + 1] += first[v];
+        auto is_neighbour = [&](std::uint32_t a, std::uint32_t b) {
+            auto lo = edges.begin() + first[a], hi = edges.begin() + first[a + 1];
+            return std::binary_search(lo, hi, std::pair{a, b});
+        };
+        std::vector<char> is_hanging(s.num_vertices(), 0);
+        for (const auto& [a, b] : edges) {
+            if (a > b) continue;
+            const Point& pa = s.points[MeshVertexId(a)];
+            Point ab = sub(s.points[MeshVertexId(b)], pa);
+            double len2 = dot(ab, ab);
+            for (std::uint32_t k = first[a]; k < first[a + 1]; ++k) {
+                std::uint32_t m = edges[k].second;
+                if (m == b || is_hanging[m] || !is_neighbour(b, m)) continue;
+                Point am = sub(s.points[MeshVertexId(m)], pa);
+                double t = dot(am, ab);
+                Point c = cross(am, ab);
+                if (t > 0 && t < len2 && dot(c, c) <= 1e-20 * len2 * len2) is_hanging[m] = 1;
+            }
+        }
+        for (std::uint32_t v = 0; v < s.num_vertices(); ++v)
+            if (is_hanging[v]) hanging.push_back(surface_node_[v]);
+        out_.report.hanging_nodes = hanging.size();
+        if (!hanging.empty())
+            out_.report.notes.push_back(std::to_string(hanging.size()) + " hanging nodes (inside an edge of a "
+                                        "neighbouring cell face: non-conforming interface): nodes " +
+                                        id_list(hanging, hanging.size()));
+    }
+};
+
+}  // namespace
+
+VolumeBoundary extract_boundary(const VolumeMesh& mesh) { return Extractor(mesh).run(); }
+
+}  // namespace meshbrep
