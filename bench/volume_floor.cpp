@@ -1,0 +1,96 @@
+// Speed of the volume front end against its floor (issue 4): read a volume mesh, then (a) the bare
+// floor: key every cell face by its sorted corners and sort the keys; (b) extract_boundary.
+// Usage: meshbrep_bench_volume MESH [repeats]. Prints seconds and the counts.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "meshbrep/boundary.hpp"
+#include "meshbrep/read.hpp"
+
+using namespace meshbrep;
+using Clock = std::chrono::steady_clock;
+
+static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The floor: the faces of the tets (and the other kinds, as 4-id keys) sorted once.
+static std::size_t sort_face_keys(const VolumeMesh& m) {
+    struct Key {
+        std::uint32_t k[4];
+        std::uint32_t owner;
+    };
+    static const int tet[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    std::vector<Key> keys;
+    keys.reserve(4 * m.num_cells());
+    for (std::uint32_t c = 0; c < m.num_cells(); ++c) {
+        auto ns = m.cell_nodes[CellId(c)];
+        if (m.cell_type[CellId(c)] != CellType::tet) continue;
+        for (int f = 0; f < 4; ++f) {
+            Key key{{ns[tet[f][0]].value, ns[tet[f][1]].value, ns[tet[f][2]].value, 0xffffffffu}, c * 8 + f};
+            std::sort(key.k, key.k + 3);
+            keys.push_back(key);
+        }
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+        if (a.k[0] != b.k[0]) return a.k[0] < b.k[0];
+        if (a.k[1] != b.k[1]) return a.k[1] < b.k[1];
+        if (a.k[2] != b.k[2]) return a.k[2] < b.k[2];
+        if (a.k[3] != b.k[3]) return a.k[3] < b.k[3];
+        return a.owner < b.owner;
+    });
+    std::size_t single = 0;
+    for (std::size_t i = 0; i < keys.size();) {
+        std::size_t j = i + 1;
+        while (j < keys.size() && std::equal(keys[j].k, keys[j].k + 4, keys[i].k)) ++j;
+        single += j - i == 1;
+        i = j;
+    }
+    return single;
+}
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: %s MESH [repeats]\n", argv[0]);
+        return 2;
+    }
+    int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+    auto t0 = Clock::now();
+    MeshInput in = read_mesh(argv[1]);
+    double read = since(t0);
+    if (!in.is_volume()) {
+        std::fprintf(stderr, "%s: not a volume mesh\n", argv[1]);
+        return 2;
+    }
+    const auto& m = std::get<VolumeMesh>(in.mesh);
+    double floor = 1e30, extract = 1e30;
+    std::size_t single = 0;
+    VolumeBoundary vb;
+    for (int r = 0; r < repeats; ++r) {
+        t0 = Clock::now();
+        single = sort_face_keys(m);
+        floor = std::min(floor, since(t0));
+        t0 = Clock::now();
+        vb = extract_boundary(m);
+        extract = std::min(extract, since(t0));
+    }
+    std::printf("%s: %zu nodes, %zu cells, %zu facets\n", argv[1], m.points.size(), m.num_cells(), m.num_facets());
+    std::printf("read %.3f s; sort face keys %.3f s (%zu unshared tet faces); extract_boundary %.3f s\n", read, floor,
+                single, extract);
+    std::printf("floor (read + sort) %.3f s, read + extract_boundary %.3f s: ratio %.2f\n", read + floor,
+                read + extract, (read + extract) / (read + floor));
+    const auto& rep = vb.report;
+    std::printf("MFs %zu: boundary %llu, interface %llu, sheet %llu; regions %zu; inverted %llu degenerate %llu "
+                "duplicate %llu unused nodes %llu unmatched facets %llu hanging %llu\n",
+                vb.surface.num_triangles(), (unsigned long long)rep.boundary_faces,
+                (unsigned long long)rep.interface_faces, (unsigned long long)rep.sheet_faces, vb.region_tag.size(),
+                (unsigned long long)rep.inverted_cells, (unsigned long long)rep.degenerate_cells,
+                (unsigned long long)rep.duplicate_cells, (unsigned long long)rep.unused_nodes,
+                (unsigned long long)rep.unmatched_facets, (unsigned long long)rep.hanging_nodes);
+    for (std::uint32_t r = 0; r < vb.region_tag.size(); ++r)
+        std::printf("  region %u: tag %d, volume %.17g\n", r, vb.region_tag[RegionId(r)], vb.region_volume[RegionId(r)]);
+    for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
+    return 0;
+}
