@@ -1,0 +1,37 @@
+// Shells and regions from a surface alone (paper §7.2): MAKE_TS_G and the report of
+// make_regions_from_surface (regions.hpp), for callers that pass its findings on as notes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "meshbrep/brep.hpp"
+#include "meshbrep/regions.hpp"
+
+namespace meshbrep {
+
+// MAKE_TS_G (§7.2.1) on the TF sides: every side of every TF is used by exactly one shell. Shells are
+// the groups of TF sides that face one wedge of space across each ME (radial order, radial_order.hpp);
+// ids follow the smallest (TF, side) they contain, with side 0 = back (use `same`), 1 = front
+// (use `reversed`). Uses are sorted by (TF, reversed). Reads mesh, mesh_edges, mesh_face_face and
+// the number of TFs of BREP. O(#ME + sum k log k over non-manifold MEs with k MFs).
+struct SurfaceShells {
+    CsrList<ShellId, FaceUse> uses;
+    std::vector<MeshEdgeId> coplanar_edges;      // two MFs in one half-plane: order is a guess
+    std::vector<MeshEdgeId> incompatible_edges;  // manifold MEs whose MFs run them the same way
+};
+SurfaceShells make_shells_from_surface(const Brep& brep);
+
+// What make_regions_from_surface found and left out, never silently.
+struct SurfaceRegionsReport {
+    std::size_t shells_found = 0;         // all shells of MAKE_TS_G (each side of each TF once)
+    std::size_t outside_shells = 0;       // bound the unbounded outside: not kept as TS
+    std::size_t free_sheets = 0;          // open shells in no region: not kept
+    std::size_t non_orientable = 0;       // shells on a non-orientable surface: no region, not kept
+    std::size_t ray_recasts = 0;          // containment rays cast again after touching an edge/vertex
+    std::vector<MeshEdgeId> coplanar_edges;
+    std::vector<std::string> notes;       // one line per finding
+};
+SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellOptions& options = {});
+
+}  // namespace meshbrep

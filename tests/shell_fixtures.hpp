@@ -1,0 +1,196 @@
+// Test helpers of the shells area: a Brep with mesh, mesh_edges and TF tables filled from a list of
+// triangles, without the surface-BRep stages (edges by sorting, a simple orientation flood over
+// manifold MEs, TFs = pieces joined across manifold compatible MEs). Plus small solids drawn below.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "meshbrep/brep.hpp"
+
+namespace shells_test {
+
+using namespace meshbrep;
+using Tri = std::array<std::uint32_t, 3>;
+
+struct Soup {
+    std::vector<Point> points;
+    std::vector<Tri> tris;
+    void add(const Soup& o) {
+        auto base = static_cast<std::uint32_t>(points.size());
+        points.insert(points.end(), o.points.begin(), o.points.end());
+        for (auto t : o.tris) tris.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+};
+
+inline MeshEdges edges_of(const SurfaceMesh& m) {
+    MeshEdges e;
+    struct Key { std::uint32_t lo, hi, f; int k; };
+    std::vector<Key> keys;
+    for (std::uint32_t f = 0; f < m.num_triangles(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            auto a = m.triangles[MeshFaceId(f)][k].value, b = m.triangles[MeshFaceId(f)][(k + 1) % 3].value;
+            keys.push_back({std::min(a, b), std::max(a, b), f, k});
+        }
+    std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
+        return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.f < y.f;
+    });
+    e.face_edges.resize(m.num_triangles());
+    for (std::size_t i = 0; i < keys.size();) {
+        std::size_t j = i;
+        MeshEdgeId id(static_cast<std::uint32_t>(e.ends.size()));
+        e.ends.push_back({MeshVertexId(keys[i].lo), MeshVertexId(keys[i].hi)});
+        for (; j < keys.size() && keys[j].lo == keys[i].lo && keys[j].hi == keys[i].hi; ++j) {
+            e.faces.push_item(MeshFaceId(keys[j].f));
+            e.face_edges[MeshFaceId(keys[j].f)][keys[j].k] = id;
+        }
+        e.faces.close_row();
+        i = j;
+    }
+    return e;
+}
+
+inline bool forward(const SurfaceMesh& m, const MeshEdges& e, MeshEdgeId id, MeshFaceId f) {
+    for (int k = 0; k < 3; ++k)
+        if (e.face_edges[f][k] == id) return m.triangles[f][k] == e.ends[id][0];
+    return false;
+}
+
+// Brep with mesh, mesh_edges, face_mesh_faces, mesh_face_face, face_regions (empty pairs).
+inline Brep brep_of(const Soup& s, bool orient = true) {
+    Brep b;
+    for (auto p : s.points) b.mesh.points.push_back(p);
+    for (auto t : s.tris) b.mesh.triangles.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
+    b.mesh_edges = edges_of(b.mesh);
+    const std::size_t n = b.mesh.num_triangles();
+    if (orient) {  // flood over manifold MEs, flipping neighbours to agree
+        std::vector<char> done(n, 0);
+        for (std::uint32_t seed = 0; seed < n; ++seed) {
+            if (done[seed]) continue;
+            std::vector<std::uint32_t> stack{seed};
+            done[seed] = 1;
+            while (!stack.empty()) {
+                auto f = stack.back();
+                stack.pop_back();
+                for (int k = 0; k < 3; ++k) {
+                    auto e = b.mesh_edges.face_edges[MeshFaceId(f)][k];
+                    auto fs = b.mesh_edges.faces[e];
+                    if (fs.size() != 2) continue;
+                    auto g = fs[0].value == f ? fs[1] : fs[0];
+                    if (done[g.value]) continue;
+                    if (forward(b.mesh, b.mesh_edges, e, MeshFaceId(f)) == forward(b.mesh, b.mesh_edges, e, g)) {
+                        auto& t = b.mesh.triangles[g];
+                        std::swap(t[1], t[2]);
+                        auto& fe = b.mesh_edges.face_edges[g];  // edge k joins corners k, k+1
+                        fe = {fe[2], fe[1], fe[0]};
+                    }
+                    done[g.value] = 1;
+                    stack.push_back(g.value);
+                }
+            }
+        }
+    }
+    b.mesh_face_face.resize(n);
+    std::uint32_t nf = 0;
+    for (std::uint32_t seed = 0; seed < n; ++seed) {
+        if (b.mesh_face_face[MeshFaceId(seed)].valid()) continue;
+        FaceId id(nf++);
+        std::vector<std::uint32_t> stack{seed}, members;
+        b.mesh_face_face[MeshFaceId(seed)] = id;
+        while (!stack.empty()) {
+            auto f = stack.back();
+            stack.pop_back();
+            members.push_back(f);
+            for (int k = 0; k < 3; ++k) {
+                auto e = b.mesh_edges.face_edges[MeshFaceId(f)][k];
+                auto fs = b.mesh_edges.faces[e];
+                if (fs.size() != 2) continue;
+                auto g = fs[0].value == f ? fs[1] : fs[0];
+                if (b.mesh_face_face[g].valid()) continue;
+                if (forward(b.mesh, b.mesh_edges, e, MeshFaceId(f)) == forward(b.mesh, b.mesh_edges, e, g)) continue;
+                b.mesh_face_face[g] = id;
+                stack.push_back(g.value);
+            }
+        }
+        std::sort(members.begin(), members.end());
+        for (auto m : members) b.face_mesh_faces.push_item(MeshFaceId(m));
+        b.face_mesh_faces.close_row();
+    }
+    b.face_regions.resize(nf);
+    return b;
+}
+
+//   box [x0,x1] x [y0,y1] x [z0,z1], 8 corners, 12 triangles, normals outward
+//        6-----7
+//       /|    /|      corner i = (x_{i&1}, y_{(i>>1)&1}, z_{(i>>2)&1})
+//      4-----5 |
+//      | 2---|-3
+//      |/    |/
+//      0-----1
+inline Soup box(double x0, double y0, double z0, double x1, double y1, double z1) {
+    Soup s;
+    for (int i = 0; i < 8; ++i) s.points.push_back({i & 1 ? x1 : x0, i & 2 ? y1 : y0, i & 4 ? z1 : z0});
+    const std::uint32_t q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (auto& f : q) {
+        s.tris.push_back({f[0], f[1], f[2]});
+        s.tris.push_back({f[0], f[2], f[3]});
+    }
+    return s;
+}
+
+// A quad sheet split in two triangles: corners a, b, c, d in order.
+inline Soup quad(Point a, Point b, Point c, Point d) {
+    Soup s;
+    s.points = {a, b, c, d};
+    s.tris = {{0, 1, 2}, {0, 2, 3}};
+    return s;
+}
+
+// Merges points with identical coordinates (the fixtures are built from exact coordinates).
+inline Soup welded(const Soup& s) {
+    Soup out;
+    std::vector<std::uint32_t> idx(s.points.size());
+    std::vector<std::uint32_t> order(s.points.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.points[a] < s.points[b]; });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        if (i == 0 || s.points[order[i]] != s.points[order[i - 1]]) out.points.push_back(s.points[order[i]]);
+        idx[order[i]] = static_cast<std::uint32_t>(out.points.size() - 1);
+    }
+    // Triangles on the same three points (a face shared by two solids) are kept once.
+    std::vector<std::array<std::uint32_t, 3>> seen;
+    for (auto t : s.tris) {
+        Tri w{idx[t[0]], idx[t[1]], idx[t[2]]};
+        auto key = w;
+        std::sort(key.begin(), key.end());
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+        seen.push_back(key);
+        out.tris.push_back(w);
+    }
+    return out;
+}
+
+// Triangles shuffled and each flipped at random (a raw triangulation of the same surface).
+// PERM[i] = position in the input of output triangle i; FLIP[i] whether it was flipped.
+inline Soup scrambled(const Soup& s, unsigned seed, std::vector<std::uint32_t>& perm, std::vector<char>& flip) {
+    std::mt19937 rng(seed);
+    perm.resize(s.tris.size());
+    for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    std::shuffle(perm.begin(), perm.end(), rng);
+    flip.assign(perm.size(), 0);
+    Soup out;
+    out.points = s.points;
+    for (std::size_t i = 0; i < perm.size(); ++i) {
+        auto t = s.tris[perm[i]];
+        flip[i] = rng() & 1;
+        if (flip[i]) std::swap(t[1], t[2]);
+        out.tris.push_back(t);
+    }
+    return out;
+}
+
+}  // namespace shells_test
