@@ -1,1 +1,4 @@
-# Tests of this area: meshbrep_add_test(test_NAME files...) and add_test(...) for CLI scripts
+# Tests of the remesh area: PLC tables and checks, TetGen in a child process, remesh verification,
+# writers (read back by Gmsh's own reader), and the CLI end to end.
+meshbrep_add_test(test_plc test_plc.cpp)
+meshbrep_add_test(test_remesh test_remesh.cpp)

@@ -1,0 +1,371 @@
+// remesh: BRep -> PLC -> checks -> TetGen -> tet mesh with region tags and TF markers, then the
+// verification of DESIGN.md (positive tets, region volumes, TF coverage, interface sides,
+// conformity) and quality figures. Around TetGen: O(#tets log #tets) for the face sort.
+#include "meshbrep/remesh.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "meshbrep/errors.hpp"
+
+namespace meshbrep {
+namespace {
+
+using V3 = std::array<double, 3>;
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 cross(const V3& a, const V3& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fmt(double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+bool valid_switch_chars(const std::string& s) {
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '/' || c == '-' || c == '+'))
+            return false;
+    return true;
+}
+
+// Radius-edge ratio of a tet and its min / max dihedral angle (degrees).
+struct TetQuality {
+    double radius_edge, min_dihedral, max_dihedral;
+};
+
+TetQuality tet_quality(const V3& a, const V3& b, const V3& c, const V3& d) {
+    const V3 ab = sub(b, a), ac = sub(c, a), ad = sub(d, a);
+    const double det = dot(ab, cross(ac, ad));
+    // Circumcentre offset from a: (|ab|^2 (ac x ad) + |ac|^2 (ad x ab) + |ad|^2 (ab x ac)) / (2 det)
+    const V3 x1 = cross(ac, ad), x2 = cross(ad, ab), x3 = cross(ab, ac);
+    const double l1 = dot(ab, ab), l2 = dot(ac, ac), l3 = dot(ad, ad);
+    V3 o{};
+    for (int k = 0; k < 3; ++k) o[k] = (l1 * x1[k] + l2 * x2[k] + l3 * x3[k]) / (2 * det);
+    const double R = norm(o);
+    const V3 bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
+    const double emin = std::sqrt(std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)}));
+    // Face normals (outward up to sign convention, consistent among themselves).
+    const V3 n[4] = {cross(bc, bd), cross(ad, ac), cross(ab, ad), cross(ac, ab)};  // opposite a, b, c, d
+    double dmin = 180, dmax = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+            const double cosv = -dot(n[i], n[j]) / (norm(n[i]) * norm(n[j]));
+            const double ang = std::acos(std::clamp(cosv, -1.0, 1.0)) * 180.0 / M_PI;
+            dmin = std::min(dmin, ang);
+            dmax = std::max(dmax, ang);
+        }
+    return {R / emin, dmin, dmax};
+}
+
+}  // namespace
+
+std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
+    std::string s = "pzQA";
+    if (!options.refine_surface) s += "Y";
+    if (options.quality > 0) s += "q" + fmt(options.quality);
+    if (plc.max_volume > 0) s += "a" + fmt(plc.max_volume);
+    if (plc.has_region_max_volume()) s += "a";
+    s += options.tetgen;
+    return s;
+}
+
+RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
+    if (!valid_switch_chars(options.tetgen))
+        throw InvalidInput("--tetgen: switches may hold letters, digits and . / - + only: '" + options.tetgen + "'");
+    // Switches that change what TetGen reads or returns (refine an existing mesh, read files,
+    // renumber from 1, drop the output we map back) would break the mapping to TRs and TFs.
+    for (char c : options.tetgen)
+        if (std::string("rwcdonNEFIgGkz").find(c) != std::string::npos)
+            throw InvalidInput(std::string("--tetgen: switch '") + c + "' is not supported by remesh");
+    if (options.quality < 0) throw InvalidInput("--quality must be positive");
+
+    RemeshResult result;
+    auto& rep = result.report;
+    auto t0 = std::chrono::steady_clock::now();
+    Plc plc = build_plc(brep, options.plc);
+    rep.seconds_plc = seconds_since(t0);
+    rep.plc_facets = plc.facets.size();
+    if (options.check) {
+        t0 = std::chrono::steady_clock::now();
+        const PlcCheck check = check_plc(brep, plc);
+        rep.seconds_check = seconds_since(t0);
+        if (!check.ok()) throw InvalidInput("cannot remesh: " + check.summary());
+        rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
+    }
+    rep.switches = remesh_switches(plc, options);
+    TetgenMesh tm = run_tetgen(plc, rep.switches);
+    rep.seconds_tetgen = tm.tetgen_seconds;
+    rep.seconds_tetgen_total = tm.total_seconds;
+
+    t0 = std::chrono::steady_clock::now();
+    // Attribute -> TR (attributes are unique per TR unless two TRs share a tag: then the first TR
+    // with that tag takes the tets; the verification below reports the merged volumes).
+    std::vector<std::pair<double, RegionId>> by_attr;
+    for (const auto& r : plc.regions) by_attr.emplace_back(r.attribute, r.region);
+    std::sort(by_attr.begin(), by_attr.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    VolumeMesh& m = result.mesh;
+    m.points.raw() = std::move(tm.points);
+    const std::size_t nt = tm.tets.size();
+    m.cell_type.resize(nt, CellType::tet);
+    m.cell_tag.resize(nt);
+    result.cell_region.resize(nt);
+    auto& offs = m.cell_nodes.offsets();
+    auto& items = m.cell_nodes.items();
+    offs.resize(nt + 1);
+    items.resize(4 * nt);
+    std::size_t unknown_attr = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+        offs[t + 1] = std::uint32_t(4 * (t + 1));
+        for (int k = 0; k < 4; ++k) items[4 * t + k] = MeshVertexId(tm.tets[t][k]);
+        const double a = tm.tet_attribute[t];
+        auto it = std::lower_bound(by_attr.begin(), by_attr.end(), a, [](auto& e, double v) { return e.first < v; });
+        if (it == by_attr.end() || it->first != a) {
+            ++unknown_attr;
+            m.cell_tag[CellId(std::uint32_t(t))] = Tag(a);
+            continue;
+        }
+        result.cell_region[CellId(std::uint32_t(t))] = it->second;
+        m.cell_tag[CellId(std::uint32_t(t))] = Tag(a);
+    }
+    if (unknown_attr)
+        rep.problems.push_back(std::to_string(unknown_attr) + " tets carry a region attribute no region has");
+    const std::size_t nf = tm.triangles.size();
+    auto& foffs = m.facet_nodes.offsets();
+    auto& fitems = m.facet_nodes.items();
+    foffs.resize(nf + 1);
+    fitems.resize(3 * nf);
+    m.facet_tag.resize(nf);
+    result.facet_face.resize(nf);
+    std::size_t bad_marker = 0;
+    for (std::size_t f = 0; f < nf; ++f) {
+        foffs[f + 1] = std::uint32_t(3 * (f + 1));
+        for (int k = 0; k < 3; ++k) fitems[3 * f + k] = MeshVertexId(tm.triangles[f][k]);
+        const int mk = tm.triangle_marker[f];
+        m.facet_tag[FacetId(std::uint32_t(f))] = mk;
+        if (mk >= 1 && std::size_t(mk) <= brep.num_faces()) result.facet_face[FacetId(std::uint32_t(f))] = FaceId(std::uint32_t(mk - 1));
+        else ++bad_marker;
+    }
+    if (bad_marker) rep.problems.push_back(std::to_string(bad_marker) + " output triangles carry no TF marker");
+    verify_remesh(brep, plc, !options.refine_surface, result);
+    rep.seconds_verify = seconds_since(t0);
+    return result;
+}
+
+void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshResult& result) {
+    auto& rep = result.report;
+    const VolumeMesh& m = result.mesh;
+    const auto& P = m.points;
+    const std::size_t nt = m.num_cells(), nf = m.num_facets();
+    rep.points = P.size();
+    rep.tets = nt;
+    rep.triangles = nf;
+
+    // 1. Positive volumes and quality.
+    std::vector<double> rer(nt);
+    double dmin = 180, dmax = 0;
+    std::size_t nonpositive = 0;
+    std::uint32_t first_bad = 0;
+    std::vector<double> reg_vol(brep.num_regions(), 0.0);
+    std::vector<std::size_t> reg_tets(brep.num_regions(), 0);
+    V3 origin = P.empty() ? V3{0, 0, 0} : P.raw()[0];
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
+        const V3 a = sub(P[c[0]], origin), b = sub(P[c[1]], origin), cc = sub(P[c[2]], origin),
+                 d = sub(P[c[3]], origin);
+        const double v = dot(sub(b, a), cross(sub(cc, a), sub(d, a))) / 6.0;
+        if (!(v > 0)) {
+            if (!nonpositive) first_bad = std::uint32_t(t);
+            ++nonpositive;
+        }
+        const RegionId r = result.cell_region[CellId(std::uint32_t(t))];
+        if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
+        const TetQuality q = tet_quality(a, b, cc, d);
+        rer[t] = q.radius_edge;
+        dmin = std::min(dmin, q.min_dihedral);
+        dmax = std::max(dmax, q.max_dihedral);
+    }
+    if (nonpositive)
+        rep.problems.push_back(std::to_string(nonpositive) + " tets without positive volume (first: tet " +
+                               std::to_string(first_bad) + ")");
+    else
+        rep.checks.push_back("every tet has positive volume");
+    if (nt) {
+        const auto mid = rer.begin() + std::ptrdiff_t(nt / 2);
+        std::nth_element(rer.begin(), mid, rer.end());
+        rep.median_radius_edge = *mid;
+        rep.min_radius_edge = *std::min_element(rer.begin(), rer.end());
+        rep.max_radius_edge = *std::max_element(rer.begin(), rer.end());
+        rep.min_dihedral = dmin;
+        rep.max_dihedral = dmax;
+    }
+
+    // 2. Region volumes against the BRep's (from its shells).
+    const auto bvol = region_volumes_from_surface(brep);
+    const double tol = boundary_kept ? 1e-9 : 1e-7;
+    bool vol_ok = true;
+    rep.regions.clear();
+    for (const auto& pr : plc.regions) {
+        RegionReport rr;
+        rr.region = pr.region;
+        rr.attribute = pr.attribute;
+        rr.tets = reg_tets[pr.region.value];
+        rr.volume = reg_vol[pr.region.value];
+        rr.brep_volume = bvol[pr.region];
+        rep.regions.push_back(rr);
+        if (!(std::abs(rr.volume - rr.brep_volume) <= tol * std::abs(rr.brep_volume))) {
+            vol_ok = false;
+            rep.problems.push_back("region " + std::to_string(pr.region.value) + " (tag " + fmt(pr.attribute) +
+                                   "): tets' volume " + fmt(rr.volume) + " differs from the BRep's " +
+                                   fmt(rr.brep_volume));
+        }
+    }
+    if (vol_ok) rep.checks.push_back("each region's volume equals its BRep volume (" + fmt(tol) + " relative)");
+
+    // 3. TF coverage by area.
+    std::vector<double> tf_area(brep.num_faces(), 0.0), out_area(brep.num_faces(), 0.0);
+    std::vector<bool> tf_kept(brep.num_faces(), false);
+    for (std::size_t i = 0; i < plc.facets.size(); ++i) {
+        const auto& f = plc.facets[i];
+        const std::size_t tf = std::size_t(plc.facet_marker[i] - 1);
+        tf_kept[tf] = true;
+        tf_area[tf] += 0.5 * norm(cross(sub(plc.points[f[1]], plc.points[f[0]]), sub(plc.points[f[2]], plc.points[f[0]])));
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+        const FaceId tf = result.facet_face[FacetId(std::uint32_t(f))];
+        if (!tf.valid()) continue;
+        const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+        out_area[tf.value] += 0.5 * norm(cross(sub(P[c[1]], P[c[0]]), sub(P[c[2]], P[c[0]])));
+    }
+    std::vector<std::uint32_t> uncovered;
+    for (std::size_t tf = 0; tf < brep.num_faces(); ++tf)
+        if ((tf_kept[tf] || out_area[tf] > 0) && !(std::abs(out_area[tf] - tf_area[tf]) <= 1e-9 * tf_area[tf]))
+            uncovered.push_back(std::uint32_t(tf));
+    if (uncovered.empty()) rep.checks.push_back("every TF is covered by its output triangles (area)");
+    else {
+        std::string s = std::to_string(uncovered.size()) + " TFs not covered exactly by their output triangles:";
+        for (std::size_t i = 0; i < uncovered.size() && i < 6; ++i)
+            s += " TF " + std::to_string(uncovered[i]) + " (" + fmt(out_area[uncovered[i]]) + " of " +
+                 fmt(tf_area[uncovered[i]]) + ")";
+        rep.problems.push_back(s);
+    }
+
+    // 4. Conformity: sort the tets' faces; each appears once (boundary) or twice (interior).
+    auto key3 = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (a > b) std::swap(a, b);
+        if (b > c) std::swap(b, c);
+        if (a > b) std::swap(a, b);
+        return std::array<std::uint32_t, 3>{a, b, c};
+    };
+    struct FaceRec {
+        std::array<std::uint32_t, 3> key;
+        std::uint32_t owner;  // tet index, or (1<<31 | output triangle)
+        bool operator<(const FaceRec& o) const { return key != o.key ? key < o.key : owner < o.owner; }
+    };
+    std::vector<FaceRec> recs;
+    recs.reserve(4 * nt + nf);
+    static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
+        for (const auto& fc : kFace) recs.push_back({key3(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value), std::uint32_t(t)});
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+        const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+        recs.push_back({key3(c[0].value, c[1].value, c[2].value), std::uint32_t(f) | 0x80000000u});
+    }
+    std::sort(recs.begin(), recs.end());
+    std::size_t overshared = 0, unmarked_boundary = 0, unmarked_interface = 0, stray_marked = 0, wrong_sides = 0,
+                duplicate_marked = 0;
+    std::string first_wrong;
+    auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
+    for (std::size_t i = 0; i < recs.size();) {
+        std::size_t j = i;
+        std::uint32_t tets[3];
+        int ntet = 0, ntri = 0;
+        std::uint32_t tri = 0;
+        while (j < recs.size() && recs[j].key == recs[i].key) {
+            if (recs[j].owner & 0x80000000u) tri = recs[j].owner & 0x7fffffffu, ++ntri;
+            else if (ntet < 3) tets[ntet++] = recs[j].owner;
+            else ++ntet;
+            ++j;
+        }
+        if (ntet > 2) ++overshared;
+        else if (ntri > 1) ++duplicate_marked;
+        else if (ntri == 0) {
+            if (ntet == 1) ++unmarked_boundary;
+            else if (ntet == 2 && result.cell_region[CellId(tets[0])] != result.cell_region[CellId(tets[1])])
+                ++unmarked_interface;
+        } else if (ntet == 0) {
+            ++stray_marked;
+        } else {
+            // Marked triangle: the regions on its sides are the TF's (unmeshed = outside).
+            const FaceId tf = result.facet_face[FacetId(tri)];
+            if (tf.valid()) {
+                const RegionPair rp = brep.face_regions[tf];
+                RegionId want[2] = {outside_or_unmeshed(rp.front) ? RegionId() : rp.front,
+                                    outside_or_unmeshed(rp.back) ? RegionId() : rp.back};
+                RegionId have[2] = {result.cell_region[CellId(tets[0])],
+                                    ntet == 2 ? result.cell_region[CellId(tets[1])] : RegionId()};
+                const bool same = (want[0] == have[0] && want[1] == have[1]) || (want[0] == have[1] && want[1] == have[0]);
+                if (!same) {
+                    if (!wrong_sides)
+                        first_wrong = "TF " + std::to_string(tf.value) + " (output triangle " + std::to_string(tri) + ")";
+                    ++wrong_sides;
+                }
+            }
+        }
+        i = j;
+    }
+    const bool conforming = !overshared && !unmarked_boundary && !unmarked_interface && !stray_marked && !duplicate_marked;
+    if (conforming) rep.checks.push_back("conforming: every interior face is shared by 2 tets; the boundary faces are exactly the marked triangles");
+    else {
+        std::ostringstream s;
+        s << "not conforming:";
+        if (overshared) s << " " << overshared << " faces shared by 3+ tets;";
+        if (unmarked_boundary) s << " " << unmarked_boundary << " boundary faces without a TF marker;";
+        if (unmarked_interface) s << " " << unmarked_interface << " faces between two regions without a TF marker;";
+        if (stray_marked) s << " " << stray_marked << " marked triangles on no tet;";
+        if (duplicate_marked) s << " " << duplicate_marked << " triangles marked twice;";
+        rep.problems.push_back(s.str());
+    }
+    if (wrong_sides) rep.problems.push_back(std::to_string(wrong_sides) + " output triangles separate other regions than their TF's (first: " + first_wrong + ")");
+    else rep.checks.push_back("every boundary / interface triangle separates the same two regions as its TF");
+
+    // 5. Boundary kept: the output triangles are exactly the PLC's facets.
+    if (boundary_kept) {
+        std::vector<std::array<std::uint32_t, 3>> a, b;
+        std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
+        // Output point i < #used is the i-th used PLC point, in first-use order.
+        std::uint32_t next = 0;
+        for (const auto& f : plc.facets)
+            for (MeshVertexId v : f)
+                if (local[v.value] == UINT32_MAX) local[v.value] = next++;
+        bool same_points = next <= P.size();
+        for (std::size_t v = 0; v < plc.points.size() && same_points; ++v)
+            if (local[v] != UINT32_MAX && P.raw()[local[v]] != plc.points.raw()[v]) same_points = false;
+        for (std::size_t i = 0; i < plc.facets.size(); ++i) {
+            const auto& f = plc.facets[i];
+            a.push_back(key3(local[f[0].value], local[f[1].value], local[f[2].value]));
+        }
+        for (std::size_t f = 0; f < nf; ++f) {
+            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+            b.push_back(key3(c[0].value, c[1].value, c[2].value));
+        }
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        if (same_points && a == b) rep.checks.push_back("boundary kept: the output triangles are exactly the input MFs");
+        else rep.problems.push_back("boundary not kept: the output triangles differ from the input MFs (" +
+                                    std::to_string(b.size()) + " vs " + std::to_string(a.size()) + ")");
+    }
+}
+
+}  // namespace meshbrep

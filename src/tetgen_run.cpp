@@ -1,0 +1,282 @@
+// Runs TetGen's library (tetgenio / tetrahedralize) on a PLC in a forked child process: TetGen's
+// thrown ints become TetgenError with its reason, and its exit/abort/crash never kills the caller.
+// The result comes back through a pipe; TetGen's printing goes to a temporary file. O(output).
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <tetgen.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "meshbrep/errors.hpp"
+#include "meshbrep/remesh.hpp"
+
+namespace meshbrep {
+namespace {
+
+struct Header {
+    std::int32_t status = 0;  // 0 ok, 1 TetGen threw an int, 2 other exception
+    std::int32_t code = 0;
+    std::uint64_t points = 0, tets = 0, attributes = 0, triangles = 0;
+    double seconds = 0;
+};
+
+bool write_all(int fd, const void* data, std::size_t n) {
+    const char* p = static_cast<const char*>(data);
+    while (n > 0) {
+        const ssize_t k = ::write(fd, p, n);
+        if (k < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        p += k;
+        n -= std::size_t(k);
+    }
+    return true;
+}
+
+std::string tetgen_reason(int code) {
+    switch (code) {
+        case 1: return "out of memory";
+        case 2: return "internal error";
+        case 3: return "a self-intersection was detected in the input facets";
+        case 4: return "a very small input feature size was detected (facets nearly touch)";
+        case 5: return "two very close input facets were detected";
+        case 10: return "invalid input (an input error was detected)";
+        default: return "error code " + std::to_string(code);
+    }
+}
+
+// The last few non-empty lines TetGen printed.
+std::string last_words(const std::string& log, int lines = 3) {
+    std::vector<std::string> all;
+    std::size_t i = 0;
+    while (i < log.size()) {
+        std::size_t j = log.find('\n', i);
+        if (j == std::string::npos) j = log.size();
+        std::string line = log.substr(i, j - i);
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (!line.empty()) all.push_back(line);
+        i = j + 1;
+    }
+    std::string out;
+    for (std::size_t k = all.size() > std::size_t(lines) ? all.size() - lines : 0; k < all.size(); ++k)
+        out += (out.empty() ? "" : " / ") + all[k];
+    return out;
+}
+
+// Child side: fill tetgenio, run, stream the result. Never returns.
+[[noreturn]] void child_run(const Plc& plc, const std::vector<MeshVertexId>& used,
+                            const std::vector<std::uint32_t>& local, const std::string& switches, int fd) {
+    Header h;
+    try {
+        tetgenio in, out;
+        in.firstnumber = 0;
+        in.numberofpoints = int(used.size());
+        in.pointlist = new REAL[used.size() * 3];
+        for (std::size_t i = 0; i < used.size(); ++i)
+            for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = plc.points[used[i]][k];
+        in.numberoffacets = int(plc.facets.size());
+        in.facetlist = new tetgenio::facet[plc.facets.size()];
+        in.facetmarkerlist = new int[plc.facets.size()];
+        for (std::size_t f = 0; f < plc.facets.size(); ++f) {
+            tetgenio::facet& fa = in.facetlist[f];
+            tetgenio::init(&fa);
+            fa.numberofpolygons = 1;
+            fa.polygonlist = new tetgenio::polygon[1];
+            tetgenio::init(&fa.polygonlist[0]);
+            fa.polygonlist[0].numberofvertices = 3;
+            fa.polygonlist[0].vertexlist = new int[3];
+            for (int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = int(local[plc.facets[f][k].value]);
+            in.facetmarkerlist[f] = plc.facet_marker[f];
+        }
+        if (!plc.holes.empty()) {
+            in.numberofholes = int(plc.holes.size());
+            in.holelist = new REAL[plc.holes.size() * 3];
+            for (std::size_t i = 0; i < plc.holes.size(); ++i)
+                for (int k = 0; k < 3; ++k) in.holelist[3 * i + k] = plc.holes[i][k];
+        }
+        if (!plc.regions.empty()) {
+            in.numberofregions = int(plc.regions.size());
+            in.regionlist = new REAL[plc.regions.size() * 5];
+            for (std::size_t i = 0; i < plc.regions.size(); ++i) {
+                for (int k = 0; k < 3; ++k) in.regionlist[5 * i + k] = plc.regions[i].seed[k];
+                in.regionlist[5 * i + 3] = plc.regions[i].attribute;
+                in.regionlist[5 * i + 4] = plc.regions[i].max_volume > 0 ? plc.regions[i].max_volume : -1.0;
+            }
+        }
+        // TetGen talks (without Q) into the log, unbuffered, so that its last words before a crash
+        // survive: Debian's TetGen 1.5.0 dies in its own cleanup after every error it throws.
+        std::setvbuf(stdout, nullptr, _IONBF, 0);
+        std::string quiet_off;
+        for (char c : switches)
+            if (c != 'Q') quiet_off.push_back(c);
+        std::vector<char> sw(quiet_off.begin(), quiet_off.end());
+        sw.push_back('\0');
+        const auto t0 = std::chrono::steady_clock::now();
+        tetrahedralize(sw.data(), &in, &out);
+        h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        h.points = std::uint64_t(out.numberofpoints);
+        h.tets = std::uint64_t(out.numberoftetrahedra);
+        h.attributes = std::uint64_t(out.numberoftetrahedronattributes);
+        h.triangles = std::uint64_t(out.numberoftrifaces);
+        std::fflush(stdout);
+        if (out.numberofcorners != 4) throw 2;
+        const bool ok = write_all(fd, &h, sizeof h) &&
+                        write_all(fd, out.pointlist, sizeof(REAL) * 3 * h.points) &&
+                        write_all(fd, out.tetrahedronlist, sizeof(int) * 4 * h.tets) &&
+                        (h.attributes == 0 ||
+                         write_all(fd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
+                        write_all(fd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
+                        (out.trifacemarkerlist == nullptr ||
+                         write_all(fd, out.trifacemarkerlist, sizeof(int) * h.triangles));
+        std::fflush(stdout);
+        ::_exit(ok ? 0 : 3);
+    } catch (int code) {
+        h = Header{};
+        h.status = 1;
+        h.code = code;
+    } catch (...) {
+        h = Header{};
+        h.status = 2;
+    }
+    std::fflush(stdout);
+    write_all(fd, &h, sizeof h);
+    ::_exit(0);
+}
+
+}  // namespace
+
+TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Compact the points to those the facets use (TetGen would insert stray ones too).
+    std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
+    std::vector<MeshVertexId> used;
+    for (const auto& f : plc.facets)
+        for (MeshVertexId v : f) {
+            if (v.value >= plc.points.size()) throw TetgenError(10, "facet refers to a missing point");
+            if (local[v.value] == UINT32_MAX) local[v.value] = std::uint32_t(used.size()), used.push_back(v);
+        }
+
+    std::FILE* log_file = std::tmpfile();
+    if (!log_file) throw TetgenError(-1, "cannot create a temporary file for TetGen's messages");
+    int fds[2];
+    if (::pipe(fds) != 0) {
+        std::fclose(log_file);
+        throw TetgenError(-1, std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        std::fclose(log_file);
+        throw TetgenError(-1, std::string("cannot fork: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+        // The caller's crash handlers (test frameworks, ...) must not run in the child.
+        for (int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+        ::close(fds[0]);
+        ::dup2(fileno(log_file), 1);
+        ::dup2(fileno(log_file), 2);
+        child_run(plc, used, local, switches, fds[1]);
+    }
+    ::close(fds[1]);
+
+    // Read everything the child sends, then reap it.
+    std::vector<char> buf;
+    {
+        std::vector<char> chunk(1 << 20);
+        for (;;) {
+            const ssize_t k = ::read(fds[0], chunk.data(), chunk.size());
+            if (k < 0 && errno == EINTR) continue;
+            if (k <= 0) break;
+            buf.insert(buf.end(), chunk.data(), chunk.data() + k);
+        }
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::string log;
+    {
+        std::fflush(log_file);
+        std::rewind(log_file);
+        char tmp[4096];
+        std::size_t k;
+        while ((k = std::fread(tmp, 1, sizeof tmp, log_file)) > 0) log.append(tmp, k);
+        std::fclose(log_file);
+    }
+    const std::string words = last_words(log);
+    auto with_words = [&](std::string what) { return words.empty() ? what : what + " (TetGen: " + words + ")"; };
+
+    Header h;
+    const bool have_header = buf.size() >= sizeof h;
+    if (have_header) std::memcpy(&h, buf.data(), sizeof h);
+    if (WIFSIGNALED(status)) {
+        const int sig = WTERMSIG(status);
+        throw TetgenError(-1, with_words("TetGen crashed (signal " + std::to_string(sig) + ", " +
+                                         strsignal(sig) + "; TetGen 1.5.0 also crashes this way when it stops on an error)"));
+    }
+    if (!have_header || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
+        throw TetgenError(-1, with_words("TetGen stopped without a result (exit status " +
+                                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"));
+    if (h.status == 1) throw TetgenError(h.code, with_words(tetgen_reason(h.code)));
+    if (h.status == 2) throw TetgenError(-1, with_words("TetGen failed with an unknown exception"));
+
+    const std::size_t need = sizeof h + sizeof(double) * 3 * h.points + sizeof(int) * 4 * h.tets +
+                             sizeof(double) * h.attributes * h.tets + sizeof(int) * 3 * h.triangles;
+    if (buf.size() < need) throw TetgenError(-1, "TetGen's result arrived incomplete");
+    const bool have_markers = buf.size() >= need + sizeof(int) * h.triangles;
+
+    TetgenMesh out;
+    out.log = std::move(log);
+    out.tetgen_seconds = h.seconds;
+    const char* p = buf.data() + sizeof h;
+    out.points.resize(h.points);
+    for (std::size_t i = 0; i < h.points; ++i, p += 3 * sizeof(double)) std::memcpy(out.points[i].data(), p, 3 * sizeof(double));
+    out.tets.resize(h.tets);
+    std::vector<int> tmp(4 * h.tets);
+    std::memcpy(tmp.data(), p, tmp.size() * sizeof(int));
+    p += tmp.size() * sizeof(int);
+    for (std::size_t t = 0; t < h.tets; ++t) {
+        // TetGen's tets have orient3d(a,b,c,d) < 0 in its convention, i.e. d below abc when seen
+        // right-handed; swap two corners for the VTK/Gmsh positive orientation.
+        out.tets[t] = {std::uint32_t(tmp[4 * t]), std::uint32_t(tmp[4 * t + 1]), std::uint32_t(tmp[4 * t + 2]),
+                       std::uint32_t(tmp[4 * t + 3])};
+    }
+    out.tet_attribute.assign(h.tets, 0.0);
+    if (h.attributes > 0) {
+        std::vector<double> attr(h.attributes * h.tets);
+        std::memcpy(attr.data(), p, attr.size() * sizeof(double));
+        p += attr.size() * sizeof(double);
+        for (std::size_t t = 0; t < h.tets; ++t) out.tet_attribute[t] = attr[t * h.attributes];
+    }
+    tmp.resize(3 * h.triangles);
+    std::memcpy(tmp.data(), p, tmp.size() * sizeof(int));
+    p += tmp.size() * sizeof(int);
+    out.triangles.resize(h.triangles);
+    for (std::size_t f = 0; f < h.triangles; ++f)
+        out.triangles[f] = {std::uint32_t(tmp[3 * f]), std::uint32_t(tmp[3 * f + 1]), std::uint32_t(tmp[3 * f + 2])};
+    out.triangle_marker.assign(h.triangles, 0);
+    if (have_markers) std::memcpy(out.triangle_marker.data(), p, sizeof(int) * h.triangles);
+    for (const auto& t : out.tets)
+        for (auto v : t)
+            if (v >= h.points) throw TetgenError(-1, "TetGen returned a tet with a vertex out of range");
+    for (const auto& t : out.triangles)
+        for (auto v : t)
+            if (v >= h.points) throw TetgenError(-1, "TetGen returned a triangle with a vertex out of range");
+    out.input_point = std::move(used);
+    out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace meshbrep

@@ -1,0 +1,171 @@
+// remesh on hand-built BReps: TetGen in a child process, region tags and TF markers mapped back,
+// verification; TetGen failures become TetgenError and never kill the caller.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include "meshbrep/errors.hpp"
+#include "meshbrep/remesh.hpp"
+#include "remesh_fixtures.hpp"
+
+using namespace meshbrep;
+
+namespace {
+std::string problems(const RemeshReport& r) {
+    std::string s;
+    for (const auto& p : r.problems) s += p + "\n";
+    return s;
+}
+}  // namespace
+
+TEST_CASE("a cube keeps its 12 boundary triangles, its tag and its volume", "[remesh]") {
+    const Brep b = test::cube_brep(7);
+    const RemeshResult r = remesh(b);
+    INFO(problems(r.report));
+    REQUIRE(r.report.ok());
+    CHECK(r.report.switches.find('Y') != std::string::npos);
+    CHECK(r.mesh.num_cells() >= 5);  // a cube needs 5 or 6 tets without inner points
+    for (Tag t : r.mesh.cell_tag) CHECK(t == 7);
+    REQUIRE(r.mesh.num_facets() == 12);
+    std::set<Tag> markers(r.mesh.facet_tag.begin(), r.mesh.facet_tag.end());
+    CHECK(markers == std::set<Tag>{1, 2, 3, 4, 5, 6});
+    for (std::uint32_t f = 0; f < 12; ++f) CHECK(r.facet_face[FacetId(f)].value + 1 == std::uint32_t(r.mesh.facet_tag[FacetId(f)]));
+    REQUIRE(r.report.regions.size() == 1);
+    CHECK(r.report.regions[0].volume == Approx(1.0).epsilon(1e-12));
+    CHECK(r.report.regions[0].tets == r.mesh.num_cells());
+}
+
+TEST_CASE("two cubes: the interface separates the two tags, volumes kept", "[remesh]") {
+    // Sides cut into 8 x 8 squares: fine enough for TetGen to refine inside without splitting them.
+    const Brep b = test::two_cubes_brep(8);
+    RemeshOptions o;
+    o.quality = 1.4;
+    o.plc.max_volume = 0.01;
+    const RemeshResult r = remesh(b, o);
+    INFO(problems(r.report));
+    REQUIRE(r.report.ok());
+    CHECK(r.mesh.num_cells() >= 200);  // volume 2 in tets of at most 0.01
+    REQUIRE(r.report.regions.size() == 2);
+    CHECK(r.report.regions[0].attribute == 1);
+    CHECK(r.report.regions[1].attribute == 2);
+    CHECK(r.report.regions[0].volume == Approx(1.0).epsilon(1e-12));
+    CHECK(r.report.regions[1].volume == Approx(1.0).epsilon(1e-12));
+    // The boundary is kept: 11 TFs x 128 MFs.
+    CHECK(r.mesh.num_facets() == 11 * 128);
+    CHECK(r.report.max_radius_edge <= 1.4 + 1e-6);
+}
+
+TEST_CASE("per-region maximum volume refines only that region", "[remesh]") {
+    RemeshOptions o;
+    o.plc.region_max_volume = {{2, 0.001}};
+    const RemeshResult r = remesh(test::two_cubes_brep(8), o);
+    REQUIRE(r.report.ok());
+    CHECK(r.report.regions[1].tets >= 1000);
+    CHECK(double(r.report.regions[1].tets) > 1.5 * double(r.report.regions[0].tets));
+}
+
+TEST_CASE("refining the surface still covers every TF and keeps the volumes", "[remesh]") {
+    RemeshOptions o;
+    o.refine_surface = true;
+    o.plc.max_volume = 0.002;
+    o.quality = 1.5;
+    const RemeshResult r = remesh(test::two_cubes_brep(), o);
+    INFO(problems(r.report));
+    REQUIRE(r.report.ok());
+    CHECK(r.mesh.num_facets() > 22);
+    CHECK(r.report.switches.find('Y') == std::string::npos);
+}
+
+TEST_CASE("a region left out is a hole in the one around it", "[remesh]") {
+    RemeshOptions o;
+    o.plc.skip_regions = {2};
+    const RemeshResult r = remesh(test::nested_cubes_brep(), o);
+    INFO(problems(r.report));
+    REQUIRE(r.report.ok());
+    REQUIRE(r.report.regions.size() == 1);
+    CHECK(r.report.regions[0].volume == Approx(26.0).epsilon(1e-12));
+    for (Tag t : r.mesh.cell_tag) CHECK(t == 1);
+    CHECK(r.mesh.num_facets() == 24);
+
+    const RemeshResult all = remesh(test::nested_cubes_brep());
+    REQUIRE(all.report.ok());
+    CHECK(all.report.regions[1].volume == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("raw TetGen switches are validated", "[remesh][bad]") {
+    RemeshOptions o;
+    o.tetgen = "q1.2; rm -rf";
+    CHECK_THROWS_AS(remesh(test::cube_brep(), o), InvalidInput);
+    o.tetgen = "r";
+    CHECK_THROWS_AS(remesh(test::cube_brep(), o), InvalidInput);
+    o.tetgen = "O2T1e-12";
+    CHECK(remesh(test::cube_brep(), o).report.ok());
+}
+
+TEST_CASE("a PLC check failure stops remesh before TetGen with the TFs named", "[remesh][bad]") {
+    const Brep b = test::overlapping_boxes_brep();
+    try {
+        remesh(b);
+        FAIL("no error");
+    } catch (const InvalidInput& e) {
+        CHECK(std::string(e.what()).find("intersects itself") != std::string::npos);
+        CHECK(std::string(e.what()).find("TF") != std::string::npos);
+    }
+}
+
+TEST_CASE("TetGen crashing on a self-intersecting input is a TetgenError; the caller lives on", "[remesh][tetgen][bad]") {
+    // The overlapping boxes handed to TetGen unchecked: TetGen 1.5.0 either throws 3
+    // (self-intersection) or dies of a segmentation fault in its child process.
+    const Brep b = test::overlapping_boxes_brep();
+    RemeshOptions o;
+    o.check = false;
+    try {
+        remesh(b, o);
+        FAIL("no error");
+    } catch (const TetgenError& e) {
+        INFO(e.what());
+        CHECK((e.code() == 3 || e.code() == -1));
+        CHECK(std::string(e.what()).size() > 10);
+    }
+}
+
+TEST_CASE("TetGen aborting on a flat input is a TetgenError naming the abort", "[remesh][tetgen][bad]") {
+    // Two triangles of the square z = 0: TetGen's exactinit asserts maxz > 0 and calls abort().
+    test::BoxBrepBuilder bb;
+    const RegionId r = bb.region(1);
+    bb.quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, RegionId(), r);
+    const Brep b = bb.finish();
+    const Plc plc = build_plc(b);
+    try {
+        run_tetgen(plc, "pzQ");
+        FAIL("no error");
+    } catch (const TetgenError& e) {
+        INFO(e.what());
+        CHECK(e.code() == -1);
+        CHECK(std::string(e.what()).find("crashed") != std::string::npos);
+        CHECK(std::string(e.what()).find("maxz") != std::string::npos);  // TetGen's last words
+    }
+}
+
+TEST_CASE("run_tetgen on a cube: positive tets, input points first", "[tetgen]") {
+    const Brep b = test::cube_brep();
+    const Plc plc = build_plc(b);
+    const TetgenMesh tm = run_tetgen(plc, "pzQAY");
+    REQUIRE(tm.tets.size() >= 5);
+    REQUIRE(tm.points.size() >= 8);
+    for (std::size_t i = 0; i < tm.input_point.size(); ++i) CHECK(tm.points[i] == plc.points[tm.input_point[i]]);
+    for (const auto& t : tm.tets) {
+        const auto& a = tm.points[t[0]];
+        const auto& bb = tm.points[t[1]];
+        const auto& c = tm.points[t[2]];
+        const auto& d = tm.points[t[3]];
+        const double ux = bb[0] - a[0], uy = bb[1] - a[1], uz = bb[2] - a[2];
+        const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+        const double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
+        const double det = ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx);
+        CHECK(det > 0);
+    }
+    CHECK(tm.tetgen_seconds >= 0);
+    CHECK(tm.total_seconds >= tm.tetgen_seconds);
+}
