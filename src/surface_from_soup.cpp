@@ -15,6 +15,7 @@
 #include <cstring>
 #include <string>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep {
@@ -44,23 +45,35 @@ inline bool same_point(const Point& a, const Point& b) {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];  // == treats -0.0 and 0.0 alike
 }
 
+// A vector of N copies of V on huge pages where they help (see io/huge_pages.hpp).
+template <class T>
+std::vector<T> big_vector(std::size_t n, const T& v = T()) {
+    std::vector<T> out;
+    io::reserve_huge(out, n);
+    out.assign(n, v);
+    return out;
+}
+
 std::size_t table_size_for(std::size_t n) { return std::bit_ceil(std::max<std::size_t>(2 * n, 64)); }
 
-// Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i.
-std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_t>& map,
-                         std::vector<std::uint32_t>& rep) {
+// Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i;
+// rep[w] = the coordinates of welded point w (kept compact: cache-friendly comparisons).
+std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
     struct Slot {
         std::uint32_t id;   // welded index, kNone = empty
         std::uint32_t tag;  // high hash bits
     };
     std::size_t cap = table_size_for(std::max<std::size_t>(pts.size() / 4, 1024));
-    std::vector<Slot> table(cap, Slot{kNone, 0});
+    std::vector<Slot> table = big_vector(cap, Slot{kNone, 0});
     std::vector<std::uint64_t> rep_hash;
+    io::reserve_huge(map, pts.size());
+    io::reserve_huge(rep, pts.size());
+    io::reserve_huge(rep_hash, pts.size());
     map.resize(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
         if (2 * rep.size() >= cap) {  // grow: rehash the representatives
             cap *= 2;
-            table.assign(cap, Slot{kNone, 0});
+            table = big_vector(cap, Slot{kNone, 0});
             for (std::uint32_t r = 0; r < rep.size(); ++r) {
                 std::size_t s = rep_hash[r] & (cap - 1);
                 while (table[s].id != kNone) s = (s + 1) & (cap - 1);
@@ -75,11 +88,11 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
             if (slot.id == kNone) {
                 slot = {static_cast<std::uint32_t>(rep.size()), tag};
                 map[i] = static_cast<std::uint32_t>(rep.size());
-                rep.push_back(static_cast<std::uint32_t>(i));
+                rep.push_back(pts[i]);
                 rep_hash.push_back(h);
                 break;
             }
-            if (slot.tag == tag && same_point(pts[rep[slot.id]], pts[i])) {
+            if (slot.tag == tag && same_point(rep[slot.id], pts[i])) {
                 map[i] = slot.id;
                 break;
             }
@@ -92,7 +105,7 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
 // Tolerance weld: a point joins the earliest representative within eps (Euclidean), looked up in
 // its grid cell (size eps) and the 26 neighbours; otherwise it becomes a representative.
 std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, double eps,
-                             std::vector<std::uint32_t>& map, std::vector<std::uint32_t>& rep) {
+                             std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
     struct Cell {
         std::int64_t k[3];
         std::uint32_t head;  // first representative in the cell (chain through next), kNone = empty
@@ -104,7 +117,7 @@ std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, dou
                    static_cast<std::uint64_t>(k[2]) * 0x2545f4914f6cdd1dULL);
     };
     std::size_t cap = table_size_for(pts.size());
-    std::vector<Cell> table(cap, Cell{{0, 0, 0}, kNone});
+    std::vector<Cell> table = big_vector(cap, Cell{{0, 0, 0}, kNone});
     std::vector<std::uint32_t> next;
     auto find_cell = [&](const std::int64_t* k) -> Cell& {
         std::size_t s = hash_cell(k) & (cap - 1);
@@ -125,7 +138,7 @@ std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, dou
                     const Cell& cell = find_cell(k);
                     for (std::uint32_t r = cell.head; r != kNone; r = next[r]) {
                         if (r >= best) continue;
-                        const Point& q = pts[rep[r]];
+                        const Point& q = rep[r];
                         double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                                     (p[2] - q[2]) * (p[2] - q[2]);
                         if (d2 <= eps2) best = r;
@@ -136,7 +149,7 @@ std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, dou
             continue;
         }
         auto r = static_cast<std::uint32_t>(rep.size());
-        rep.push_back(static_cast<std::uint32_t>(i));
+        rep.push_back(p);
         Cell& cell = find_cell(c);
         if (cell.head == kNone) std::copy(c, c + 3, cell.k);
         next.push_back(cell.head);  // chains are newest first; best = smallest id is kept anyway
@@ -257,7 +270,7 @@ private:
 // Flat hash set of triangles keyed by their sorted corners; insert() returns false for a repeat.
 class TriangleSet {
 public:
-    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(cap_, kNone) {}
+    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(big_vector(cap_, kNone)) {}
     bool insert(const std::array<std::uint32_t, 3>& t, std::vector<std::array<std::uint32_t, 3>>& keys) {
         std::array<std::uint32_t, 3> k = t;
         std::sort(k.begin(), k.end());
@@ -301,7 +314,8 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     rep.input_polygons = npoly;
 
     // 1. Weld.
-    std::vector<std::uint32_t> map, first;  // input point -> welded id; welded id -> its first input point
+    std::vector<std::uint32_t> map;  // input point -> welded id
+    std::vector<Point> wpts;         // welded id -> coordinates (of its first input point)
     std::uint32_t nw = 0;
     double eps = 0;
     Point lo{0, 0, 0};
@@ -316,18 +330,16 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         eps = options.tolerance * diag;
         if (!(diag / eps < 1e15)) eps = 0;  // finer than the coordinates' resolution: exact
     }
-    nw = eps > 0 ? weld_tolerance(pts, lo, eps, map, first) : weld_exact(pts, map, first);
+    nw = eps > 0 ? weld_tolerance(pts, lo, eps, map, wpts) : weld_exact(pts, map, wpts);
     rep.welded_points = np - nw;
-    std::vector<Point> wpts(nw);
-    for (std::uint32_t w = 0; w < nw; ++w) wpts[w] = pts[first[w]];
 
     // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
     std::vector<std::array<std::uint32_t, 3>> tris, keys, pieces;
     std::vector<std::uint32_t> tri_poly;
-    tris.reserve(soup.polygons.items().size() / 3 + 1);
-    tri_poly.reserve(tris.capacity());
+    io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
+    io::reserve_huge(tri_poly, tris.capacity());
     TriangleSet seen(soup.polygons.items().size() / 3 + 1);
-    keys.reserve(tris.capacity());
+    io::reserve_huge(keys, tris.capacity());
     PolygonTriangulator triangulator(wpts);
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
@@ -380,7 +392,7 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     rep.nonsimple_polygons = rep.nonsimple_polygon_ids.size();
 
     // 3. Remove unused points; keep the welded (first-occurrence) order.
-    std::vector<std::uint32_t> renum(nw, kNone);
+    std::vector<std::uint32_t> renum = big_vector(nw, kNone);
     for (const auto& t : tris)
         for (auto v : t) renum[v] = 0;
     std::uint32_t nv = 0;
@@ -388,14 +400,17 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         if (renum[w] == 0) renum[w] = nv++;
     rep.unused_points = nw - nv;
     SurfaceMesh& mesh = result.mesh;
+    io::reserve_huge(mesh.points.raw(), nv);
     mesh.points.resize(nv);
     for (std::uint32_t w = 0; w < nw; ++w)
         if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
+    io::reserve_huge(mesh.triangles.raw(), tris.size());
     mesh.triangles.resize(tris.size());
     for (std::size_t i = 0; i < tris.size(); ++i)
         mesh.triangles[MeshFaceId(static_cast<std::uint32_t>(i))] = {
             MeshVertexId(renum[tris[i][0]]), MeshVertexId(renum[tris[i][1]]), MeshVertexId(renum[tris[i][2]])};
     rep.triangles = tris.size();
+    io::reserve_huge(result.triangle_polygon.raw(), tris.size());
     result.triangle_polygon.resize(tris.size());
     for (std::size_t i = 0; i < tris.size(); ++i)
         result.triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i))] = PolygonId(tri_poly[i]);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep::io {
@@ -18,6 +19,7 @@ std::string inflate_gzip(const std::string& path, const std::string& packed, std
     z_stream zs{};
     if (inflateInit2(&zs, 15 + 32) != Z_OK) throw IoError(path, 0, "cannot initialise zlib");
     std::string out;
+    reserve_huge(out, std::min<std::size_t>(std::max<std::size_t>(packed.size() * 4, 1 << 16), max_bytes));
     out.resize(std::min<std::size_t>(std::max<std::size_t>(packed.size() * 4, 1 << 16), max_bytes));
     zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(packed.data()));
     zs.avail_in = static_cast<uInt>(std::min<std::size_t>(packed.size(), UINT32_MAX));
@@ -65,6 +67,7 @@ std::string load_file(const std::string& path, std::size_t max_bytes) {
     auto size = in.tellg();
     if (size < 0) throw IoError(path, 0, "cannot determine the file size");
     if (static_cast<std::uint64_t>(size) > max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
+    reserve_huge(data, static_cast<std::size_t>(size));
     data.resize(static_cast<std::size_t>(size));
     in.seekg(0);
     if (size > 0 && !in.read(data.data(), size)) throw IoError(path, 0, "read error");

@@ -7,9 +7,6 @@ namespace meshbrep::io {
 #define MESHBREP_PENDING(fn) \
     MeshInput fn(const std::string& file, std::string_view, const ReadOptions&) { throw IoError(file, 0, #fn " pending"); }
 
-MESHBREP_PENDING(read_obj)
-MESHBREP_PENDING(read_off)
-MESHBREP_PENDING(read_ply)
 MESHBREP_PENDING(read_msh)
 MESHBREP_PENDING(read_medit)
 MESHBREP_PENDING(read_mfem)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "meshbrep/errors.hpp"
@@ -44,9 +45,12 @@ MeshInput read_binary(const std::string& file, std::string_view data, std::uint6
     if (n == 0) throw IoError(file, 0, "binary STL with 0 triangles");
     PolygonSoup soup;
     auto& pts = soup.points.raw();
-    pts.resize(3 * n);
     auto& offsets = soup.polygons.offsets();
     auto& items = soup.polygons.items();
+    reserve_huge(pts, 3 * n);
+    reserve_huge(offsets, n + 1);
+    reserve_huge(items, 3 * n);
+    pts.resize(3 * n);
     offsets.resize(n + 1);
     items.resize(3 * n);
     const char* p = data.data() + 84;
@@ -83,8 +87,10 @@ MeshInput read_ascii(const std::string& file, std::string_view data) {
     std::uint64_t facets = 0, polygons_over_3 = 0;
     auto& pts = soup.points.raw();
     // A rough upper bound of the facet count keeps reallocation away (a facet is >= ~60 bytes).
-    pts.reserve(data.size() / 64 * 3 + 3);
-    tags.reserve(data.size() / 192 + 1);
+    reserve_huge(pts, data.size() / 64 * 3 + 3);
+    reserve_huge(soup.polygons.items(), data.size() / 64 * 3 + 3);
+    reserve_huge(soup.polygons.offsets(), data.size() / 192 + 2);
+    reserve_huge(tags, data.size() / 192 + 1);
     while (true) {
         auto t = sc.token();
         if (t.empty()) break;
