@@ -1,3 +1,7 @@
 # Tests of this area: surface readers, polygon soup -> surface, `meshbrep info`.
 meshbrep_add_test(test_soup test_soup.cpp)
-meshbrep_add_test(test_surface_formats test_surface_formats_stl.cpp)
+meshbrep_add_test(test_surface_formats test_surface_formats_stl.cpp test_surface_formats_polygons.cpp
+  test_surface_formats_bad.cpp)
+add_test(NAME test_surface_formats_cli
+  COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_formats_cli.py ${MESHBREP_CLI_EXE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -43,7 +43,8 @@ MeshInput read_off(const std::string& file, std::string_view data, const ReadOpt
     std::uint64_t left = sc.remaining();
     if (nv > left / 6 || nf > left / 8 || 6 * nv + 8 * nf > left)
         sc.fail_at(counts_line, "header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                                    " faces, more than the " + std::to_string(left) + " remaining bytes can hold");
+                                    " faces, more than the " + std::to_string(left) +
+                                    " remaining bytes can hold (truncated file or wrong count)");
     if (nv >= std::numeric_limits<std::uint32_t>::max()) sc.fail_at(counts_line, "too many vertices for 32-bit ids");
     if (nf == 0) sc.fail_at(counts_line, "OFF without any face");
     PolygonSoup soup;

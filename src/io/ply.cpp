@@ -244,7 +244,8 @@ MeshInput read_ply(const std::string& file, std::string_view data, const ReadOpt
             if (per == 0) continue;
             if (e.count > left / per || need + e.count * per > left)
                 sc.fail_at(e.line, "element '" + Scanner::clip(e.name) + "' declares " + std::to_string(e.count) +
-                                       " items, more than the " + std::to_string(left) + " bytes after the header can hold");
+                                       " items, more than the " + std::to_string(left) +
+                                       " bytes after the header can hold (truncated file or wrong count)");
             need += e.count * per;
         }
         if (vertex->count >= std::numeric_limits<std::uint32_t>::max())
