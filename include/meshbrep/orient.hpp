@@ -20,6 +20,10 @@ struct OrientResult {
 // face_edges is updated to the new corner order.
 OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges);
 
+// Same flood without flipping anything (input already oriented, e.g. by region on the volume
+// path): counts the pieces where two manifold neighbours disagree. flipped is always 0.
+OrientResult check_orientation(const SurfaceMesh& mesh, const MeshEdges& edges);
+
 // True when the MFs a and b, sharing ME e, traverse e in opposite directions (compatible).
 bool compatibly_oriented(const SurfaceMesh& mesh, const MeshEdges& edges, MeshEdgeId e, MeshFaceId a, MeshFaceId b);
 

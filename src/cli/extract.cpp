@@ -1,9 +1,85 @@
+// `meshbrep extract INPUT`: reads any supported mesh, builds and verifies its BRep (paper §3-9),
+// writes the BRep JSON and prints a short summary; a verifier failure is an error.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
 #include "cli/commands.hpp"
+#include "meshbrep/errors.hpp"
+#include "meshbrep/extract.hpp"
+#include "meshbrep/json.hpp"
+#include "meshbrep/read.hpp"
 
 namespace meshbrep::cli {
 
 void add_extract_command(CLI::App& app) {
-    (void)app;  // registered by the surface-BRep work
+    auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
+    struct Args {
+        std::string input, json;
+        ReadOptions read;
+        ExtractOptions extract;
+        bool timings = false;
+    };
+    auto args = std::make_shared<Args>();
+    cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
+    cmd->add_option("--json", args->json, "write the BRep as JSON to this file");
+    cmd->add_option("--crease", args->extract.crease_deg,
+                    "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
+                    "than this angle, degrees 0..180 (default 30)");
+    cmd->add_option("--corner", args->extract.corner_deg,
+                    "where two feature edges meet, a corner (TV) when the turning angle exceeds this, degrees "
+                    "0..180 (default 45)");
+    cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
+    cmd->add_option("--weld-tolerance", args->extract.weld.tolerance,
+                    "polygon input: merge vertices closer than this fraction of the bounding-box diagonal (default 0: exact)");
+    cmd->add_flag("--timings", args->timings, "print the time of each stage");
+    cmd->callback([args] {
+        const auto& o = args->extract;
+        if (!(o.crease_deg >= 0 && o.crease_deg <= 180))
+            throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(o.crease_deg));
+        if (!(o.corner_deg >= 0 && o.corner_deg <= 180))
+            throw CLI::ValidationError("--corner", "must be an angle in degrees from 0 to 180, got " + std::to_string(o.corner_deg));
+        if (!(o.weld.tolerance >= 0))
+            throw CLI::ValidationError("--weld-tolerance", "must be a non-negative fraction of the bounding-box diagonal");
+
+        MeshInput in = read_mesh(args->input, args->read);
+        ExtractResult result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)
+                                              : extract_soup(std::get<PolygonSoup>(in.mesh), o);
+        result.timings.insert(result.timings.begin(), StageTime{"read", in.report.seconds});
+        std::vector<std::string> notes = in.report.notes;
+        notes.insert(notes.end(), result.notes.begin(), result.notes.end());
+        if (!args->json.empty()) {
+            const auto start = std::chrono::steady_clock::now();
+            write_brep_json(args->json, result.brep, {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes});
+            result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+        }
+
+        const Brep& b = result.brep;
+        const Summary s = summary(b);
+        std::cout << "file: " << in.report.path << " (" << in.report.format << ")\n";
+        std::cout << "mesh: " << b.mesh.num_vertices() << " vertices, " << b.mesh_edges.size() << " edges, "
+                  << b.mesh.num_triangles() << " triangles\n";
+        std::cout << "brep: " << s.tv << " TV, " << s.te << " TE, " << s.tl << " TL, " << s.tf << " TF, " << s.ts
+                  << " TS, " << s.tr << " TR\n";
+        std::cout << "orientable: " << (b.orientable ? "yes" : "no") << "\n";
+        std::cout << "verify: " << (result.verify.ok() ? "ok" : std::to_string(result.verify.problems.size()) + " problems") << "\n";
+        for (const auto& note : notes) std::cout << "note: " << note << "\n";
+        if (args->timings) {
+            double total = 0;
+            for (const auto& t : result.timings) {
+                std::printf("time %-10s %9.4f s\n", t.stage.c_str(), t.seconds);
+                total += t.seconds;
+            }
+            std::printf("time %-10s %9.4f s\n", "total", total);
+        }
+        std::cout.flush();
+        if (!result.verify.ok()) {
+            for (const auto& p : result.verify.problems) std::cerr << "verify: " << p << "\n";
+            throw InvalidInput(args->input + ": the BRep fails verification (" + std::to_string(result.verify.problems.size()) +
+                               " problems): " + result.verify.problems.front());
+        }
+    });
 }
 
 }  // namespace meshbrep::cli

@@ -1,0 +1,24 @@
+// BRep JSON of DESIGN.md ("schema_version": 1): summary, options, mesh (coordinates in shortest
+// round-trip form, i.e. full double precision), vertices, edges, loops, faces, shells, regions.
+// Ids are positions in their arrays; null stands for "outside" / "no tag". Streams, O(size).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "meshbrep/brep.hpp"
+
+namespace meshbrep {
+
+struct JsonOptions {
+    double crease_deg = 30.0;  // written under "options", as used to build the BRep
+    double corner_deg = 45.0;
+    std::vector<std::string> notes;  // written under "notes"
+};
+
+void write_brep_json(std::ostream& out, const Brep& brep, const JsonOptions& options = {});
+// Throws IoError(path, 0, ...) when the file cannot be written.
+void write_brep_json(const std::string& path, const Brep& brep, const JsonOptions& options = {});
+
+}  // namespace meshbrep

@@ -1,0 +1,147 @@
+// The extraction pipeline (DESIGN.md data flow): weld or boundary extraction, mesh edges, orient
+// (§3), TF (§4), TE/TV (§5), TL (§6), shells and regions (§7), verify (§9), each stage timed.
+#include "meshbrep/extract.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "meshbrep/boundary.hpp"
+#include "meshbrep/edges.hpp"
+#include "meshbrep/errors.hpp"
+#include "meshbrep/faces.hpp"
+#include "meshbrep/loops.hpp"
+#include "meshbrep/orient.hpp"
+#include "meshbrep/regions.hpp"
+
+namespace meshbrep {
+
+namespace {
+
+class Stopwatch {
+public:
+    explicit Stopwatch(std::vector<StageTime>& timings) : timings_(timings) {}
+    void lap(const char* stage) {
+        const auto now = std::chrono::steady_clock::now();
+        timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
+        last_ = now;
+    }
+
+private:
+    std::vector<StageTime>& timings_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void check_options(const ExtractOptions& o) {
+    if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InvalidInput("crease angle must be in 0..180 degrees");
+    if (!(o.corner_deg >= 0 && o.corner_deg <= 180)) throw InvalidInput("corner angle must be in 0..180 degrees");
+}
+
+void check_mesh(const SurfaceMesh& mesh) {
+    for (std::uint32_t i = 0; i < mesh.num_vertices(); ++i)
+        for (double c : mesh.points[MeshVertexId(i)])
+            if (!std::isfinite(c)) throw InvalidInput("vertex " + std::to_string(i) + " has a non-finite coordinate");
+    const std::size_t nf = mesh.num_triangles();
+    if (!mesh.sides.empty() && mesh.sides.size() != nf)
+        throw InvalidInput("sides given for " + std::to_string(mesh.sides.size()) + " of " + std::to_string(nf) + " triangles");
+    if (!mesh.surface_tag.empty() && mesh.surface_tag.size() != nf)
+        throw InvalidInput("surface tags given for " + std::to_string(mesh.surface_tag.size()) + " of " + std::to_string(nf) + " triangles");
+}
+
+// Everything after welding / boundary extraction. REGION_TAG and REGION_VOLUME: per TR when the
+// sides are known (null: derive the TR count from the sides, without tags or volumes).
+ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVector<RegionId, Tag>* region_tag,
+                  const IdVector<RegionId, double>* region_volume, ExtractResult result) {
+    check_options(options);
+    check_mesh(mesh);
+    Brep& brep = result.brep;
+    brep.mesh = std::move(mesh);
+    Stopwatch clock(result.timings);
+
+    brep.mesh_edges = build_mesh_edges(brep.mesh);
+    clock.lap("adjacency");
+
+    const bool sides = brep.mesh.has_sides();
+    const OrientResult orient = sides ? check_orientation(brep.mesh, brep.mesh_edges)
+                                      : orient_triangulation(brep.mesh, brep.mesh_edges);
+    brep.orientable = orient.orientable();
+    clock.lap("orient");
+    if (orient.flipped)
+        result.notes.push_back("orientation: " + std::to_string(orient.flipped) + " of " +
+                               std::to_string(brep.mesh.num_triangles()) + " triangles reversed to agree with their neighbours");
+    if (!orient.orientable())
+        result.notes.push_back("orientation: " + std::to_string(orient.non_orientable_pieces) + " of " +
+                               std::to_string(orient.pieces) + " surface pieces are not orientable" +
+                               (sides ? " as given (neighbouring triangles disagree)"
+                                      : "; TEs are forced where oriented neighbours disagree"));
+
+    make_faces(brep, {.crease_deg = options.crease_deg});
+    clock.lap("faces");
+    make_edges(brep, {.corner_deg = options.corner_deg});
+    clock.lap("edges");
+    make_loops(brep);
+    clock.lap("loops");
+
+    if (sides) {
+        IdVector<RegionId, Tag> tags;
+        IdVector<RegionId, double> volumes;
+        if (region_tag && region_volume) {
+            tags = *region_tag;
+            volumes = *region_volume;
+        } else {
+            std::uint32_t n = 0;
+            for (const RegionPair& p : brep.mesh.sides) {
+                if (p.front.valid()) n = std::max(n, p.front.value + 1);
+                if (p.back.valid()) n = std::max(n, p.back.value + 1);
+            }
+            tags.resize(n, kNoTag);
+            volumes.resize(n, 0.0);
+        }
+        make_regions_known(brep, tags, volumes);
+    } else {
+        make_regions_from_surface(brep, {.group_levels = options.group_levels});
+    }
+    clock.lap("regions");
+
+    result.verify = verify(brep);
+    clock.lap("verify");
+    return result;
+}
+
+}  // namespace
+
+ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options) {
+    return run(mesh, options, nullptr, nullptr, {});
+}
+
+ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
+    check_options(options);
+    ExtractResult result;
+    const auto start = std::chrono::steady_clock::now();
+    SoupResult welded = surface_from_soup(soup, options.weld);
+    result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    const SoupReport& r = welded.report;
+    if (r.welded_points)
+        result.notes.push_back("weld: " + std::to_string(r.welded_points) + " of " + std::to_string(r.input_points) +
+                               " points merged with coincident ones");
+    if (r.degenerate_dropped)
+        result.notes.push_back("weld: " + std::to_string(r.degenerate_dropped) + " degenerate triangles dropped (zero area or repeated vertex)");
+    if (r.duplicate_merged)
+        result.notes.push_back("weld: " + std::to_string(r.duplicate_merged) + " duplicate triangles merged");
+    if (r.unused_points)
+        result.notes.push_back("weld: " + std::to_string(r.unused_points) + " points used by no triangle removed");
+    return run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
+}
+
+ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options) {
+    check_options(options);
+    ExtractResult result;
+    const auto start = std::chrono::steady_clock::now();
+    VolumeBoundary boundary = extract_boundary(mesh);
+    result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
+    return run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+}
+
+}  // namespace meshbrep

@@ -1,0 +1,42 @@
+// Small inline helpers shared by the surface BRep stages (orient, faces, edges, loops, verify):
+// corner/side access on an MF, the MF across a manifold ME, and vector geometry.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "meshbrep/mesh.hpp"
+#include "meshbrep/mesh_edges.hpp"
+
+namespace meshbrep::detail {
+
+// Side k of MF f runs from corner k to corner k+1 (face_edges convention); -1 if E is not a side.
+inline int side_of(const MeshEdges& edges, MeshFaceId f, MeshEdgeId e) {
+    const auto& fe = edges.face_edges[f];
+    return fe[0] == e ? 0 : fe[1] == e ? 1 : fe[2] == e ? 2 : -1;
+}
+
+inline MeshVertexId side_tail(const SurfaceMesh& mesh, MeshFaceId f, int k) { return mesh.triangles[f][k]; }
+inline MeshVertexId side_head(const SurfaceMesh& mesh, MeshFaceId f, int k) { return mesh.triangles[f][(k + 1) % 3]; }
+
+// The other MF of a manifold ME (exactly two MFs).
+inline MeshFaceId across(const MeshEdges& edges, MeshEdgeId e, MeshFaceId f) {
+    const auto fs = edges.faces[e];
+    return fs[0] == f ? fs[1] : fs[0];
+}
+
+inline Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Point cross(const Point& a, const Point& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm(const Point& a) { return std::sqrt(dot(a, a)); }
+
+// Unnormalised normal (b - a) x (c - a) of MF f.
+inline Point raw_normal(const SurfaceMesh& mesh, MeshFaceId f) {
+    const auto& t = mesh.triangles[f];
+    const Point& a = mesh.points[t[0]];
+    return cross(sub(mesh.points[t[1]], a), sub(mesh.points[t[2]], a));
+}
+
+}  // namespace meshbrep::detail

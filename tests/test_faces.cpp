@@ -1,0 +1,141 @@
+// MAKE_TF (§4): creases, region/tag changes, non-manifold and sheet edges, input-order independence.
+#include <catch2/catch.hpp>
+
+#include "meshbrep/extract.hpp"
+#include "meshbrep/faces.hpp"
+#include "test_support.hpp"
+
+using namespace meshbrep;
+
+TEST_CASE("faces: a subdivided box has its 6 sides as TFs, whatever the crease below 90", "[faces]") {
+    const double crease = GENERATE(1.0, 30.0, 89.0);
+    auto r = extract_surface(test::box(4, 3, 2, {2, 1.5, 1}), test::options(crease));
+    REQUIRE(r.verify.ok());
+    CHECK(summary(r.brep) == Summary{.tv = 8, .te = 12, .tl = 6, .tf = 6});
+    for (std::uint32_t f = 0; f < 6; ++f) {
+        CHECK(r.brep.face_loops.row_size(FaceId(f)) == 1);
+        CHECK(r.brep.face_regions[FaceId(f)] == RegionPair{});  // sides unknown
+    }
+    // TF ids follow the smallest MF id: TF 0 holds MF 0, and the first MFs of the TFs ascend.
+    for (std::uint32_t f = 1; f < 6; ++f)
+        CHECK(r.brep.face_mesh_faces[FaceId(f - 1)][0] < r.brep.face_mesh_faces[FaceId(f)][0]);
+    CHECK(r.brep.mesh_face_face[MeshFaceId(0)] == FaceId(0));
+}
+
+TEST_CASE("faces: above the box's 90-degree dihedral the whole box is one TF", "[faces]") {
+    auto r = extract_surface(test::box(2, 2, 2), test::options(91));
+    REQUIRE(r.verify.ok());
+    CHECK(summary(r.brep) == Summary{.tf = 1});
+}
+
+TEST_CASE("faces: cylinder with caps: 3 TF, 2 cycle TEs with one TV each, 4 TL", "[faces]") {
+    // side (one TF: its 15-degree dihedrals are below 30), two caps; rims are 90-degree creases;
+    // each rim is a cycle of degree-2 MVs turning by 15 degrees: one TE, one TV at its smallest MV.
+    auto r = extract_surface(test::cylinder(24, 3));
+    REQUIRE(r.verify.ok());
+    CHECK(summary(r.brep) == Summary{.tv = 2, .te = 2, .tl = 4, .tf = 3});
+    for (std::uint32_t e = 0; e < 2; ++e) {
+        const auto ends = r.brep.edge_ends[EdgeId(e)];
+        CHECK(ends[0] == ends[1]);
+        const auto chain = r.brep.edge_chain[EdgeId(e)];
+        CHECK(chain.size() == 25);
+        CHECK(chain.front() == chain.back());
+        CHECK(chain.front() == *std::min_element(chain.begin(), chain.end()));  // TV at the smallest MV
+        CHECK(chain[1] < chain[chain.size() - 2]);                            // towards its smaller neighbour
+    }
+}
+
+TEST_CASE("faces: sphere and torus are single TFs with no loop", "[faces]") {
+    auto s = extract_surface(test::sphere(8, 16));
+    REQUIRE(s.verify.ok());
+    CHECK(summary(s.brep) == Summary{.tf = 1});
+    auto t = extract_surface(test::torus(24, 16));
+    REQUIRE(t.verify.ok());
+    CHECK(summary(t.brep) == Summary{.tf = 1});
+    CHECK(t.brep.face_loops.row_size(FaceId(0)) == 0);
+}
+
+TEST_CASE("faces: a surface-tag change bounds TFs even on a flat surface", "[faces]") {
+    // a flat 4x1 strip of quads in the plane z=0, left half tag 1, right half tag 2:
+    //   0---1---2---3---4
+    //   | 1 | 1 | 2 | 2 |
+    //   5---6---7---8---9
+    std::vector<Point> p;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 5; ++i) p.push_back({double(i), double(j), 0});
+    std::vector<std::array<std::uint32_t, 3>> t;
+    for (std::uint32_t i = 0; i < 4; ++i) {
+        t.push_back({i, i + 1, i + 6});
+        t.push_back({i, i + 6, i + 5});
+    }
+    SurfaceMesh m = test::make_mesh(p, t);
+    auto plain = extract_surface(m);
+    REQUIRE(plain.verify.ok());
+    CHECK(summary(plain.brep) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});  // a rectangle
+    for (int f = 0; f < 8; ++f) m.surface_tag.push_back(f < 4 ? 1 : 2);
+    auto tagged = extract_surface(m);
+    REQUIRE(tagged.verify.ok());
+    // two rectangles sharing the segment 2-7: TVs at the 4 corners and at 2 and 7 (3 bounding MEs)
+    CHECK(summary(tagged.brep) == Summary{.tv = 6, .te = 7, .tl = 2, .tf = 2});
+    CHECK(tagged.brep.face_surface_tag[FaceId(0)] == 1);
+    CHECK(tagged.brep.face_surface_tag[FaceId(1)] == 2);
+}
+
+TEST_CASE("faces: a region-pair change bounds TFs; face_regions comes from the sides", "[faces]") {
+    SurfaceMesh m = test::box(2, 2, 2);
+    // pretend the box is region 0 inside; mark the MFs of the side x=0 as facing region 1 instead
+    for (std::uint32_t f = 0; f < m.num_triangles(); ++f) {
+        const auto& t = m.triangles[MeshFaceId(f)];
+        const bool x0 = m.points[t[0]][0] == 0 && m.points[t[1]][0] == 0 && m.points[t[2]][0] == 0;
+        m.sides.push_back({x0 ? RegionId(1) : RegionId(), RegionId(0)});
+    }
+    auto r = extract_surface(m, test::options(180));  // no creases at all: only the side change splits
+    REQUIRE(r.verify.ok());
+    CHECK(summary(r.brep).tf == 2);
+    // the square rim of the x=0 side (8 MEs) turns by 90 degrees at the 4 box corners: 4 TVs, 4 TEs
+    CHECK(summary(r.brep) == Summary{.tv = 4, .te = 4, .tl = 2, .tf = 2});
+    int with_front = 0;
+    for (std::uint32_t f = 0; f < 2; ++f) with_front += r.brep.face_regions[FaceId(f)].front == RegionId(1);
+    CHECK(with_front == 1);
+}
+
+TEST_CASE("faces: a non-manifold edge bounds all its TFs (three fins on one edge)", "[faces]") {
+    //        4
+    //        |     three triangles 0-1-2, 0-1-3, 0-1-4 share the edge 0-1
+    //   2 -- 0/1 -- 3
+    const SurfaceMesh m = test::make_mesh({{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {-1, 0.1, 0}, {0, 1, 0}}, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+    auto r = extract_surface(m);
+    REQUIRE(r.verify.ok());
+    // each fin is a TF bounded by the shared TE 0-1 and a two-ME sheet TE bent at its far corner (90ish deg):
+    // TVs 0 and 1 (3 TEs meet: degree 4 over all bounding MEs) + the 3 tips (corners) = 5;
+    // TEs: the shared edge + 2 per fin = 7
+    CHECK(summary(r.brep) == Summary{.tv = 5, .te = 7, .tl = 3, .tf = 3});
+}
+
+TEST_CASE("faces: same partition and counts for any triangle order, orientation and placement", "[faces][property]") {
+    const auto seed = GENERATE(1u, 2u, 3u, 4u, 5u);
+    for (const SurfaceMesh& shape : {test::box(3, 2, 2), test::cylinder(20, 2), test::twisted_ring(24), test::spiral(3, 16, 3)}) {
+        const ExtractOptions o = test::options(30);
+        auto ref = extract_surface(shape, o);
+        REQUIRE(ref.verify.ok());
+        auto s = test::scramble(shape, seed);
+        auto r = extract_surface(s.mesh, o);
+        REQUIRE(r.verify.ok());
+        CHECK(summary(r.brep) == summary(ref.brep));
+        CHECK(test::partition(r.brep, &s.original) == test::partition(ref.brep));
+        CHECK(test::edge_partition(r.brep, &s.original) == test::edge_partition(ref.brep));
+    }
+}
+
+TEST_CASE("faces: degenerate triangles neither glue creases nor split faces", "[faces]") {
+    // a folded sheet: two unit squares meeting at 90 degrees along y in {0, 1}, x = 0, with a zero-area
+    // sliver 1-5-2 on the crease (MV 5 = (0, 0.5, 0) in the middle of the crease ME 1-2):
+    //   square A in z=0 (x<=0): 0 1 2 3, square B in x=0 (z>=0): 1 4 . . .
+    std::vector<Point> p = {{-1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {-1, 1, 0}, {0, 0, 1}, {0, 0.5, 0}, {0, 1, 1}};
+    // A: 0-1-2-3 split at 0-2 but the side 1-2 is replaced by 1-5, 5-2 on B's side with the sliver 1-2-5... keep simple:
+    // A: triangles (0,1,2), (0,2,3); sliver (2,1,5); B: (1,4,5), (5,4,6), (5,6,2)
+    const SurfaceMesh m = test::make_mesh(p, {{0, 1, 2}, {0, 2, 3}, {2, 1, 5}, {1, 4, 5}, {5, 4, 6}, {5, 6, 2}});
+    auto r = extract_surface(m);
+    REQUIRE(r.verify.ok());
+    CHECK(summary(r.brep).tf == 2);  // A (with the sliver) and B
+}

@@ -1,0 +1,105 @@
+// build_mesh_edges and ORIENT_TRIANGULATION (§3).
+#include <catch2/catch.hpp>
+
+#include "meshbrep/errors.hpp"
+#include "meshbrep/mesh_edges.hpp"
+#include "meshbrep/orient.hpp"
+#include "test_support.hpp"
+
+using namespace meshbrep;
+
+namespace {
+bool all_manifold_edges_compatible(const SurfaceMesh& m, const MeshEdges& e) {
+    for (std::uint32_t i = 0; i < e.size(); ++i)
+        if (e.face_count(MeshEdgeId(i)) == 2 &&
+            !compatibly_oriented(m, e, MeshEdgeId(i), e.faces[MeshEdgeId(i)][0], e.faces[MeshEdgeId(i)][1]))
+            return false;
+    return true;
+}
+}  // namespace
+
+TEST_CASE("mesh edges: a cube has 18 MEs, each with its 2 MFs ascending", "[mesh_edges]") {
+    // 12 triangles x 3 sides / 2 = 18 edges (12 cube edges + 6 face diagonals).
+    const SurfaceMesh m = test::cube();
+    const MeshEdges e = build_mesh_edges(m);
+    REQUIRE(e.size() == 18);
+    for (std::uint32_t i = 0; i < e.size(); ++i) {
+        const MeshEdgeId id(i);
+        REQUIRE(e.face_count(id) == 2);
+        CHECK(e.faces[id][0] < e.faces[id][1]);
+        CHECK(e.ends[id][0] < e.ends[id][1]);
+        if (i) CHECK(e.ends[MeshEdgeId(i - 1)] < e.ends[id]);  // ids follow the sorted key order
+    }
+    for (std::uint32_t f = 0; f < m.num_triangles(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const auto& ends = e.ends[e.face_edges[MeshFaceId(f)][k]];
+            const auto a = m.triangles[MeshFaceId(f)][k], b = m.triangles[MeshFaceId(f)][(k + 1) % 3];
+            CHECK(((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)));
+        }
+}
+
+TEST_CASE("mesh edges: a non-manifold edge keeps all its triangles", "[mesh_edges]") {
+    //  three triangles on the edge 0-1 (a book with 3 pages), plus one sheet edge each side
+    const SurfaceMesh m = test::make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}}, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+    const MeshEdges e = build_mesh_edges(m);
+    REQUIRE(e.size() == 7);  // 0-1 shared, 2 more per triangle
+    CHECK(e.face_count(MeshEdgeId(0)) == 3);  // key (0,1) sorts first
+}
+
+TEST_CASE("mesh edges: bad triangles are rejected, not crashed on", "[mesh_edges]") {
+    CHECK_THROWS_AS(build_mesh_edges(test::make_mesh({{0, 0, 0}, {1, 0, 0}}, {{0, 1, 1}})), InvalidInput);
+    CHECK_THROWS_AS(build_mesh_edges(test::make_mesh({{0, 0, 0}, {1, 0, 0}}, {{0, 1, 7}})), InvalidInput);
+    CHECK(build_mesh_edges(SurfaceMesh{}).size() == 0);
+}
+
+TEST_CASE("orient: randomly flipped closed surfaces come out consistent", "[orient]") {
+    const auto seed = GENERATE(1u, 2u, 3u, 4u);
+    for (const SurfaceMesh& shape : {test::box(3, 2, 4), test::cylinder(16, 3), test::torus(12, 8), test::sphere(6, 10)}) {
+        auto s = test::scramble(shape, seed);
+        MeshEdges e = build_mesh_edges(s.mesh);
+        const OrientResult r = orient_triangulation(s.mesh, e);
+        CHECK(r.pieces == 1);
+        CHECK(r.orientable());
+        CHECK(all_manifold_edges_compatible(s.mesh, e));
+        // face_edges was updated with the flips: it still matches the corner order
+        const MeshEdges fresh = build_mesh_edges(s.mesh);
+        CHECK(fresh.face_edges == e.face_edges);
+    }
+}
+
+TEST_CASE("orient: the seed (smallest MF) keeps its orientation; disjoint pieces are separate", "[orient]") {
+    SurfaceMesh m = test::cube();
+    std::swap(m.triangles[MeshFaceId(5)][1], m.triangles[MeshFaceId(5)][2]);
+    const auto first = m.triangles[MeshFaceId(0)];
+    MeshEdges e = build_mesh_edges(m);
+    const OrientResult r = orient_triangulation(m, e);
+    CHECK(r.flipped == 1);
+    CHECK(m.triangles[MeshFaceId(0)] == first);
+    // two cubes side by side, not touching: two pieces
+    SurfaceMesh two = test::cube();
+    const SurfaceMesh other = test::cube();
+    for (auto p : other.points) two.points.push_back({p[0] + 3, p[1], p[2]});
+    for (auto t : other.triangles) two.triangles.push_back({MeshVertexId(t[0].value + 8), MeshVertexId(t[1].value + 8), MeshVertexId(t[2].value + 8)});
+    MeshEdges e2 = build_mesh_edges(two);
+    CHECK(orient_triangulation(two, e2).pieces == 2);
+}
+
+TEST_CASE("orient: the Moebius strip is reported non-orientable", "[orient]") {
+    SurfaceMesh m = test::moebius(24, 2);
+    MeshEdges e = build_mesh_edges(m);
+    const OrientResult r = orient_triangulation(m, e);
+    CHECK(r.pieces == 1);
+    CHECK(r.non_orientable_pieces == 1);
+}
+
+TEST_CASE("orient: check_orientation never flips, only reports", "[orient]") {
+    SurfaceMesh m = test::cube();
+    std::swap(m.triangles[MeshFaceId(3)][1], m.triangles[MeshFaceId(3)][2]);
+    const SurfaceMesh before = m;
+    const MeshEdges e = build_mesh_edges(m);
+    const OrientResult r = check_orientation(m, e);
+    CHECK(r.flipped == 0);
+    CHECK(r.non_orientable_pieces == 1);
+    CHECK(m.triangles == before.triangles);
+    CHECK(check_orientation(test::cube(), build_mesh_edges(test::cube())).orientable());
+}
