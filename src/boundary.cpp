@@ -189,8 +189,9 @@ private:
     }
 
     // Signed volume: tets by their determinant; other cells by the divergence theorem over their
-    // outward faces from the centroid, quads split into four triangles at their centre (exact for
-    // planar faces). Negative: the cell is inverted.
+    // outward faces from the centroid, each quad split along the diagonal from its smallest node as
+    // on the surface, so that the cells of a region add up to exactly the volume its surface
+    // encloses. Negative: the cell is inverted.
     double signed_volume(std::uint32_t c) const {
         auto ns = nodes(c);
         auto t = mesh_.cell_type[CellId(c)];
@@ -201,16 +202,18 @@ private:
         Point o = centroid(c);
         double six = 0;
         for (const auto& f : local_faces(t)) {
+            auto tet = [&](int a, int b, int d) {
+                six += det(sub(point(ns[f.c[a]]), o), sub(point(ns[f.c[b]]), o), sub(point(ns[f.c[d]]), o));
+            };
             if (f.n == 3) {
-                six += det(sub(point(ns[f.c[0]]), o), sub(point(ns[f.c[1]]), o), sub(point(ns[f.c[2]]), o));
+                tet(0, 1, 2);
                 continue;
             }
-            Point m{0, 0, 0};
-            for (int i = 0; i < 4; ++i)
-                for (int d = 0; d < 3; ++d) m[d] += point(ns[f.c[i]])[d] / 4.0;
-            Point mo = sub(m, o);
-            for (int i = 0; i < 4; ++i)
-                six += det(sub(point(ns[f.c[i]]), o), sub(point(ns[f.c[(i + 1) % 4]]), o), mo);
+            int s = 0;
+            for (int i = 1; i < 4; ++i)
+                if (ns[f.c[i]] < ns[f.c[s]]) s = i;
+            tet(s, (s + 1) % 4, (s + 2) % 4);
+            tet(s, (s + 2) % 4, (s + 3) % 4);
         }
         return six / 6.0;
     }

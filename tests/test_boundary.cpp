@@ -327,3 +327,13 @@ TEST_CASE("non-conforming: a node hanging on a hex face's diagonal is reported",
     auto ok = extract_boundary(test::tet_block(Grid{2, 2, 2}, [](int, int, int) { return 1; }));
     CHECK(ok.report.hanging_nodes == 0);
 }
+
+TEST_CASE("warped hexes: the cells' volume equals the volume their surface encloses", "[boundary]") {
+    Grid g{2, 2, 1};
+    auto m = test::hex_block(g, [](int i, int, int) { return i + 1; });
+    m.points[MeshVertexId(g.node(1, 1, 1))] = {1.2, 0.9, 1.4};  // centre top node: warps 4 top quads
+    m.points[MeshVertexId(g.node(1, 0, 0))] = {0.8, -0.1, 0.1};  // on the interface and the front
+    auto vb = extract_boundary(m);
+    for (std::uint32_t r = 0; r < 2; ++r)
+        CHECK(volume_from_surface(vb, RegionId(r)) == Approx(vb.region_volume[RegionId(r)]).epsilon(1e-13));
+}
