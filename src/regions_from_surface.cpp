@@ -59,24 +59,36 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
     for (MeshEdgeId e : shells.incompatible_edges)
         for (MeshFaceId f : brep.mesh_edges.faces[e]) face_bad[brep.mesh_face_face[f].value] = 1;
 
+    // TFs with a sheet ME (one MF): where a walk turns round to the other side of an open surface.
+    std::vector<char> face_open(nf, 0);
+    for (std::uint32_t e = 0; e < brep.mesh_edges.size(); ++e) {
+        auto fs = brep.mesh_edges.faces[MeshEdgeId(e)];
+        if (fs.size() == 1) face_open[brep.mesh_face_face[fs[0]].value] = 1;
+    }
+
     // Type of each shell from its signed volume (TFs it uses twice cancel and are left out).
     const std::vector<double> v6 = face_volumes6(brep);
     std::vector<double> volume6(ns, 0.0);
     std::vector<Kind> kind(ns, Kind::unbounded);
     std::vector<char> closed(ns, 1);
     for (std::uint32_t s = 0; s < ns; ++s) {
-        bool bad = false;
+        bool bad = false, twice = false, open = false;
         std::size_t once = 0;
         for (const FaceUse& u : shells.uses[ShellId(s)]) {
             const std::uint32_t f = u.face.value;
             bad = bad || face_bad[f];
             if (side_shell[2 * f] == side_shell[2 * f + 1]) {
                 closed[s] = 0;
+                twice = true;
+                open = open || face_open[f];
                 continue;
             }
             ++once;
             volume6[s] += u.reversed ? -v6[f] : v6[f];
         }
+        // Both sides of a TF in one shell without any boundary to turn round at: the walk went
+        // through the surface, which is one-sided (a closed non-orientable surface, e.g. a Klein bottle).
+        if (twice && !open) bad = true;
         if (bad)
             kind[s] = Kind::non_orientable;
         else if (once == 0)

@@ -161,16 +161,21 @@ inline Soup welded(const Soup& s) {
         if (i == 0 || s.points[order[i]] != s.points[order[i - 1]]) out.points.push_back(s.points[order[i]]);
         idx[order[i]] = static_cast<std::uint32_t>(out.points.size() - 1);
     }
-    // Triangles on the same three points (a face shared by two solids) are kept once.
-    std::vector<std::array<std::uint32_t, 3>> seen;
-    for (auto t : s.tris) {
-        Tri w{idx[t[0]], idx[t[1]], idx[t[2]]};
-        auto key = w;
+    // Triangles on the same three points (a face shared by two solids) are kept once; degenerate
+    // ones (a repeated point) are dropped.
+    std::vector<std::pair<Tri, std::uint32_t>> keyed;
+    for (std::uint32_t i = 0; i < s.tris.size(); ++i) {
+        Tri key{idx[s.tris[i][0]], idx[s.tris[i][1]], idx[s.tris[i][2]]};
         std::sort(key.begin(), key.end());
-        if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
-        seen.push_back(key);
-        out.tris.push_back(w);
+        if (key[0] == key[1] || key[1] == key[2]) continue;
+        keyed.push_back({key, i});
     }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<char> keep(s.tris.size(), 0);
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+        if (i == 0 || keyed[i].first != keyed[i - 1].first) keep[keyed[i].second] = 1;
+    for (std::uint32_t i = 0; i < s.tris.size(); ++i)
+        if (keep[i]) out.tris.push_back({idx[s.tris[i][0]], idx[s.tris[i][1]], idx[s.tris[i][2]]});
     return out;
 }
 
