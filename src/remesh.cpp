@@ -103,16 +103,14 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
         rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
     }
     rep.switches = remesh_switches(plc, options);
+    // TetGen runs with one attribute per TR (TR index + 1), so that two TRs with one tag (disjoint
+    // parts) stay apart; cells get the tags back below.
+    for (auto& r : plc.regions) r.attribute = double(r.region.value) + 1;
     TetgenMesh tm = run_tetgen(plc, rep.switches);
     rep.seconds_tetgen = tm.tetgen_seconds;
     rep.seconds_tetgen_total = tm.total_seconds;
 
     t0 = std::chrono::steady_clock::now();
-    // Attribute -> TR (attributes are unique per TR unless two TRs share a tag: then the first TR
-    // with that tag takes the tets; the verification below reports the merged volumes).
-    std::vector<std::pair<double, RegionId>> by_attr;
-    for (const auto& r : plc.regions) by_attr.emplace_back(r.attribute, r.region);
-    std::sort(by_attr.begin(), by_attr.end(), [](auto& a, auto& b) { return a.first < b.first; });
     VolumeMesh& m = result.mesh;
     m.points.raw() = std::move(tm.points);
     const std::size_t nt = tm.tets.size();
@@ -128,14 +126,14 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
         offs[t + 1] = std::uint32_t(4 * (t + 1));
         for (int k = 0; k < 4; ++k) items[4 * t + k] = MeshVertexId(tm.tets[t][k]);
         const double a = tm.tet_attribute[t];
-        auto it = std::lower_bound(by_attr.begin(), by_attr.end(), a, [](auto& e, double v) { return e.first < v; });
-        if (it == by_attr.end() || it->first != a) {
+        const std::uint64_t r = a >= 1 && a <= double(brep.num_regions()) ? std::uint64_t(a) - 1 : UINT64_MAX;
+        if (r == UINT64_MAX || double(r + 1) != a || !plc.meshed[RegionId(std::uint32_t(r))]) {
             ++unknown_attr;
-            m.cell_tag[CellId(std::uint32_t(t))] = Tag(a);
+            m.cell_tag[CellId(std::uint32_t(t))] = kNoTag;
             continue;
         }
-        result.cell_region[CellId(std::uint32_t(t))] = it->second;
-        m.cell_tag[CellId(std::uint32_t(t))] = Tag(a);
+        result.cell_region[CellId(std::uint32_t(t))] = RegionId(std::uint32_t(r));
+        m.cell_tag[CellId(std::uint32_t(t))] = Tag(region_attribute(brep, RegionId(std::uint32_t(r))));
     }
     if (unknown_attr)
         rep.problems.push_back(std::to_string(unknown_attr) + " tets carry a region attribute no region has");
@@ -156,6 +154,7 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
         else ++bad_marker;
     }
     if (bad_marker) rep.problems.push_back(std::to_string(bad_marker) + " output triangles carry no TF marker");
+    for (auto& r : plc.regions) r.attribute = region_attribute(brep, r.region);
     verify_remesh(brep, plc, !options.refine_surface, result);
     rep.seconds_verify = seconds_since(t0);
     return result;

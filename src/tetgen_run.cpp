@@ -248,8 +248,7 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
     std::memcpy(tmp.data(), p, tmp.size() * sizeof(int));
     p += tmp.size() * sizeof(int);
     for (std::size_t t = 0; t < h.tets; ++t) {
-        // TetGen's tets have orient3d(a,b,c,d) < 0 in its convention, i.e. d below abc when seen
-        // right-handed; swap two corners for the VTK/Gmsh positive orientation.
+        // TetGen's corner order already has positive right-handed volume (VTK/Gmsh order).
         out.tets[t] = {std::uint32_t(tmp[4 * t]), std::uint32_t(tmp[4 * t + 1]), std::uint32_t(tmp[4 * t + 2]),
                        std::uint32_t(tmp[4 * t + 3])};
     }

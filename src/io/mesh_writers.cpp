@@ -271,13 +271,12 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
         o.save();
     }
     {
-        // TetGen's own order: corners 1, 2, 3 turn clockwise seen from corner 4 (negative
-        // right-handed volume), the mirror of the VTK/Gmsh order kept in memory.
+        // TetGen's corner order is the VTK/Gmsh one (positive right-handed volume).
         TextOut o(base + ".ele");
         o << m.num_cells() << " 4 1\n";
         for (std::uint32_t c = 0; c < m.num_cells(); ++c) {
             const auto n = m.cell_nodes[CellId(c)];
-            o << c + 1 << ' ' << n[0].value + 1 << ' ' << n[2].value + 1 << ' ' << n[1].value + 1 << ' '
+            o << c + 1 << ' ' << n[0].value + 1 << ' ' << n[1].value + 1 << ' ' << n[2].value + 1 << ' '
               << n[3].value + 1 << ' ' << m.cell_tag[CellId(c)] << '\n';
         }
         o.save();
