@@ -14,3 +14,36 @@ set(OUTPUTS_BOXES ${OUTPUTS_FIXTURES}/cube ${OUTPUTS_FIXTURES}/two_blocks ${OUTP
 set(OUTPUTS_PY ${CMAKE_CURRENT_SOURCE_DIR}/py)
 add_test(NAME test_gmsh_entities_boxes COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_gmsh_entities.py ${OUTPUTS_BOXES})
 set_tests_properties(test_gmsh_entities_boxes PROPERTIES FIXTURES_REQUIRED outputs_boxes)
+add_test(NAME test_vtu_meshio_boxes COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_vtu_meshio.py ${OUTPUTS_BOXES})
+add_test(NAME test_gmsh_remesh_boxes COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_gmsh_remesh.py ${OUTPUTS_BOXES})
+set_tests_properties(test_vtu_meshio_boxes test_gmsh_remesh_boxes PROPERTIES FIXTURES_REQUIRED outputs_boxes)
+
+# The same checks on real meshes through `meshbrep extract --json --msh [--binary] --vtu`: every
+# cad-truth case (volume and surface input) and the volume meshes t5, indheat, compsolid, when
+# their files are in tests/data (copied there by the areas that own them). Exit 77 = skipped: the
+# CLI cannot write these outputs yet.
+set(OUTPUTS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUTPUTS_CASES)
+foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
+  foreach(file volume.msh surface.stl)
+    if(EXISTS ${OUTPUTS_DATA}/cad-truth/${case}/${file})
+      list(APPEND OUTPUTS_CASES ${OUTPUTS_DATA}/cad-truth/${case}/${file})
+    endif()
+  endforeach()
+endforeach()
+foreach(file t5.msh indheat.msh compsolid.mesh)
+  if(EXISTS ${OUTPUTS_DATA}/volume/${file})
+    list(APPEND OUTPUTS_CASES ${OUTPUTS_DATA}/volume/${file})
+  endif()
+endforeach()
+if(OUTPUTS_CASES)
+  set(OUTPUTS_CLI --cli $<TARGET_FILE:meshbrep_cli> --out ${CMAKE_CURRENT_BINARY_DIR}/outputs_cli)
+  add_test(NAME test_gmsh_entities_data COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_gmsh_entities.py
+    ${OUTPUTS_CLI}_entities ${OUTPUTS_CASES})
+  add_test(NAME test_vtu_meshio_data COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_vtu_meshio.py
+    ${OUTPUTS_CLI}_vtu --volume-cells ${OUTPUTS_CASES})
+  add_test(NAME test_gmsh_remesh_data COMMAND ${MESHBREP_PYTHON} ${OUTPUTS_PY}/test_gmsh_remesh.py
+    ${OUTPUTS_CLI}_remesh ${OUTPUTS_CASES})
+  set_tests_properties(test_gmsh_entities_data test_vtu_meshio_data test_gmsh_remesh_data
+    PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
