@@ -313,3 +313,59 @@ TEST_CASE("VTK: --region-array selects the array; a missing name is an error", "
     opt.region_array = "nosuch";
     CHECK_THROWS_AS(read_mesh(kDir + "pripyrtet_51.vtk", opt), IoError);
 }
+
+TEST_CASE("TetGen: example.1.* from any of its three files, equal to its MSH export", "[volume_formats][tetgen]") {
+    ReadReport r;
+    auto t = read_volume("example.1.ele", &r);
+    CHECK(r.format == "tetgen");
+    CHECK(t.points.size() == 6704);
+    CHECK(cells_per_tag(t) == std::map<Tag, std::size_t>{{10, 27129}, {20, 3258}});
+    CHECK(t.num_facets() == 8260);
+    for (const char* name : {"example.1.node", "example.1.face"}) {
+        INFO(name);
+        auto u = read_volume(name);
+        require_identical(t, u);
+        CHECK(t.facet_nodes == u.facet_nodes);
+    }
+    auto m = read_volume("example.1.msh");  // written by gen_tetgen_msh.py with meshio
+    require_identical(t, m);
+    CHECK(t.points == m.points);
+    CHECK(t.facet_nodes == m.facet_nodes);
+    CHECK(t.facet_tag == m.facet_tag);
+}
+
+TEST_CASE("Abaqus: 3d_test_cube_two_materials.inp, ELSETs as regions", "[volume_formats][abaqus]") {
+    ReadReport r;
+    auto m = read_volume("3d_test_cube_two_materials.inp", &r);
+    CHECK(r.format == "abaqus");
+    CHECK(m.points.size() == 27);
+    CHECK(cells_per_type(m) == std::map<CellType, std::size_t>{{CellType::hex, 8}});
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{1, 5}, {2, 3}});
+    CHECK(m.region_names == std::map<Tag, std::string>{{1, "EB1"}, {2, "EB2"}});
+    CHECK(positive_cells(m, CellType::hex) == 8);
+    bool surface_noted = false;
+    for (const auto& n : r.notes) surface_noted = surface_noted || n.find("*SURFACE") != std::string::npos;
+    CHECK(surface_noted);
+}
+
+TEST_CASE("Abaqus: continuation lines, *ELSET lists and GENERATE, suffixed types, comments", "[volume_formats][abaqus]") {
+    // Two unit tets sharing face 2-3-4: tet 1 = (1,2,3,4), tet 2 = (5,2,4,3) with node 5 at (1,1,1).
+    // Element 1 is C3D4 written over two lines; element 2 is a C3D10M reduced to its 4 corners.
+    // *ELEMENT gives no ELSET: regions come from *ELSET (A: element 1 by GENERATE; B: element 2).
+    const char* text =
+        "** comment\n*Heading\n two tets\n*Node\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n5, 1, 1, 1\n"
+        "6, .5, 0, 0\n7, .5, .5, 0\n8, 0, .5, 0\n9, 0, 0, .5\n10, .5, 0, .5\n11, 0, .5, .5\n"
+        "*element, type=C3D4H\n1, 1, 2,\n 3, 4\n*ELEMENT, TYPE=C3D10M\n2, 5, 2, 4, 3, 6, 7, 8, 9, 10,\n11\n"
+        "*ELSET, ELSET=A, GENERATE\n1, 1, 1\n*Elset, elset=B\n2,\n";
+    std::string path = "/tmp/meshbrep_abaqus_test.inp";
+    { FILE* f = std::fopen(path.c_str(), "w"); REQUIRE(f); std::fputs(text, f); std::fclose(f); }
+    MeshInput in = read_mesh(path);
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    REQUIRE(m.num_cells() == 2);
+    CHECK(m.cell_tag[CellId(0)] == 1);
+    CHECK(m.cell_tag[CellId(1)] == 2);
+    CHECK(m.region_names == std::map<Tag, std::string>{{1, "A"}, {2, "B"}});
+    CHECK(m.cell_nodes[CellId(1)][0] == MeshVertexId(4));
+    CHECK(in.report.elements.at("tet10") == 1);
+    CHECK(in.report.elements.at("tet4") == 1);
+}

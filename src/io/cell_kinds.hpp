@@ -55,6 +55,18 @@ public:
 
     void reserve_points(std::uint64_t n) { mesh.points.reserve(static_cast<std::size_t>(n)); }
     void add_point(double x, double y, double z) { mesh.points.push_back({x, y, z}); }
+    // Room for n more cells of `corners` corners (n must already be bounded by the file size).
+    // Grows geometrically, so many small blocks stay linear.
+    void reserve_cells(std::uint64_t n, int corners = 4) {
+        grow(mesh.cell_type.raw(), static_cast<std::size_t>(n));
+        grow(mesh.cell_tag.raw(), static_cast<std::size_t>(n));
+        grow(mesh.cell_nodes.offsets(), static_cast<std::size_t>(n));
+        grow(mesh.cell_nodes.items(), static_cast<std::size_t>(n) * static_cast<std::size_t>(corners));
+    }
+    template <class V>
+    static void grow(V& v, std::size_t extra) {
+        if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
+    }
 
     // nodes: 0-based point indices, already checked against the points table.
     void add_cell(CellType t, const std::uint32_t* nodes, Tag tag) {
@@ -75,13 +87,20 @@ public:
         else if (k.cls == ElementClass::facet) add_facet(k.corners, nodes, tag);
         count(k);
     }
+    // Counted by name pointer (kind names are string literals): no string or map work per element.
     void count(const ElementKind& k, std::uint64_t n = 1) {
-        counts[k.name] += n;
-        if (k.cls == ElementClass::skipped) skipped[k.name] += n;
+        for (auto& f : fast_)
+            if (f.name == k.name) { f.n += n; return; }
+        fast_.push_back({k.name, k.cls == ElementClass::skipped, n});
     }
 
     // Moves the mesh and counts into a MeshInput; notes the skipped element kinds.
     MeshInput finish(std::string format, std::vector<std::string> notes = {}) {
+        for (const auto& f : fast_) {
+            counts[f.name] += f.n;
+            if (f.skipped) skipped[f.name] += f.n;
+        }
+        fast_.clear();
         MeshInput in;
         in.report.format = std::move(format);
         in.report.elements = std::move(counts);
@@ -92,6 +111,14 @@ public:
         in.mesh = std::move(mesh);
         return in;
     }
+
+private:
+    struct FastCount {
+        const char* name;
+        bool skipped;
+        std::uint64_t n;
+    };
+    std::vector<FastCount> fast_;
 };
 
 // Maps the node numbers used in a file (any int64, possibly sparse) to 0-based point positions.

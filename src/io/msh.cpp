@@ -388,6 +388,7 @@ private:
         std::uint32_t nodes[125];
         if (!binary_) {
             checked_count(n, 8, "number of elements", false);
+            b_.reserve_cells(n);
             for (std::uint64_t i = 0; i < n; ++i) {
                 auto id = sc_.integer("an element number");
                 auto type = sc_.integer("an element type");
@@ -423,23 +424,33 @@ private:
         }
         begin_binary();
         checked_count(n, 16, "number of elements", true);
+        b_.reserve_cells(n);  // bounded by the bytes left (16 per element at least)
         std::uint64_t done = 0;
-        std::vector<std::int32_t> rec;
+        std::int32_t last_type = -1;
+        ElementKind k;
+        std::int32_t rec[1 + 1000 + 125];
         while (done < n) {
-            std::int32_t type = ri32("$Elements"), count = ri32("$Elements"), ntags = ri32("$Elements");
+            need(12, "$Elements");
+            std::int32_t type = i32(), count = i32(), ntags = i32();
             if (count <= 0 || static_cast<std::uint64_t>(count) > n - done)
                 bin_fail("binary element block of " + std::to_string(count) + " elements does not fit the " + std::to_string(n) + " announced");
             if (ntags < 0 || ntags > 1000) bin_fail("binary element block: number of tags " + std::to_string(ntags) + " out of range");
-            ElementKind k = msh_kind(type);
-            if (k.nodes == 0) bin_fail("unsupported element type " + std::to_string(type) + " in binary $Elements (its node count is unknown)");
-            std::uint64_t per = 1 + static_cast<std::uint64_t>(ntags) + static_cast<std::uint64_t>(k.nodes);
+            if (type != last_type) {
+                k = msh_kind(type);
+                if (k.nodes == 0) bin_fail("unsupported element type " + std::to_string(type) + " in binary $Elements (its node count is unknown)");
+                last_type = type;
+            }
+            std::size_t per = 1 + static_cast<std::size_t>(ntags) + static_cast<std::size_t>(k.nodes);
             need(static_cast<std::uint64_t>(count) * per * 4, "$Elements");
-            rec.resize(static_cast<std::size_t>(per));
             for (std::int32_t e = 0; e < count; ++e) {
-                for (auto& r : rec) r = i32();
-                std::int64_t id = rec[0];
+                std::memcpy(rec, data_.data() + bp_, 4 * per);
+                bp_ += 4 * per;
+                if (swap_)
+                    for (std::size_t j = 0; j < per; ++j) rec[j] = static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(rec[j])));
+                const std::int32_t* refs = rec + 1 + ntags;
                 for (int j = 0; j < k.nodes; ++j) {
-                    auto ix = node_binary(rec[1 + ntags + j], id);
+                    auto ix = nodes_.find(refs[j]);
+                    if (ix == NodeMap::kNone) bin_fail("element " + std::to_string(rec[0]) + " references undefined node " + std::to_string(refs[j]));
                     if (j < k.corners) nodes[j] = ix;
                 }
                 Tag tag = ntags == 0 ? kNoTag : (rec[1] != 0 || ntags < 2) ? rec[1] : rec[2];
@@ -499,6 +510,7 @@ private:
                 if (k.nodes == 0) bin_fail("unsupported element type " + std::to_string(type) + " in binary $Elements (its node count is unknown)");
                 std::uint64_t per = 1 + static_cast<std::uint64_t>(k.nodes);
                 checked_count(n, per * 8, "number of elements in block", true);
+                if (k.cls == ElementClass::cell) b_.reserve_cells(n, k.corners);
                 for (std::uint64_t e = 0; e < n; ++e) {
                     auto id = static_cast<std::int64_t>(u64());
                     for (int j = 0; j < k.nodes; ++j) {
@@ -523,6 +535,7 @@ private:
                 b_.counts[type_name(type)] += n;
             } else {
                 checked_count(n, 2 * (1 + static_cast<std::uint64_t>(k.nodes)), "number of elements in block", false);
+                if (k.cls == ElementClass::cell) b_.reserve_cells(n, k.corners);
                 for (std::uint64_t e = 0; e < n; ++e) {
                     auto id = sc_.integer("an element tag");
                     for (int j = 0; j < k.nodes; ++j) {

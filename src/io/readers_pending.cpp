@@ -11,7 +11,5 @@ MESHBREP_PENDING(read_stl)
 MESHBREP_PENDING(read_obj)
 MESHBREP_PENDING(read_off)
 MESHBREP_PENDING(read_ply)
-MESHBREP_PENDING(read_abaqus)
-MESHBREP_PENDING(read_tetgen)
 
 }  // namespace meshbrep::io

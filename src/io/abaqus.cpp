@@ -1,0 +1,315 @@
+// Abaqus .inp reader: *NODE, *ELEMENT (C3D4/5/6/8/10/15/20 and suffixed variants; S3/S4-like
+// facets), *ELSET (lists, set names, GENERATE); element sets become region tags. O(file size).
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/cell_kinds.hpp"
+#include "io/readers.hpp"
+#include "io/scanner.hpp"
+
+namespace meshbrep::io {
+
+namespace {
+
+std::string upper(std::string_view s) {
+    std::string out(s);
+    for (auto& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return out;
+}
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    return s;
+}
+// Comma-separated fields of a data line (empty fields dropped; trailing comma -> continued).
+void split(std::string_view line, std::vector<std::string_view>& out, bool& continued) {
+    out.clear();
+    line = trim(line);
+    continued = !line.empty() && line.back() == ',';
+    std::size_t p = 0;
+    while (p <= line.size()) {
+        std::size_t q = line.find(',', p);
+        if (q == std::string_view::npos) q = line.size();
+        auto f = trim(line.substr(p, q - p));
+        if (!f.empty()) out.push_back(f);
+        p = q + 1;
+    }
+}
+
+// Abaqus element type -> kind. Suffix letters (R, H, M, I, T, P, ...) do not change the nodes.
+ElementKind abaqus_kind(const std::string& type) {
+    auto digits_after = [&](std::string_view prefix) -> int {
+        if (!std::string_view(type).starts_with(prefix)) return -1;
+        std::size_t p = prefix.size();
+        int n = 0, nd = 0;
+        while (p < type.size() && std::isdigit(static_cast<unsigned char>(type[p])) && nd < 4) n = n * 10 + (type[p++] - '0'), ++nd;
+        if (nd == 0) return -1;
+        while (p < type.size() && std::isalpha(static_cast<unsigned char>(type[p]))) ++p;
+        return p == type.size() ? n : -1;
+    };
+    int n = digits_after("C3D");
+    if (n < 0) n = digits_after("DC3D");
+    switch (n) {
+        case 4: return cell_kind(CellType::tet, 4, "tet4");
+        case 5: return cell_kind(CellType::pyramid, 5, "pyramid5");
+        case 6: return cell_kind(CellType::wedge, 6, "wedge6");
+        case 8: return cell_kind(CellType::hex, 8, "hex8");
+        case 10: return cell_kind(CellType::tet, 10, "tet10");
+        case 13: return cell_kind(CellType::pyramid, 13, "pyramid13");
+        case 15: return cell_kind(CellType::wedge, 15, "wedge15");
+        case 20: return cell_kind(CellType::hex, 20, "hex20");
+        case 27: return cell_kind(CellType::hex, 27, "hex27");
+        default: break;
+    }
+    for (const char* p : {"S", "M3D", "R3D", "SFM3D", "STRI", "SC", "DS"}) {
+        int m = digits_after(p);
+        if (m == 3) return facet_kind(3, 3, "tri3");
+        if (m == 4) return facet_kind(4, 4, "quad4");
+        if (m == 6) return facet_kind(3, 6, "tri6");
+        if (m == 8 && std::string_view(p) != "SC") return facet_kind(4, 8, "quad8");
+        if (m == 9) return facet_kind(4, 9, "quad9");
+    }
+    return {};
+}
+
+struct ElsetDef {
+    std::size_t set;  // set number (order of first appearance)
+    std::vector<std::int64_t> ids;
+    std::vector<std::size_t> subsets;
+    std::vector<std::array<std::int64_t, 3>> ranges;  // GENERATE start, end, step
+};
+
+}  // namespace
+
+MeshInput read_abaqus(const std::string& file, std::string_view data, const ReadOptions&) {
+    Scanner sc(file, data);
+    if (data.find_first_not_of(" \t\r\n") == std::string_view::npos) sc.fail("empty file (expected *NODE, *ELEMENT)");
+    VolumeBuilder b;
+    std::vector<std::string> notes;
+    NodeMap nodes;
+    std::vector<std::int64_t> node_refs;  // file node numbers of kept elements, resolved at the end
+    std::vector<std::uint64_t> elem_line;
+    struct Elem {
+        ElementKind kind;
+        std::int64_t id;
+        std::size_t first_ref;
+        std::int64_t elset;  // set of its *ELEMENT line, or -1
+    };
+    std::vector<Elem> elems;
+    std::vector<std::string> set_names;
+    std::map<std::string, std::size_t> set_index;
+    std::vector<ElsetDef> elsets;
+    std::map<std::string, std::uint64_t> ignored;
+    auto set_of = [&](const std::string& name) {
+        auto key = upper(name);
+        auto it = set_index.find(key);
+        if (it != set_index.end()) return it->second;
+        set_index[key] = set_names.size();
+        set_names.push_back(name);
+        return set_names.size() - 1;
+    };
+
+    enum class Mode { none, node, element, elset, skip } mode = Mode::none;
+    ElementKind kind;
+    std::string type_name;
+    std::int64_t cur_elset = -1;
+    bool generate = false;
+    std::vector<std::string_view> f;
+    bool continued = false;
+    std::vector<std::string_view> pending;  // element fields across continuation lines
+    std::uint64_t pending_line = 0;
+    std::uint32_t npoints = 0;
+    bool any_keyword = false;
+
+    auto finish_element = [&]() {
+        if (pending.empty()) return;
+        std::uint64_t line = pending_line;
+        if (kind.nodes == 0) {  // unsupported type: counted and skipped
+            b.counts[type_name]++;
+            b.skipped[type_name]++;
+            pending.clear();
+            return;
+        }
+        if (pending.size() != static_cast<std::size_t>(kind.nodes) + 1)
+            sc.fail_at(line, "element of type " + type_name + " has " + std::to_string(pending.size() - 1) + " nodes, expected " +
+                                 std::to_string(kind.nodes));
+        Elem e{kind, sc.parse_integer(pending[0], "an element number"), node_refs.size(), cur_elset};
+        for (int j = 0; j < kind.corners; ++j) node_refs.push_back(sc.parse_integer(pending[1 + static_cast<std::size_t>(j)], "a node number"));
+        for (std::size_t j = static_cast<std::size_t>(kind.corners) + 1; j < pending.size(); ++j) sc.parse_integer(pending[j], "a node number");
+        elems.push_back(e);
+        elem_line.push_back(line);
+        pending.clear();
+    };
+
+    std::uint64_t next_line = 1;
+    while (sc.remaining() > 0) {
+        sc.seek(sc.pos(), next_line);
+        std::uint64_t line = next_line;
+        std::string_view l = trim(sc.rest_of_line());
+        next_line = sc.line();
+        sc.seek(sc.pos(), line);  // numbers parsed below report this line
+        if (l.empty() || l.starts_with("**")) continue;
+        if (l[0] == '*') {
+            if (mode == Mode::element) {
+                if (!pending.empty()) sc.fail_at(pending_line, "element continues past the end of its *ELEMENT block");
+            }
+            any_keyword = true;
+            split(l.substr(1), f, continued);
+            std::string kw = f.empty() ? std::string() : upper(f[0]);
+            std::map<std::string, std::string> params;
+            std::vector<std::string> flags;
+            for (std::size_t i = 1; i < f.size(); ++i) {
+                auto eq = f[i].find('=');
+                if (eq == std::string_view::npos) flags.push_back(upper(f[i]));
+                else params[upper(trim(f[i].substr(0, eq)))] = std::string(trim(f[i].substr(eq + 1)));
+            }
+            if (kw == "NODE") {
+                mode = Mode::node;
+            } else if (kw == "ELEMENT") {
+                mode = Mode::element;
+                if (!params.count("TYPE")) sc.fail_at(line, "*ELEMENT without TYPE=");
+                type_name = upper(params["TYPE"]);
+                kind = abaqus_kind(type_name);
+                if (kind.nodes == 0) notes.push_back("skipped elements of unsupported type " + type_name);
+                cur_elset = params.count("ELSET") ? static_cast<std::int64_t>(set_of(params["ELSET"])) : -1;
+            } else if (kw == "ELSET") {
+                if (!params.count("ELSET")) sc.fail_at(line, "*ELSET without ELSET=");
+                mode = Mode::elset;
+                generate = std::find(flags.begin(), flags.end(), "GENERATE") != flags.end();
+                std::size_t s = set_of(params["ELSET"]);
+                elsets.push_back(ElsetDef{s, {}, {}, {}});
+            } else if (kw == "INCLUDE") {
+                sc.fail_at(line, "*INCLUDE is not supported (merge the included file first)");
+            } else {
+                mode = Mode::skip;
+                ignored[kw.empty() ? std::string("*") : kw]++;
+            }
+            continue;
+        }
+        if (!any_keyword) sc.fail_at(line, "not an Abaqus input file (data before the first *KEYWORD)");
+        split(l, f, continued);
+        switch (mode) {
+            case Mode::node: {
+                if (f.size() < 3 || f.size() > 4) sc.fail_at(line, "a *NODE line needs: number, x, y[, z]");
+                auto id = sc.parse_integer(f[0], "a node number");
+                double x = sc.parse_real(f[1], "a coordinate"), y = sc.parse_real(f[2], "a coordinate");
+                double z = f.size() > 3 ? sc.parse_real(f[3], "a coordinate") : 0.0;
+                if (npoints == kMaxTableSize) sc.fail_at(line, "too many nodes");
+                nodes.add(id, npoints++);
+                b.add_point(x, y, z);
+                break;
+            }
+            case Mode::element: {
+                if (pending.empty()) pending_line = line;
+                pending.insert(pending.end(), f.begin(), f.end());
+                bool full = kind.nodes != 0 && pending.size() >= static_cast<std::size_t>(kind.nodes) + 1;
+                if (!continued || full) {
+                    if (pending.size() > static_cast<std::size_t>(kind.nodes) + 1 && kind.nodes != 0)
+                        sc.fail_at(pending_line, "element of type " + type_name + " has " + std::to_string(pending.size() - 1) +
+                                                     " nodes, expected " + std::to_string(kind.nodes));
+                    finish_element();
+                }
+                break;
+            }
+            case Mode::elset: {
+                auto& d = elsets.back();
+                if (generate) {
+                    if (f.size() < 2 || f.size() > 3) sc.fail_at(line, "*ELSET, GENERATE needs: first, last[, step]");
+                    std::int64_t a = sc.parse_integer(f[0], "a first element number"), e = sc.parse_integer(f[1], "a last element number");
+                    std::int64_t st = f.size() == 3 ? sc.parse_integer(f[2], "a step") : 1;
+                    if (st <= 0 || e < a) sc.fail_at(line, "*ELSET, GENERATE: empty or invalid range");
+                    d.ranges.push_back({a, e, st});
+                } else {
+                    for (auto t : f) {
+                        if (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '-' || t[0] == '+') d.ids.push_back(sc.parse_integer(t, "an element number"));
+                        else {
+                            auto it = set_index.find(upper(t));
+                            if (it == set_index.end()) sc.fail_at(line, "*ELSET refers to undefined set '" + Scanner::clip(t) + "'");
+                            d.subsets.push_back(it->second);
+                        }
+                    }
+                }
+                break;
+            }
+            case Mode::none:
+                sc.fail_at(line, "data line before any keyword");
+            case Mode::skip:
+                break;
+        }
+    }
+    if (!pending.empty()) sc.fail_at(pending_line, "element continues past the end of the file");
+    if (!any_keyword) sc.fail("not an Abaqus input file (no *KEYWORD lines)");
+    std::int64_t dup = 0;
+    if (!nodes.finalize(dup)) sc.fail_at(0, "node " + std::to_string(dup) + " defined twice");
+
+    // Element numbers -> positions, for *ELSET.
+    NodeMap elem_index;
+    elem_index.reserve(elems.size());
+    for (std::size_t i = 0; i < elems.size(); ++i) elem_index.add(elems[i].id, static_cast<std::uint32_t>(i));
+    if (!elem_index.finalize(dup)) sc.fail_at(0, "element " + std::to_string(dup) + " defined twice");
+
+    // Region set of each element: its *ELEMENT ELSET, else the first *ELSET (in file order) holding it.
+    std::vector<std::int64_t> region(elems.size(), -1);
+    for (std::size_t i = 0; i < elems.size(); ++i) region[i] = elems[i].elset;
+    std::vector<std::vector<std::uint32_t>> members(set_names.size());  // explicit members per set
+    for (std::size_t i = 0; i < elems.size(); ++i)
+        if (elems[i].elset >= 0) members[static_cast<std::size_t>(elems[i].elset)].push_back(static_cast<std::uint32_t>(i));
+    for (const auto& d : elsets) {
+        auto& m = members[d.set];
+        for (auto id : d.ids) {
+            auto ix = elem_index.find(id);
+            if (ix != NodeMap::kNone) m.push_back(ix);
+        }
+        for (auto s : d.subsets)
+            if (s != d.set) { auto copy = members[s]; m.insert(m.end(), copy.begin(), copy.end()); }
+        for (auto [a, e, st] : d.ranges) {
+            std::uint64_t count = static_cast<std::uint64_t>((e - a) / st) + 1;
+            if (count <= elems.size()) {
+                for (std::int64_t id = a; id <= e; id += st) {
+                    auto ix = elem_index.find(id);
+                    if (ix != NodeMap::kNone) m.push_back(ix);
+                }
+            } else {
+                for (std::size_t i = 0; i < elems.size(); ++i)
+                    if (elems[i].id >= a && elems[i].id <= e && (elems[i].id - a) % st == 0) m.push_back(static_cast<std::uint32_t>(i));
+            }
+        }
+        for (auto ix : m)
+            if (region[ix] < 0) region[ix] = static_cast<std::int64_t>(d.set);
+    }
+    // Tags 1, 2, ... for the sets used as regions, in order of first appearance.
+    std::vector<Tag> set_tag(set_names.size(), kNoTag);
+    {
+        std::vector<char> used(set_names.size(), 0);  // bit 1: by a cell, bit 2: by a facet
+        for (std::size_t i = 0; i < elems.size(); ++i)
+            if (region[i] >= 0) used[static_cast<std::size_t>(region[i])] |= elems[i].kind.cls == ElementClass::cell ? 1 : 2;
+        Tag next = 1;
+        for (std::size_t s = 0; s < set_names.size(); ++s)
+            if (used[s]) {
+                set_tag[s] = next++;
+                if (used[s] & 1) b.mesh.region_names[set_tag[s]] = set_names[s];
+                if (used[s] & 2) b.mesh.surface_names[set_tag[s]] = set_names[s];
+            }
+    }
+    std::uint32_t nv[27];
+    for (std::size_t i = 0; i < elems.size(); ++i) {
+        const Elem& e = elems[i];
+        for (int j = 0; j < e.kind.corners; ++j) {
+            auto ref = node_refs[e.first_ref + static_cast<std::size_t>(j)];
+            auto ix = nodes.find(ref);
+            if (ix == NodeMap::kNone)
+                sc.fail_at(elem_line[i], "element " + std::to_string(e.id) + " references undefined node " + std::to_string(ref));
+            nv[j] = ix;
+        }
+        Tag tag = region[i] >= 0 ? set_tag[static_cast<std::size_t>(region[i])] : kNoTag;
+        b.add(e.kind, nv, tag);
+    }
+    for (const auto& [kw, n] : ignored) notes.push_back("ignored *" + kw + " (" + std::to_string(n) + "x)");
+    return b.finish("abaqus", std::move(notes));
+}
+
+}  // namespace meshbrep::io

@@ -1,0 +1,45 @@
+// Read-speed benchmark (not a ctest test): bench_volume_read FILE [REPEATS]. Reports the time to
+// load (and gunzip) the file and the time to parse it, best of REPEATS, wall and CPU, in MB/s.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+#include "io/file_bytes.hpp"
+#include "io/readers.hpp"
+
+using namespace meshbrep;
+
+static double cpu_now() {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+static double wall_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+int main(int argc, char** argv) {
+    if (argc < 2) { std::fprintf(stderr, "usage: bench_volume_read FILE [REPEATS]\n"); return 2; }
+    std::string path = argv[1];
+    int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+    std::string ext = io::extension_of(path);
+    auto reader = ext == "msh" ? io::read_msh : ext == "vtu" ? io::read_vtu : ext == "vtk" ? io::read_vtk
+                : ext == "inp" ? io::read_abaqus : ext == "mesh" ? io::read_medit : io::read_tetgen;
+    double best_load[2] = {1e9, 1e9}, best_parse[2] = {1e9, 1e9};
+    std::size_t bytes = 0, cells = 0;
+    for (int r = 0; r < repeats; ++r) {
+        double w0 = wall_now(), c0 = cpu_now();
+        std::string data = io::load_file(path);
+        double w1 = wall_now(), c1 = cpu_now();
+        MeshInput in = reader(path, data, {});
+        double w2 = wall_now(), c2 = cpu_now();
+        bytes = data.size();
+        cells = std::get<VolumeMesh>(in.mesh).num_cells();
+        best_load[0] = std::min(best_load[0], w1 - w0), best_load[1] = std::min(best_load[1], c1 - c0);
+        best_parse[0] = std::min(best_parse[0], w2 - w1), best_parse[1] = std::min(best_parse[1], c2 - c1);
+    }
+    double mb = static_cast<double>(bytes) / 1e6;
+    std::printf("%s: %.1f MB, %zu cells\n  load: wall %.3f s, cpu %.3f s\n  parse: wall %.3f s (%.0f MB/s), cpu %.3f s (%.0f MB/s)\n",
+                path.c_str(), mb, cells, best_load[0], best_load[1], best_parse[0], mb / best_parse[0], best_parse[1],
+                mb / best_parse[1]);
+}
