@@ -32,6 +32,24 @@ void expect_error(const std::string& name, std::uint64_t line, const std::string
     CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
 }
 
+// Reads INPUT, expects IoError in file ERRFILE (a TetGen sibling may be the one at fault).
+void expect_error_in(const std::string& input, const std::string& errfile, std::uint64_t line, const std::string& what) {
+    INFO(input);
+    auto t0 = std::chrono::steady_clock::now();
+    try {
+        read_mesh(kBad + input);
+        FAIL("no error for " << input);
+    } catch (const IoError& e) {
+        std::string msg = e.what();
+        INFO(msg);
+        CHECK(e.file() == kBad + errfile);
+        CHECK(msg.find(kBad + errfile) == 0);
+        CHECK(e.line() == line);
+        CHECK(msg.find(what) != std::string::npos);
+    }
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 1.0);
+}
+
 }  // namespace
 
 TEST_CASE("bad MSH files fail with file, line and defect", "[volume_formats][bad][msh]") {
@@ -77,4 +95,64 @@ TEST_CASE("bad MFEM files fail with file, line and defect", "[volume_formats][ba
     expect_error("mfem_geometry.mesh", 8, "unknown MFEM geometry type 9");
     expect_error("mfem_curved.mesh", 11, "curved MFEM mesh");
     expect_error("mfem_inf.mesh", 15, "non-finite number '-inf'");
+}
+
+TEST_CASE("bad VTK legacy files fail with file, line and defect", "[volume_formats][bad][vtk]") {
+    expect_error_in("vtk_1e400.vtk", "vtk_1e400.vtk", 8, "number out of range: '1e400'");
+    expect_error_in("vtk_bin_truncated.vtk", "vtk_bin_truncated.vtk", 5, "12 binary values of 8 bytes do not fit the remaining 24 byte");
+    expect_error_in("vtk_cells_size.vtk", "vtk_cells_size.vtk", 10, "4000000000 values are more than the remaining 11 bytes can h");
+    expect_error_in("vtk_empty.vtk", "vtk_empty.vtk", 1, "empty file");
+    expect_error_in("vtk_garbage.vtk", "vtk_garbage.vtk", 3, "expected ASCII or BINARY, found '");
+    expect_error_in("vtk_huge_count.vtk", "vtk_huge_count.vtk", 5, "12000000000 values are more than the remaining 7 bytes can h");
+    expect_error_in("vtk_index_range.vtk", "vtk_index_range.vtk", 10, "cell 0: point index 7 out of range [0, 4)");
+    expect_error_in("vtk_nan.vtk", "vtk_nan.vtk", 7, "non-finite number 'nan'");
+    expect_error_in("vtk_polydata.vtk", "vtk_polydata.vtk", 4, "VTK dataset 'POLYDATA' is not supported");
+    expect_error_in("vtk_token.vtk", "vtk_token.vtk", 11, "expected an integer value, found 'two'");
+    expect_error_in("vtk_truncated.vtk", "vtk_truncated.vtk", 10, "5 values are more than the remaining 6 bytes can hold");
+    expect_error_in("vtk_type_count.vtk", "vtk_type_count.vtk", 10, "cell 0 of VTK type 12 has 4 nodes, expected 8");
+    expect_error_in("vtk_version.vtk", "vtk_version.vtk", 1, "unsupported VTK legacy version '9.9'");
+}
+
+TEST_CASE("bad VTU files fail with file, line and defect", "[volume_formats][bad][vtu]") {
+    expect_error_in("vtu_base64.vtu", "vtu_base64.vtu", 6, "DataArray 'Points': invalid base64 data");
+    expect_error_in("vtu_compressor.vtu", "vtu_compressor.vtu", 2, "unsupported compressor 'vtkLZ4DataCompressor'");
+    expect_error_in("vtu_count.vtu", "vtu_count.vtu", 6, "Points hold 4 points, NumberOfPoints says 4000000000");
+    expect_error_in("vtu_empty.vtu", "vtu_empty.vtu", 1, "empty file");
+    expect_error_in("vtu_garbage.vtu", "vtu_garbage.vtu", 1, "malformed attribute in XML tag <VTKFile>");
+    expect_error_in("vtu_header.vtu", "vtu_header.vtu", 6, "DataArray 'Points': header says 4294967295 bytes, only 4 pre");
+    expect_error_in("vtu_index_range.vtu", "vtu_index_range.vtu", 11, "cell 0: point index 9 out of range [0, 4)");
+    expect_error_in("vtu_nan.vtu", "vtu_nan.vtu", 7, "non-finite number 'NaN'");
+    expect_error_in("vtu_token.vtu", "vtu_token.vtu", 12, "expected an integer, found 'x'");
+    expect_error_in("vtu_truncated.vtu", "vtu_truncated.vtu", 14, "unterminated attribute value");
+    expect_error_in("vtu_type.vtu", "vtu_type.vtu", 6, "unsupported DataArray type 'Float128'");
+}
+
+TEST_CASE("bad TetGen files fail with file, line and defect", "[volume_formats][bad][tg]") {
+    expect_error_in("tg_empty.node", "tg_empty.node", 1, "empty .node file");
+    expect_error_in("tg_face.face", "tg_face.face", 2, "face 0: point index 4 out of range [0, 3]");
+    expect_error_in("tg_face.node", "tg_face.face", 2, "face 0: point index 4 out of range [0, 3]");
+    expect_error_in("tg_huge.node", "tg_huge.node", 1, "number of points 4000000000 is more than the remaining 9 byt");
+    expect_error_in("tg_nan.node", "tg_nan.node", 3, "non-finite number 'inf'");
+    expect_error_in("tg_npt.ele", "tg_npt.ele", 1, "nodes per tetrahedron must be 4 or 10, found 7");
+    expect_error_in("tg_npt.node", "tg_npt.ele", 1, "nodes per tetrahedron must be 4 or 10, found 7");
+    expect_error_in("tg_orphan.ele", "tg_orphan.ele", 0, "TetGen mesh needs its .node file");
+    expect_error_in("tg_range.ele", "tg_range.ele", 2, "tetrahedron 1: point index 5 out of range [1, 4]");
+    expect_error_in("tg_range.node", "tg_range.ele", 2, "tetrahedron 1: point index 5 out of range [1, 4]");
+    expect_error_in("tg_token.node", "tg_token.node", 3, "expected a coordinate, found 'zero'");
+    expect_error_in("tg_zero.ele", "tg_zero.ele", 2, "tetrahedron 1: point index 0 out of range [1, 4]");
+    expect_error_in("tg_zero.node", "tg_zero.ele", 2, "tetrahedron 1: point index 0 out of range [1, 4]");
+}
+
+TEST_CASE("bad Abaqus files fail with file, line and defect", "[volume_formats][bad][abq]") {
+    expect_error_in("abq_1e400.inp", "abq_1e400.inp", 3, "number out of range: '1e400'");
+    expect_error_in("abq_continued.inp", "abq_continued.inp", 7, "element continues past the end of the file");
+    expect_error_in("abq_empty.inp", "abq_empty.inp", 1, "empty file");
+    expect_error_in("abq_garbage.inp", "abq_garbage.inp", 1, "not an Abaqus input file");
+    expect_error_in("abq_include.inp", "abq_include.inp", 6, "*INCLUDE is not supported");
+    expect_error_in("abq_nan.inp", "abq_nan.inp", 3, "non-finite number 'nan'");
+    expect_error_in("abq_no_type.inp", "abq_no_type.inp", 6, "*ELEMENT without TYPE=");
+    expect_error_in("abq_node_count.inp", "abq_node_count.inp", 7, "element of type C3D8 has 4 nodes, expected 8");
+    expect_error_in("abq_token.inp", "abq_token.inp", 7, "expected a node number, found 'x'");
+    expect_error_in("abq_undefined_node.inp", "abq_undefined_node.inp", 7, "element 1 references undefined node 9");
+    expect_error_in("abq_unknown_set.inp", "abq_unknown_set.inp", 9, "*ELSET refers to undefined set 'NOSUCH'");
 }

@@ -130,11 +130,12 @@ private:
     // Reads N values (ASCII tokens or big-endian binary) into reals, or into ints when non-null.
     void values(VtkType t, std::uint64_t n, std::vector<double>& reals, std::vector<std::int64_t>* ints) {
         if (binary_) {
+            std::uint64_t line = sc_.line();
             sc_.skip_line();
             std::size_t p = sc_.pos();
             std::uint64_t left = data_.size() - p;
             if (n > left / static_cast<std::uint64_t>(t.bytes))
-                sc_.fail(std::to_string(n) + " binary values of " + std::to_string(t.bytes) + " bytes do not fit the remaining " +
+                sc_.fail_at(line, std::to_string(n) + " binary values of " + std::to_string(t.bytes) + " bytes do not fit the remaining " +
                          std::to_string(left) + " bytes");
             if (ints) ints->resize(static_cast<std::size_t>(n)); else reals.resize(static_cast<std::size_t>(n));
             const unsigned char* q = reinterpret_cast<const unsigned char*>(data_.data() + p);

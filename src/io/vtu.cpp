@@ -220,6 +220,7 @@ public:
                 ArrayRef r;
                 r.section = section;
                 r.name = std::string(t.attr("Name"));
+                if (r.name.empty()) r.name = section.empty() ? std::string("?") : section;
                 r.line = t.line;
                 r.type = vtu_type(t.attr("type"));
                 if (!r.type.bytes) fail(t.line, "unsupported DataArray type '" + Scanner::clip(t.attr("type")) + "'");

@@ -64,3 +64,73 @@ w("mfem_truncated.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n3\n0 0 0
 w("mfem_geometry.mesh", FH + "elements\n1\n1 9 0 1 2 3\n\n" + FV)                 # line 8
 w("mfem_curved.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n\nnodes\nFiniteElementSpace\n")  # line 11
 w("mfem_inf.mesh", FH + "elements\n1\n1 4 0 1 2 3\n\nvertices\n4\n3\n0 0 0\n1 0 0\n0 -inf 0\n0 0 1\n")  # line 15
+
+# --- VTK legacy ---
+VH = "# vtk DataFile Version 3.0\ntitle\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+VP = "POINTS 4 double\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+w("vtk_empty.vtk", "")
+w("vtk_garbage.vtk", b"# vtk DataFile Version 3.0\n" + bytes(range(256)) * 2)
+w("vtk_truncated.vtk", VH + VP + "CELLS 1 5\n4 0 1")                                   # line 11
+w("vtk_huge_count.vtk", VH + "POINTS 4000000000 double\n0 0 0\n")                     # line 5
+w("vtk_index_range.vtk", VH + VP + "CELLS 1 5\n4 0 1 2 7\nCELL_TYPES 1\n10\n")        # line 10
+w("vtk_nan.vtk", VH + "POINTS 4 double\n0 0 0\n1 nan 0\n0 1 0\n0 0 1\n")              # line 7
+w("vtk_1e400.vtk", VH + "POINTS 4 double\n0 0 0\n1 0 0\n0 1e400 0\n0 0 1\n")          # line 8
+w("vtk_token.vtk", VH + VP + "CELLS 1 5\n4 0 1 two 3\n")                              # line 11
+w("vtk_version.vtk", "# vtk DataFile Version 9.9\ntitle\nASCII\n")                    # line 1
+w("vtk_polydata.vtk", "# vtk DataFile Version 3.0\ntitle\nASCII\nDATASET POLYDATA\n")  # line 4
+w("vtk_type_count.vtk", VH + VP + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n12\n")         # line 10: hex with 4 nodes
+w("vtk_bin_truncated.vtk", b"# vtk DataFile Version 3.0\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+  + struct.pack(">3d", 0, 0, 0))                                                       # line 5
+w("vtk_cells_size.vtk", VH + VP + "CELLS 1 4000000000\n4 0 1 2 3\n")                  # line 10
+
+# --- VTU ---
+XH = '<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">\n<UnstructuredGrid>\n'
+def vtu(points, conn, offsets, types, fmt="ascii", extra="", npts=4, ncells=1):
+    return (XH + '<Piece NumberOfPoints="%d" NumberOfCells="%d">\n<Points>\n'
+            '<DataArray type="Float64" NumberOfComponents="3" format="%s">\n%s\n</DataArray>\n</Points>\n<Cells>\n'
+            '<DataArray type="Int64" Name="connectivity" format="ascii">\n%s\n</DataArray>\n'
+            '<DataArray type="Int64" Name="offsets" format="ascii">\n%s\n</DataArray>\n'
+            '<DataArray type="UInt8" Name="types" format="ascii">\n%s\n</DataArray>\n</Cells>\n%s'
+            '</Piece>\n</UnstructuredGrid>\n</VTKFile>\n' % (npts, ncells, fmt, points, conn, offsets, types, extra))
+P = "0 0 0 1 0 0 0 1 0 0 0 1"
+w("vtu_empty.vtu", "")
+w("vtu_garbage.vtu", b"<VTKFile UnstructuredGrid " + bytes(range(256)) * 2)
+w("vtu_truncated.vtu", vtu(P, "0 1 2 3", "4", "10")[:400])
+w("vtu_index_range.vtu", vtu(P, "0 1 2 9", "4", "10"))                    # line 11 (connectivity)
+w("vtu_nan.vtu", vtu("0 0 0 1 0 0 0 NaN 0 0 0 1", "0 1 2 3", "4", "10"))  # line 8
+w("vtu_token.vtu", vtu(P, "0 1 x 3", "4", "10"))                          # line 12
+w("vtu_count.vtu", vtu(P, "0 1 2 3", "4", "10", npts=4000000000))         # line 7: points mismatch
+w("vtu_base64.vtu", vtu("AAAA*AAA", "0 1 2 3", "4", "10", fmt="binary"))  # line 7
+w("vtu_header.vtu", vtu("/////wAAAAA=", "0 1 2 3", "4", "10", fmt="binary"))  # line 7: header 4294967295 bytes
+w("vtu_compressor.vtu", vtu(P, "0 1 2 3", "4", "10").replace('byte_order="LittleEndian"',
+  'byte_order="LittleEndian" compressor="vtkLZ4DataCompressor"'))         # line 2
+w("vtu_type.vtu", vtu(P, "0 1 2 3", "4", "10").replace('"Float64"', '"Float128"'))  # line 7
+
+# --- TetGen ---
+w("tg_empty.node", "")
+w("tg_range.node", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n")
+w("tg_range.ele", "1 4 0\n1 1 2 3 5\n")                                  # line 2: index 5
+w("tg_zero.node", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n")
+w("tg_zero.ele", "1 4 0\n1 0 1 2 3\n")                                   # line 2: index 0 in 1-based
+w("tg_huge.node", "4000000000 3 0 0\n1 0 0 0\n")                        # line 1
+w("tg_nan.node", "2 3 0 0\n1 0 0 0\n2 inf 0 0\n")                        # line 3
+w("tg_token.node", "2 3 0 0\n1 0 0 0\n2 1 zero 0\n")                     # line 3
+w("tg_orphan.ele", "1 4 0\n1 1 2 3 4\n")                                 # no tg_orphan.node
+w("tg_npt.node", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n")
+w("tg_npt.ele", "1 7 0\n1 1 2 3 4 1 1 1\n")                              # line 1
+w("tg_face.node", "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n")
+w("tg_face.face", "1 1\n0 0 1 4 7\n")                                    # line 2: index 4 in 0-based
+
+# --- Abaqus ---
+AN = "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n"
+w("abq_empty.inp", "")
+w("abq_undefined_node.inp", AN + "*ELEMENT, TYPE=C3D4, ELSET=A\n1, 1, 2, 3, 9\n")   # line 7
+w("abq_nan.inp", "*NODE\n1, 0, 0, 0\n2, nan, 0, 0\n")                             # line 3
+w("abq_1e400.inp", "*NODE\n1, 0, 0, 0\n2, 1e400, 0, 0\n")                         # line 3
+w("abq_token.inp", AN + "*ELEMENT, TYPE=C3D4\n1, 1, 2, x, 4\n")                   # line 7
+w("abq_no_type.inp", AN + "*ELEMENT, ELSET=A\n1, 1, 2, 3, 4\n")                   # line 6
+w("abq_node_count.inp", AN + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4\n")              # line 7
+w("abq_unknown_set.inp", AN + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 4\n*ELSET, ELSET=B\nNOSUCH\n")  # line 9
+w("abq_include.inp", AN + "*INCLUDE, INPUT=other.inp\n")                          # line 6
+w("abq_garbage.inp", bytes(range(1, 256)) * 3)
+w("abq_continued.inp", AN + "*ELEMENT, TYPE=C3D4\n1, 1, 2,\n")                    # line 7
