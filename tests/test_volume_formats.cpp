@@ -369,3 +369,17 @@ TEST_CASE("Abaqus: continuation lines, *ELSET lists and GENERATE, suffixed types
     CHECK(in.report.elements.at("tet10") == 1);
     CHECK(in.report.elements.at("tet4") == 1);
 }
+
+TEST_CASE("MSH 4.1 binary: as1-tu-203_assembly.msh, 5 named physical volumes over 18 entities", "[volume_formats][msh]") {
+    ReadReport r;
+    auto m = read_volume("as1-tu-203_assembly.msh", &r);
+    CHECK(r.format == "msh-4.1-binary");
+    CHECK(m.points.size() == 11888);
+    CHECK(m.num_cells() == 43924);
+    auto tags = cells_per_tag(m);
+    REQUIRE(tags.size() == 5);
+    CHECK(tags.begin()->first == 1);
+    CHECK(tags.rbegin()->first == 5);
+    CHECK(m.region_names == std::map<Tag, std::string>{
+                                {1, "Rod"}, {2, "Nuts and bolts"}, {3, "Left bracket"}, {4, "Right bracket"}, {5, "Plate"}});
+}
