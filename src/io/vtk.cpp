@@ -103,7 +103,8 @@ public:
             } else if (kw == "SCALARS" || kw == "FIELD" || kw == "VECTORS" || kw == "NORMALS" || kw == "TENSORS" ||
                        kw == "TEXTURE_COORDINATES" || kw == "COLOR_SCALARS" || kw == "LOOKUP_TABLE" ||
                        kw == "GLOBAL_IDS" || kw == "PEDIGREE_IDS") {
-                read_attribute(kw, kw_line, data_mode, data_count, arrays);
+                if (data_mode == 0 && kw == "FIELD") read_attribute(kw, kw_line, 2, 0, arrays);  // dataset field data
+                else read_attribute(kw, kw_line, data_mode, data_count, arrays);
             } else if (kw == "METADATA") {
                 skip_metadata();
             } else {

@@ -211,12 +211,20 @@ public:
                 ncells = attr_count(t, "NumberOfCells");
                 continue;
             }
-            if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" || t.name == "PointData") {
+            if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" || t.name == "PointData" || t.name == "FieldData") {
                 if (t.closing) section.clear();
                 else if (!t.self_closing) section = std::string(t.name);
                 continue;
             }
             if (t.name == "DataArray" && !t.closing) {
+                if (section == "FieldData" || section == "PointData") {  // not needed: skip its content
+                    if (!t.self_closing) {
+                        std::size_t close = data_.find("</DataArray", t.end);
+                        if (close == std::string_view::npos) fail(t.line, "<DataArray> without </DataArray>");
+                        xml_.seek(close);
+                    }
+                    continue;
+                }
                 ArrayRef r;
                 r.section = section;
                 r.name = std::string(t.attr("Name"));
