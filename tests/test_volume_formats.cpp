@@ -9,6 +9,7 @@
 #include <vector>
 #include <string>
 
+#include "io/readers.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 
@@ -382,4 +383,38 @@ TEST_CASE("MSH 4.1 binary: as1-tu-203_assembly.msh, 5 named physical volumes ove
     CHECK(tags.rbegin()->first == 5);
     CHECK(m.region_names == std::map<Tag, std::string>{
                                 {1, "Rod"}, {2, "Nuts and bolts"}, {3, "Left bracket"}, {4, "Right bracket"}, {5, "Plate"}});
+}
+
+TEST_CASE("surface-only MSH gives a VolumeMesh without cells (reader level)", "[volume_formats][msh]") {
+    // two triangles of the unit square, physical surface 5; one line element (skipped, counted)
+    std::string text =
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n$EndNodes\n"
+        "$Elements\n3\n1 1 2 0 1 10 20\n2 2 2 5 1 10 20 30\n3 2 2 5 1 10 30 40\n$EndElements\n";
+    MeshInput in = io::read_msh("square.msh", text, {});
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    CHECK(m.num_cells() == 0);
+    CHECK(facets_per_tag(m) == std::map<Tag, std::size_t>{{5, 2}});
+    CHECK(m.facet_nodes[FacetId(1)][2] == MeshVertexId(3));  // node 40 is the 4th point (sparse tags mapped)
+    CHECK(in.report.elements.at("line2") == 1);
+}
+
+TEST_CASE("VTK/VTU: dataset field data, point data and extra arrays are skipped", "[volume_formats][vtk][vtu]") {
+    std::string vtk =
+        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nFIELD FieldData 1\nTIME 1 1 double\n0.5\n"
+        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\nPOINT_DATA 4\n"
+        "SCALARS p float\nLOOKUP_TABLE default\n1 2 3 4\nCELL_DATA 1\nSCALARS q float 1\nLOOKUP_TABLE default\n0.5\n"
+        "FIELD f 1\nmat 1 1 int\n7\n";
+    MeshInput a = io::read_vtk("a.vtk", vtk, {});
+    CHECK(std::get<VolumeMesh>(a.mesh).cell_tag[CellId(0)] == 7);  // first integer array (q is float)
+    std::string vtu =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n<UnstructuredGrid>\n"
+        "<FieldData><DataArray type=\"String\" Name=\"s\" format=\"ascii\">65 0</DataArray></FieldData>\n"
+        "<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<PointData><DataArray type=\"Float32\" Name=\"p\">1 2 3 4"
+        "</DataArray></PointData>\n<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\">0 0 0 1 0 0 0 1 0 0 0 1"
+        "</DataArray></Points>\n<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3</DataArray>"
+        "<DataArray type=\"Int32\" Name=\"offsets\">4</DataArray><DataArray type=\"UInt8\" Name=\"types\">10</DataArray>"
+        "</Cells>\n<CellData><DataArray type=\"Int32\" Name=\"material\">3</DataArray></CellData>\n</Piece>\n"
+        "</UnstructuredGrid>\n</VTKFile>\n";
+    MeshInput b = io::read_vtu("b.vtu", vtu, {});
+    CHECK(std::get<VolumeMesh>(b.mesh).cell_tag[CellId(0)] == 3);
 }
