@@ -103,7 +103,8 @@ public:
             } else if (kw == "SCALARS" || kw == "FIELD" || kw == "VECTORS" || kw == "NORMALS" || kw == "TENSORS" ||
                        kw == "TEXTURE_COORDINATES" || kw == "COLOR_SCALARS" || kw == "LOOKUP_TABLE" ||
                        kw == "GLOBAL_IDS" || kw == "PEDIGREE_IDS") {
-                read_attribute(kw, kw_line, data_mode, data_count, arrays);
+                if (data_mode == 0 && kw == "FIELD") read_attribute(kw, kw_line, 2, 0, arrays);  // dataset field data
+                else read_attribute(kw, kw_line, data_mode, data_count, arrays);
             } else if (kw == "METADATA") {
                 skip_metadata();
             } else {
@@ -130,11 +131,12 @@ private:
     // Reads N values (ASCII tokens or big-endian binary) into reals, or into ints when non-null.
     void values(VtkType t, std::uint64_t n, std::vector<double>& reals, std::vector<std::int64_t>* ints) {
         if (binary_) {
+            std::uint64_t line = sc_.line();
             sc_.skip_line();
             std::size_t p = sc_.pos();
             std::uint64_t left = data_.size() - p;
             if (n > left / static_cast<std::uint64_t>(t.bytes))
-                sc_.fail(std::to_string(n) + " binary values of " + std::to_string(t.bytes) + " bytes do not fit the remaining " +
+                sc_.fail_at(line, std::to_string(n) + " binary values of " + std::to_string(t.bytes) + " bytes do not fit the remaining " +
                          std::to_string(left) + " bytes");
             if (ints) ints->resize(static_cast<std::size_t>(n)); else reals.resize(static_cast<std::size_t>(n));
             const unsigned char* q = reinterpret_cast<const unsigned char*>(data_.data() + p);
