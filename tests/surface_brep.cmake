@@ -9,3 +9,21 @@ meshbrep_add_test(test_faces test_faces.cpp $<TARGET_OBJECTS:meshbrep_test_suppo
 meshbrep_add_test(test_loops test_loops.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
 meshbrep_add_test(test_verify test_verify.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
 meshbrep_add_test(test_extract test_extract.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
+meshbrep_add_test(test_extract_files test_extract_files.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
+
+# meshbrep extract end to end.
+add_test(NAME cli_extract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/extract_cli.sh ${MESHBREP_CLI_EXE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_extract)
+
+# CAD truth: faces and edges of every case from both surface STLs, at the case's crease angle.
+file(GLOB cad_truth_cases LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/*)
+foreach(case IN LISTS cad_truth_cases)
+  foreach(stl surface surface_oriented)
+    set(dir ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case})
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/${stl}.stl AND EXISTS ${dir}/truth.json)
+      add_test(NAME cad_truth_faces_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cad_truth_faces.py
+        ${MESHBREP_CLI_EXE} ${dir} ${stl}.stl ${CMAKE_CURRENT_BINARY_DIR}/cad_truth)
+    endif()
+  endforeach()
+endforeach()

@@ -74,7 +74,7 @@ TEST_CASE("json: the BRep JSON has every field DESIGN.md lists, ids as positions
     CHECK(j["schema_version"] == 1);
     CHECK(j["options"]["crease_deg"] == 30.0);
     CHECK(j["options"]["corner_deg"] == 45.0);
-    CHECK(j["summary"] == nlohmann::json{{"tv", 2}, {"te", 2}, {"tl", 4}, {"tf", 3}, {"ts", 0}, {"tr", 0}});
+    CHECK(j["summary"] == nlohmann::json{{"tv", 2}, {"te", 2}, {"tl", 4}, {"tf", 3}, {"ts", 1}, {"tr", 1}});
     CHECK(j["notes"][0] == "a \"quoted\" note");
     CHECK(j["mesh"]["vertices"].size() == m.num_vertices());
     for (std::uint32_t v = 0; v < m.num_vertices(); ++v)
@@ -94,13 +94,17 @@ TEST_CASE("json: the BRep JSON has every field DESIGN.md lists, ids as positions
         CHECK((l["uses"][0]["orientation"] == "same" || l["uses"][0]["orientation"] == "reversed"));
     }
     REQUIRE(j["faces"].size() == 3);
-    for (const auto& f : j["faces"]) {
+    for (const auto& f : j["faces"]) {  // built outward: the cylinder's region is behind every TF
         CHECK(f["front_region"].is_null());
-        CHECK(f["back_region"].is_null());
+        CHECK(f["back_region"] == 0);
         CHECK(f["surface_tag"].is_null());
     }
-    CHECK(j["shells"].is_array());
-    CHECK(j["regions"].is_array());
+    REQUIRE(j["shells"].size() == 1);
+    CHECK(j["shells"][0]["region"] == 0);
+    CHECK(j["shells"][0]["uses"].size() == 3);
+    REQUIRE(j["regions"].size() == 1);
+    CHECK(j["regions"][0]["tag"].is_null());
+    CHECK(j["regions"][0]["shells"] == nlohmann::json::array({0}));
 }
 
 TEST_CASE("json: writing to an impossible path is an IoError", "[json]") {

@@ -11,11 +11,8 @@ TEST_CASE("faces: a subdivided box has its 6 sides as TFs, whatever the crease b
     const double crease = GENERATE(1.0, 30.0, 89.0);
     auto r = extract_surface(test::box(4, 3, 2, {2, 1.5, 1}), test::options(crease));
     REQUIRE(r.verify.ok());
-    CHECK(summary(r.brep) == Summary{.tv = 8, .te = 12, .tl = 6, .tf = 6});
-    for (std::uint32_t f = 0; f < 6; ++f) {
-        CHECK(r.brep.face_loops.row_size(FaceId(f)) == 1);
-        CHECK(r.brep.face_regions[FaceId(f)] == RegionPair{});  // sides unknown
-    }
+    CHECK(summary(r.brep) == Summary{.tv = 8, .te = 12, .tl = 6, .tf = 6, .ts = 1, .tr = 1});
+    for (std::uint32_t f = 0; f < 6; ++f) CHECK(r.brep.face_loops.row_size(FaceId(f)) == 1);
     // TF ids follow the smallest MF id: TF 0 holds MF 0, and the first MFs of the TFs ascend.
     for (std::uint32_t f = 1; f < 6; ++f)
         CHECK(r.brep.face_mesh_faces[FaceId(f - 1)][0] < r.brep.face_mesh_faces[FaceId(f)][0]);
@@ -25,7 +22,7 @@ TEST_CASE("faces: a subdivided box has its 6 sides as TFs, whatever the crease b
 TEST_CASE("faces: above the box's 90-degree dihedral the whole box is one TF", "[faces]") {
     auto r = extract_surface(test::box(2, 2, 2), test::options(91));
     REQUIRE(r.verify.ok());
-    CHECK(summary(r.brep) == Summary{.tf = 1});
+    CHECK(summary(r.brep) == Summary{.tf = 1, .ts = 1, .tr = 1});
 }
 
 TEST_CASE("faces: cylinder with caps: 3 TF, 2 cycle TEs with one TV each, 4 TL", "[faces]") {
@@ -33,7 +30,7 @@ TEST_CASE("faces: cylinder with caps: 3 TF, 2 cycle TEs with one TV each, 4 TL",
     // each rim is a cycle of degree-2 MVs turning by 15 degrees: one TE, one TV at its smallest MV.
     auto r = extract_surface(test::cylinder(24, 3));
     REQUIRE(r.verify.ok());
-    CHECK(summary(r.brep) == Summary{.tv = 2, .te = 2, .tl = 4, .tf = 3});
+    CHECK(summary(r.brep) == Summary{.tv = 2, .te = 2, .tl = 4, .tf = 3, .ts = 1, .tr = 1});
     for (std::uint32_t e = 0; e < 2; ++e) {
         const auto ends = r.brep.edge_ends[EdgeId(e)];
         CHECK(ends[0] == ends[1]);
@@ -48,10 +45,10 @@ TEST_CASE("faces: cylinder with caps: 3 TF, 2 cycle TEs with one TV each, 4 TL",
 TEST_CASE("faces: sphere and torus are single TFs with no loop", "[faces]") {
     auto s = extract_surface(test::sphere(8, 16));
     REQUIRE(s.verify.ok());
-    CHECK(summary(s.brep) == Summary{.tf = 1});
+    CHECK(summary(s.brep) == Summary{.tf = 1, .ts = 1, .tr = 1});
     auto t = extract_surface(test::torus(24, 16));
     REQUIRE(t.verify.ok());
-    CHECK(summary(t.brep) == Summary{.tf = 1});
+    CHECK(summary(t.brep) == Summary{.tf = 1, .ts = 1, .tr = 1});
     CHECK(t.brep.face_loops.row_size(FaceId(0)) == 0);
 }
 
@@ -71,12 +68,12 @@ TEST_CASE("faces: a surface-tag change bounds TFs even on a flat surface", "[fac
     SurfaceMesh m = test::make_mesh(p, t);
     auto plain = extract_surface(m);
     REQUIRE(plain.verify.ok());
-    CHECK(summary(plain.brep) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});  // a rectangle
+    CHECK(test::faces_edges(plain.brep) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});  // a rectangle
     for (int f = 0; f < 8; ++f) m.surface_tag.push_back(f < 4 ? 1 : 2);
     auto tagged = extract_surface(m);
     REQUIRE(tagged.verify.ok());
     // two rectangles sharing the segment 2-7: TVs at the 4 corners and at 2 and 7 (3 bounding MEs)
-    CHECK(summary(tagged.brep) == Summary{.tv = 6, .te = 7, .tl = 2, .tf = 2});
+    CHECK(test::faces_edges(tagged.brep) == Summary{.tv = 6, .te = 7, .tl = 2, .tf = 2});
     CHECK(tagged.brep.face_surface_tag[FaceId(0)] == 1);
     CHECK(tagged.brep.face_surface_tag[FaceId(1)] == 2);
 }
@@ -93,7 +90,7 @@ TEST_CASE("faces: a region-pair change bounds TFs; face_regions comes from the s
     REQUIRE(r.verify.ok());
     CHECK(summary(r.brep).tf == 2);
     // the square rim of the x=0 side (8 MEs) turns by 90 degrees at the 4 box corners: 4 TVs, 4 TEs
-    CHECK(summary(r.brep) == Summary{.tv = 4, .te = 4, .tl = 2, .tf = 2});
+    CHECK(test::faces_edges(r.brep) == Summary{.tv = 4, .te = 4, .tl = 2, .tf = 2});
     int with_front = 0;
     for (std::uint32_t f = 0; f < 2; ++f) with_front += r.brep.face_regions[FaceId(f)].front == RegionId(1);
     CHECK(with_front == 1);
@@ -109,7 +106,7 @@ TEST_CASE("faces: a non-manifold edge bounds all its TFs (three fins on one edge
     // each fin is a TF bounded by the shared TE 0-1 and a two-ME sheet TE bent at its far corner (90ish deg):
     // TVs 0 and 1 (3 TEs meet: degree 4 over all bounding MEs) + the 3 tips (corners) = 5;
     // TEs: the shared edge + 2 per fin = 7
-    CHECK(summary(r.brep) == Summary{.tv = 5, .te = 7, .tl = 3, .tf = 3});
+    CHECK(test::faces_edges(r.brep) == Summary{.tv = 5, .te = 7, .tl = 3, .tf = 3});
 }
 
 TEST_CASE("faces: same partition and counts for any triangle order, orientation and placement", "[faces][property]") {
@@ -138,4 +135,5 @@ TEST_CASE("faces: degenerate triangles neither glue creases nor split faces", "[
     auto r = extract_surface(m);
     REQUIRE(r.verify.ok());
     CHECK(summary(r.brep).tf == 2);  // A (with the sliver) and B
+    CHECK(r.brep.mesh_face_face[MeshFaceId(2)] == r.brep.mesh_face_face[MeshFaceId(0)]);
 }

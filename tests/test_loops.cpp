@@ -51,7 +51,7 @@ TEST_CASE("loops: Moebius strip in regular order: one TF cut by one forced TE us
     REQUIRE(r.verify.ok());
     const Brep& b = r.brep;
     CHECK_FALSE(b.orientable);
-    CHECK(summary(b) == Summary{.tv = 2, .te = 3, .tl = 1, .tf = 1});
+    CHECK(test::faces_edges(b) == Summary{.tv = 2, .te = 3, .tl = 1, .tf = 1});
     // the loop: boundary, cut, boundary, cut; the cut (the TE with one ME) is used twice, same way (Fig. 2)
     EdgeId cut;
     for (std::uint32_t e = 0; e < 3; ++e)
@@ -84,7 +84,7 @@ TEST_CASE("loops: twisted ring: 1 TV, 1 TE, 1 TF, one TL using the TE both ways"
     REQUIRE(r.verify.ok());
     const Brep& b = r.brep;
     CHECK(b.orientable);
-    CHECK(summary(b) == Summary{.tv = 1, .te = 1, .tl = 1, .tf = 1});
+    CHECK(summary(b) == Summary{.tv = 1, .te = 1, .tl = 1, .tf = 1, .ts = 1, .tr = 1});  // a closed solid
     CHECK(b.edge_chain.row_size(EdgeId(0)) == 4 * 24 + 1);
     const auto n = test::uses_of(b, LoopId(0), EdgeId(0));
     CHECK(n[0] == 1);
@@ -99,7 +99,7 @@ TEST_CASE("loops: spiral of Fig. 3: one TE used three times in one loop", "[loop
     auto r = extract_surface(test::spiral(3, 16, 3), test::options(180));
     REQUIRE(r.verify.ok());
     const Brep& b = r.brep;
-    CHECK(summary(b) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});
+    CHECK(test::faces_edges(b) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});
     CHECK(b.loop_uses.row_size(LoopId(0)) == 6);
     int axis_uses = 0;
     for (std::uint32_t e = 0; e < 4; ++e) {
@@ -115,7 +115,7 @@ TEST_CASE("loops: spiral of Fig. 3: one TE used three times in one loop", "[loop
     // and with 5 turns, 5 uses: "one could continue wrapping the spiral ad infinitum"
     auto r5 = extract_surface(test::spiral(5, 16, 3), test::options(180));
     REQUIRE(r5.verify.ok());
-    CHECK(summary(r5.brep) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});
+    CHECK(test::faces_edges(r5.brep) == Summary{.tv = 4, .te = 4, .tl = 1, .tf = 1});
     CHECK(r5.brep.loop_uses.row_size(LoopId(0)) == 8);
 }
 
@@ -137,7 +137,7 @@ TEST_CASE("loops: a square with a square hole has two loops; touching at a TV, o
     };
     auto hole = extract_surface(test::make_mesh(p, grid(1, 3, 1, 3)));
     REQUIRE(hole.verify.ok());
-    CHECK(summary(hole.brep) == Summary{.tv = 8, .te = 8, .tl = 2, .tf = 1});
+    CHECK(test::faces_edges(hole.brep) == Summary{.tv = 8, .te = 8, .tl = 2, .tf = 1});
     // hole in the corner 2x2 block [2,4]x[2,4] minus... use a hole [1,2]x[1,2] plus [2,3]x[2,3]: two
     // squares touching at MV (2,2), which has 4 bounding MEs: one boundary with a pinch, one TL
     auto pinch = grid(1, 2, 1, 2);
@@ -150,5 +150,5 @@ TEST_CASE("loops: a square with a square hole has two loops; touching at a TV, o
     auto r = extract_surface(test::make_mesh(p, both));
     REQUIRE(r.verify.ok());
     // outer square: 4 corners; holes: corners at (1,1),(2,1),(1,2) and (3,2),(2,3),(3,3) and the pinch (2,2)
-    CHECK(summary(r.brep) == Summary{.tv = 11, .te = 12, .tl = 2, .tf = 1});
+    CHECK(test::faces_edges(r.brep) == Summary{.tv = 11, .te = 12, .tl = 2, .tf = 1});
 }

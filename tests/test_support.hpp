@@ -68,6 +68,24 @@ inline ExtractOptions options(double crease_deg, double corner_deg = 45) {
     return o;
 }
 
+// TV, TE, TL, TF counts only (shells and regions are another stage's).
+inline Summary faces_edges(const Brep& b) {
+    Summary s = summary(b);
+    s.ts = s.tr = 0;
+    return s;
+}
+
 std::string data_path(const std::string& relative);  // MESHBREP_TEST_DATA / relative
 
 }  // namespace meshbrep::test
+
+#include <catch2/catch.hpp>
+namespace Catch {
+template <>
+struct StringMaker<meshbrep::Summary> {
+    static std::string convert(const meshbrep::Summary& s) {
+        return "{tv " + std::to_string(s.tv) + ", te " + std::to_string(s.te) + ", tl " + std::to_string(s.tl) + ", tf " +
+               std::to_string(s.tf) + ", ts " + std::to_string(s.ts) + ", tr " + std::to_string(s.tr) + "}";
+    }
+};
+}  // namespace Catch

@@ -87,7 +87,13 @@ TEST_CASE("verify: a TV that is not a TE end, or missing classification, is caug
 
 TEST_CASE("verify: inconsistent shells and regions are caught", "[verify]") {
     Brep b = good_cube();
-    // one shell using every TF's front, bounding region 0; region 0 lists it
+    // replace the shells and regions by one shell using every TF's front, bounding region 0
+    b.shell_uses.clear();
+    b.shell_region.clear();
+    b.shell_checks.clear();
+    b.region_shells.clear();
+    b.region_tag.clear();
+    b.region_volume.clear();
     std::vector<FaceUse> uses;
     for (std::uint32_t f = 0; f < b.num_faces(); ++f) uses.push_back({FaceId(f), false});
     b.shell_uses.push_row(uses);
