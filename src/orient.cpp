@@ -34,7 +34,8 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
                 const MeshEdgeId e = edges.face_edges[f][k];
                 if (edges.face_count(e) != 2) continue;  // sheet or non-manifold: stop
                 const MeshFaceId o = detail::across(edges, e, f);
-                const bool compatible = compatibly_oriented(mesh, edges, e, f, o);
+                // compatible: O runs along the side the other way round
+                const bool compatible = detail::traverses(mesh, o, detail::side_tail(mesh, f, k), detail::side_head(mesh, f, k)) == -1;
                 if (!visited[o.value]) {
                     if (!compatible) {
                         if constexpr (flip) {
@@ -62,9 +63,8 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
 }  // namespace
 
 bool compatibly_oriented(const SurfaceMesh& mesh, const MeshEdges& edges, MeshEdgeId e, MeshFaceId a, MeshFaceId b) {
-    const int ka = detail::side_of(edges, a, e), kb = detail::side_of(edges, b, e);
-    if (ka < 0 || kb < 0) return false;
-    return detail::side_tail(mesh, a, ka) != detail::side_tail(mesh, b, kb);
+    const auto& ends = edges.ends[e];
+    return detail::traverses(mesh, a, ends[0], ends[1]) * detail::traverses(mesh, b, ends[0], ends[1]) == -1;
 }
 
 OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges) { return flood(mesh, edges); }

@@ -19,6 +19,15 @@ inline int side_of(const MeshEdges& edges, MeshFaceId f, MeshEdgeId e) {
 inline MeshVertexId side_tail(const SurfaceMesh& mesh, MeshFaceId f, int k) { return mesh.triangles[f][k]; }
 inline MeshVertexId side_head(const SurfaceMesh& mesh, MeshFaceId f, int k) { return mesh.triangles[f][(k + 1) % 3]; }
 
+// +1 when MF f runs from U to V along one of its sides, -1 when from V to U, 0 when U-V is no side.
+// Reads only the triangle (one cache line), which keeps the floods over shuffled input cheap.
+inline int traverses(const SurfaceMesh& mesh, MeshFaceId f, MeshVertexId u, MeshVertexId v) {
+    const auto& t = mesh.triangles[f];
+    const int k = t[0] == u ? 0 : t[1] == u ? 1 : t[2] == u ? 2 : -1;
+    if (k < 0) return 0;
+    return t[(k + 1) % 3] == v ? 1 : t[(k + 2) % 3] == v ? -1 : 0;
+}
+
 // The other MF of a manifold ME (exactly two MFs).
 inline MeshFaceId across(const MeshEdges& edges, MeshEdgeId e, MeshFaceId f) {
     const auto fs = edges.faces[e];
