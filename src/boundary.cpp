@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "meshbrep/errors.hpp"
+#include "union_find.hpp"
 
 namespace meshbrep {
 namespace {
@@ -74,20 +75,6 @@ void sort4(std::uint32_t* k, int n) {
         if (k[1] > k[2]) std::swap(k[1], k[2]);
     }
 }
-
-struct UnionFind {
-    std::vector<std::uint32_t> parent;
-    explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-    std::uint32_t find(std::uint32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-};
 
 Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 Point cross(const Point& a, const Point& b) {
