@@ -2,6 +2,7 @@
 // (§3), TF (§4), TE/TV (§5), TL (§6), shells and regions (§7), verify (§9), each stage timed.
 #include "meshbrep/extract.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -14,6 +15,7 @@
 #include "meshbrep/loops.hpp"
 #include "meshbrep/orient.hpp"
 #include "meshbrep/regions.hpp"
+#include "meshbrep/shell_checks.hpp"
 
 namespace meshbrep {
 
@@ -141,7 +143,17 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
     VolumeBoundary boundary = extract_boundary(mesh);
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
-    return run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+    result = run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+    // cross-check: each region's volume from its cells against the one its shells enclose
+    for (std::uint32_t r = 0; r < result.brep.num_regions(); ++r) {
+        const double cells = result.brep.region_volume[RegionId(r)];
+        const double shells = region_volume_from_shells(result.brep, RegionId(r));
+        if (std::abs(cells - shells) > 1e-9 * std::max(std::abs(cells), std::abs(shells)))
+            result.notes.push_back("regions: TR " + std::to_string(r) + " has volume " + std::to_string(cells) +
+                                   " from its cells but its shells enclose " + std::to_string(shells) +
+                                   " (overlapping or tangled cells?)");
+    }
+    return result;
 }
 
 }  // namespace meshbrep
