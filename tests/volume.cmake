@@ -4,3 +4,10 @@ meshbrep_add_test(test_boundary test_boundary.cpp)
 meshbrep_add_test(test_regions_known test_regions_known.cpp)
 meshbrep_add_test(test_volume_report test_volume_report.cpp ${PROJECT_SOURCE_DIR}/src/cli/brep_report.cpp)
 meshbrep_add_test(test_volume_real test_volume_real.cpp)
+# Every cad-truth case from volume.msh and volume.mesh passes check_brep.py --path volume.
+foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
+  add_test(NAME test_volume_cad_truth_${case}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_volume_cad_truth.sh ${MESHBREP_CLI_EXE} ${MESHBREP_PYTHON}
+      ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_brep.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case}
+      ${CMAKE_CURRENT_BINARY_DIR}/volume-cad-truth)
+endforeach()
