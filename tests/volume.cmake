@@ -11,3 +11,4 @@ foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
       ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_brep.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case}
       ${CMAKE_CURRENT_BINARY_DIR}/volume-cad-truth)
 endforeach()
+meshbrep_add_test(test_volume_extract test_volume_extract.cpp)
