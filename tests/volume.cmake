@@ -12,3 +12,8 @@ foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
       ${CMAKE_CURRENT_BINARY_DIR}/volume-cad-truth)
 endforeach()
 meshbrep_add_test(test_volume_extract test_volume_extract.cpp)
+# `meshbrep info` prints the summary box: t5 has 6 regions and 11 shells (5 inclusions, each bounding
+# its own region and the cube's).
+add_test(NAME test_volume_info_box
+  COMMAND sh -c "\"$1\" info \"$2\" | grep -q '^Totals: #tv .*, #ts 11, #tr 6$'" sh ${MESHBREP_CLI_EXE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/data/volume/t5.msh)

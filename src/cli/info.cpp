@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "cli/brep_report.hpp"
 #include "cli/commands.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/surface_from_soup.hpp"
@@ -100,6 +101,7 @@ void add_info_command(CLI::App& app) {
         std::string input;
         ReadOptions read;
         WeldOptions weld;
+        ExtractOptions extract;
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
@@ -108,6 +110,10 @@ void add_info_command(CLI::App& app) {
     cmd->add_option("--weld-tolerance", args->weld.tolerance,
                     "weld surface vertices closer than this fraction of the bounding-box diagonal (0: exact)")
         ->check(CLI::Range(0.0, 0.5));
+    cmd->add_option("--crease", args->extract.crease_deg, "crease angle of the BRep summary, degrees (default 30)")
+        ->check(CLI::Range(0.0, 180.0));
+    cmd->add_option("--corner", args->extract.corner_deg, "corner angle of the BRep summary, degrees (default 45)")
+        ->check(CLI::Range(0.0, 180.0));
     cmd->callback([args] {
         MeshInput in = read_mesh(args->input, args->read);
         print_read_report(in.report);
@@ -119,6 +125,8 @@ void add_info_command(CLI::App& app) {
         } else {
             print_volume_summary(std::get<VolumeMesh>(in.mesh));
         }
+        args->extract.weld = args->weld;
+        report_brep(std::cout, in, args->extract);  // the paper's summary box (§10.4)
     });
 }
 
