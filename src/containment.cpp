@@ -1,5 +1,6 @@
-// Ray-parity containment of shells (paper §7.2.2) with a CGAL AABB tree over the candidate triangles
-// and exact orientation predicates for every crossing. O(T log T) build, O(log T + hits) per ray.
+// Ray-parity containment of shells (paper §7.2.2): all rays of one round share a direction d, the
+// candidate triangles are binned on a 2D grid in the plane normal to d, and every crossing is decided
+// by exact orientation predicates (CGAL). O(T) per round, O(triangles in the ray's cell) per ray.
 #include "meshbrep/containment.hpp"
 
 #include <algorithm>
@@ -7,18 +8,13 @@
 #include <cstdint>
 #include <vector>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
 
 namespace meshbrep {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Triangles = std::vector<K::Triangle_3>;
-using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 K::Point_3 point(const Point& p) { return {p[0], p[1], p[2]}; }
 
@@ -43,15 +39,15 @@ std::array<double, 3> direction(std::uint64_t seed) {
 enum class Hit { none, crossing, touch };
 
 // Segment p -> q (q outside the bounding box of every triangle) against triangle abc, exactly.
-Hit classify(const K::Point_3& p, const K::Point_3& q, const K::Triangle_3& t) {
-    const auto& a = t.vertex(0);
-    const auto& b = t.vertex(1);
-    const auto& c = t.vertex(2);
+Hit classify(const K::Point_3& p, const K::Point_3& q, const K::Point_3& a, const K::Point_3& b,
+             const K::Point_3& c) {
     auto op = CGAL::orientation(a, b, c, p);
     auto oq = CGAL::orientation(a, b, c, q);
-    if (op == CGAL::ZERO) return Hit::touch;  // the origin lies in this triangle's plane (and the
-                                              // tree says the segment meets it): undecidable here
-    if (oq == CGAL::ZERO || op == oq) return Hit::none;  // q is outside every triangle's box
+    // An end in the triangle's plane (say a coplanar neighbour of the origin's MF): a touch only if
+    // the segment meets the triangle.
+    if (op == CGAL::ZERO || oq == CGAL::ZERO)
+        return CGAL::do_intersect(K::Segment_3(p, q), K::Triangle_3(a, b, c)) ? Hit::touch : Hit::none;
+    if (op == oq) return Hit::none;  // both ends on one side
     auto s1 = CGAL::orientation(p, q, a, b);
     auto s2 = CGAL::orientation(p, q, b, c);
     auto s3 = CGAL::orientation(p, q, c, a);
@@ -68,116 +64,146 @@ ContainmentResult shell_containment(const SurfaceMesh& mesh, const CsrList<Shell
                                     const CsrList<ShellId, RayOrigin>& origins) {
     ContainmentResult out;
     const std::size_t nshells = std::max(candidates.size(), origins.size());
-    // Distinct candidate MFs and, per MF, the candidate shells it belongs to (CSR by sorting pairs).
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (MF, shell)
-    pairs.reserve(candidates.items().size());
-    for (std::uint32_t s = 0; s < candidates.size(); ++s)
-        for (MeshFaceId f : candidates[ShellId(s)]) pairs.push_back({f.value, s});
-    std::sort(pairs.begin(), pairs.end());
-    std::vector<MeshFaceId> tri_face;
-    std::vector<std::uint32_t> owner_offset{0};
-    std::vector<std::uint32_t> owners;
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-        if (i > 0 && pairs[i].first == pairs[i - 1].first) {
-            if (pairs[i].second != pairs[i - 1].second) {
-                owners.push_back(pairs[i].second);
-                owner_offset.back() = static_cast<std::uint32_t>(owners.size());
-            }
-            continue;
-        }
-        tri_face.push_back(MeshFaceId(pairs[i].first));
-        owners.push_back(pairs[i].second);
-        owner_offset.push_back(static_cast<std::uint32_t>(owners.size()));
-    }
-    pairs.clear();
-    pairs.shrink_to_fit();
-
-    auto emit_empty = [&] {
-        for (std::size_t s = 0; s < nshells; ++s) out.containers.close_row();
-    };
-    if (tri_face.empty()) {
-        emit_empty();
-        return out;
-    }
-    Triangles tris;
-    tris.reserve(tri_face.size());
-    for (MeshFaceId f : tri_face) {
-        const auto& t = mesh.triangles[f];
-        tris.emplace_back(point(mesh.points[t[0]]), point(mesh.points[t[1]]), point(mesh.points[t[2]]));
-    }
-    Tree tree(tris.cbegin(), tris.cend());
-    tree.build();
     // A segment length that leaves the bounding box of every point from anywhere inside it.
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (const Point& p : mesh.points)
         for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                            (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
     const double length = 4.0 * diag + 1.0;
+    const double margin = 1e-9 * (diag + 1.0);  // binning slack, far above projection round-off
 
-    std::vector<std::uint8_t> parity(nshells, 0);
-    std::vector<std::uint32_t> touched;
-    std::vector<Tree::Primitive_id> hits;
-    constexpr int kMaxTries = 64;
-    for (std::uint32_t s = 0; s < nshells; ++s) {
-        const std::size_t norigins = s < origins.size() ? origins.row_size(ShellId(s)) : 0;
-        bool decided = false;
-        for (int attempt = 0; norigins > 0 && attempt < kMaxTries && !decided; ++attempt) {
-            const RayOrigin o = origins[ShellId(s)][static_cast<std::size_t>(attempt) % norigins];
-            const auto& t = mesh.triangles[o.face];
-            const Point& a = mesh.points[t[0]];
-            const Point& b = mesh.points[t[1]];
-            const Point& c = mesh.points[t[2]];
-            double u[3], v[3], n[3];
-            for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
-            n[0] = u[1] * v[2] - u[2] * v[1];
-            n[1] = u[2] * v[0] - u[0] * v[2];
-            n[2] = u[0] * v[1] - u[1] * v[0];
-            double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-            if (!(nn > 0)) continue;  // zero-area origin: try the next one
-            auto d = direction((std::uint64_t(s) << 8) + std::uint64_t(attempt));
-            double dn = (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) / nn;
-            if (std::abs(dn) < 0.05) continue;  // nearly in the triangle's plane: a new direction
-            if ((dn > 0) != o.front)
-                for (double& x : d) x = -x;
-            const Point p{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-            const K::Point_3 kp = point(p);
-            const K::Point_3 kq(p[0] + length * d[0], p[1] + length * d[1], p[2] + length * d[2]);
-            ++out.rays;
-            hits.clear();
-            tree.all_intersected_primitives(K::Segment_3(kp, kq), std::back_inserter(hits));
-            bool touch = false;
-            for (const auto& id : hits) {
-                const std::size_t i = static_cast<std::size_t>(id - tris.cbegin());
-                if (tri_face[i] == o.face) continue;
-                Hit h = classify(kp, kq, *id);
-                if (h == Hit::touch) {
-                    touch = true;
-                    break;
-                }
-                if (h == Hit::none) continue;
-                for (std::uint32_t k = owner_offset[i]; k < owner_offset[i + 1]; ++k) {
-                    std::uint32_t w = owners[k];
-                    if (w == s) continue;
-                    if (!(parity[w] & 2u)) {
-                        touched.push_back(w);
-                        parity[w] |= 2u;  // seen on this ray
-                    }
-                    parity[w] ^= 1u;
-                }
+    struct Pending {
+        std::uint32_t shell;
+        std::uint32_t next_origin;  // index in the shell's origins of the next one to try
+    };
+    struct Ray {
+        std::uint32_t pending;  // index in `pending`
+        MeshFaceId face;        // the origin's MF, ignored by its own ray
+        K::Point_3 p, q;
+        double u, v;            // p projected on the plane normal to the round's direction
+        bool touch = false;
+        std::vector<std::uint32_t> crossed;  // candidate shell of every crossing
+    };
+    std::vector<Pending> pending;
+    for (std::uint32_t s = 0; s < nshells; ++s)
+        if (s < origins.size() && origins.row_size(ShellId(s)) > 0) pending.push_back({s, 0});
+    std::vector<std::vector<ShellId>> found(nshells);
+    std::vector<Ray> rays;
+    std::vector<std::uint32_t> cell_offset, cell_items;
+    constexpr int kMaxRounds = 64;
+    for (int round = 0; round < kMaxRounds && !pending.empty(); ++round) {
+        // The round's direction d and a basis (e1, e2) of the plane normal to it.
+        const auto d = direction(0x5eedull + std::uint64_t(round));
+        const std::array<double, 3> t0 = std::abs(d[0]) < 0.6 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0};
+        std::array<double, 3> e1{d[1] * t0[2] - d[2] * t0[1], d[2] * t0[0] - d[0] * t0[2], d[0] * t0[1] - d[1] * t0[0]};
+        const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+        for (double& x : e1) x /= n1;
+        const std::array<double, 3> e2{d[1] * e1[2] - d[2] * e1[1], d[2] * e1[0] - d[0] * e1[2], d[0] * e1[1] - d[1] * e1[0]};
+        auto dot = [](const std::array<double, 3>& a, const Point& p) { return a[0] * p[0] + a[1] * p[1] + a[2] * p[2]; };
+
+        // One ray per pending shell: along +d or -d, to the region side of an origin MF that the
+        // direction does not graze (none: the shell waits for the next round's direction).
+        rays.clear();
+        std::vector<Pending> again;
+        for (std::uint32_t qi = 0; qi < pending.size(); ++qi) {
+            const Pending& q = pending[qi];
+            const auto row = origins[ShellId(q.shell)];
+            for (std::size_t tries = 0; tries < row.size(); ++tries) {
+                const RayOrigin o = row[(q.next_origin + tries) % row.size()];
+                const auto& t = mesh.triangles[o.face];
+                const Point& a = mesh.points[t[0]];
+                const Point& b = mesh.points[t[1]];
+                const Point& c = mesh.points[t[2]];
+                double u[3], v[3], n[3];
+                for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+                n[0] = u[1] * v[2] - u[2] * v[1];
+                n[1] = u[2] * v[0] - u[0] * v[2];
+                n[2] = u[0] * v[1] - u[1] * v[0];
+                const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                if (!(nn > 0)) continue;
+                const double dn = (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) / nn;
+                if (std::abs(dn) < 0.05) continue;
+                const double sign = (dn > 0) == o.front ? 1.0 : -1.0;
+                const Point p{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+                Ray r;
+                r.pending = qi;
+                r.face = o.face;
+                r.p = point(p);
+                r.q = K::Point_3(p[0] + sign * length * d[0], p[1] + sign * length * d[1], p[2] + sign * length * d[2]);
+                r.u = dot(e1, p);
+                r.v = dot(e2, p);
+                rays.push_back(std::move(r));
+                break;
             }
-            if (touch) {
-                ++out.recasts;
-            } else {
-                decided = true;
-                std::sort(touched.begin(), touched.end());
-                for (std::uint32_t w : touched)
-                    if (parity[w] & 1u) out.containers.push_item(ShellId(w));
-            }
-            for (std::uint32_t w : touched) parity[w] = 0;
-            touched.clear();
+            if (rays.empty() || rays.back().pending != qi) again.push_back(q);
         }
-        if (norigins > 0 && !decided) ++out.undecided;
+        out.rays += rays.size();
+
+        // The rays binned on a grid in the plane normal to d (few rays: few cells); then every
+        // candidate triangle, projected, meets the rays of the cells its box overlaps.
+        if (!rays.empty()) {
+            double ulo = INFINITY, uhi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
+            for (const Ray& r : rays) ulo = std::min(ulo, r.u), uhi = std::max(uhi, r.u), vlo = std::min(vlo, r.v), vhi = std::max(vhi, r.v);
+            const std::size_t g = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(double(rays.size())))));
+            const double cu = (uhi - ulo) / double(g) + margin, cv = (vhi - vlo) / double(g) + margin;
+            auto cell_u = [&](double x) { return static_cast<std::size_t>(std::clamp((x - ulo) / cu, 0.0, double(g - 1))); };
+            auto cell_v = [&](double x) { return static_cast<std::size_t>(std::clamp((x - vlo) / cv, 0.0, double(g - 1))); };
+            cell_offset.assign(g * g + 1, 0);
+            for (const Ray& r : rays) ++cell_offset[cell_u(r.u) * g + cell_v(r.v) + 1];
+            for (std::size_t c = 0; c < g * g; ++c) cell_offset[c + 1] += cell_offset[c];
+            cell_items.resize(rays.size());
+            {
+                std::vector<std::uint32_t> fill(cell_offset.begin(), cell_offset.end() - 1);
+                for (std::uint32_t i = 0; i < rays.size(); ++i) cell_items[fill[cell_u(rays[i].u) * g + cell_v(rays[i].v)]++] = i;
+            }
+            for (std::uint32_t s = 0; s < candidates.size(); ++s) {
+                for (MeshFaceId f : candidates[ShellId(s)]) {
+                    const auto& t = mesh.triangles[f];
+                    const Point& a = mesh.points[t[0]];
+                    const Point& b = mesh.points[t[1]];
+                    const Point& c = mesh.points[t[2]];
+                    const double ua = dot(e1, a), ub = dot(e1, b), uc = dot(e1, c);
+                    const double umin = std::min({ua, ub, uc}) - margin, umax = std::max({ua, ub, uc}) + margin;
+                    if (umax < ulo || umin > uhi) continue;
+                    const double va = dot(e2, a), vb = dot(e2, b), vc = dot(e2, c);
+                    const double vmin = std::min({va, vb, vc}) - margin, vmax = std::max({va, vb, vc}) + margin;
+                    if (vmax < vlo || vmin > vhi) continue;
+                    const std::size_t u0 = cell_u(umin), u1 = cell_u(umax), v0 = cell_v(vmin), v1 = cell_v(vmax);
+                    for (std::size_t x = u0; x <= u1; ++x)
+                        for (std::size_t y = v0; y <= v1; ++y)
+                            for (std::uint32_t k = cell_offset[x * g + y]; k < cell_offset[x * g + y + 1]; ++k) {
+                                Ray& r = rays[cell_items[k]];
+                                if (r.touch || r.face == f || r.u < umin || r.u > umax || r.v < vmin || r.v > vmax) continue;
+                                if (pending[r.pending].shell == s) continue;
+                                const Hit h = classify(r.p, r.q, point(a), point(b), point(c));
+                                if (h == Hit::touch) r.touch = true;
+                                else if (h == Hit::crossing) r.crossed.push_back(s);
+                            }
+                }
+            }
+        }
+        for (Ray& r : rays) {
+            Pending q = pending[r.pending];
+            if (r.touch) {
+                ++out.recasts;
+                ++q.next_origin;
+                again.push_back(q);
+                continue;
+            }
+            std::sort(r.crossed.begin(), r.crossed.end());
+            for (std::size_t i = 0; i < r.crossed.size();) {
+                std::size_t j = i;
+                while (j < r.crossed.size() && r.crossed[j] == r.crossed[i]) ++j;
+                if ((j - i) % 2 == 1) found[q.shell].push_back(ShellId(r.crossed[i]));
+                i = j;
+            }
+        }
+        pending.swap(again);
+    }
+    out.undecided = pending.size();
+    for (std::size_t s = 0; s < nshells; ++s) {
+        for (ShellId x : found[s]) out.containers.push_item(x);
         out.containers.close_row();
     }
     return out;

@@ -2,6 +2,7 @@
 // volume, the containment tree by ray parity, and one region per B shell with its voids and sheets.
 // O(#MF) plus the containment cost (containment.hpp) when more than one body could nest.
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -42,8 +43,18 @@ enum class Kind : int { bounded, unbounded, sheet, non_orientable };
 }  // namespace
 
 SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellOptions& options) {
+    // CPU time of this thread's process (the stages are single-threaded; wall time on a shared
+    // machine says more about the neighbours).
+    struct clock {
+        using time_point = std::clock_t;
+        static time_point now() { return std::clock(); }
+    };
+    auto since = [](clock::time_point t) { return double(std::clock() - t) / CLOCKS_PER_SEC; };
+    const auto t_start = clock::now();
     SurfaceRegionsReport report;
     SurfaceShells shells = make_shells_from_surface(brep);
+    report.seconds_shells = since(t_start);
+    const auto t_types = clock::now();
     const std::size_t ns = shells.uses.size();
     const std::size_t nf = brep.num_faces();
     report.shells_found = ns;
@@ -137,8 +148,10 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
         }
     }
     ContainmentResult tree;
+    const auto t_containment = clock::now();
     if (!trivial) {
         tree = shell_containment(brep.mesh, candidates, origins);
+        report.seconds_containment = since(t_containment);
         report.ray_recasts = tree.recasts;
         if (tree.undecided)
             report.notes.push_back(std::to_string(tree.undecided) +
@@ -214,7 +227,10 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
     }
     for (std::uint32_t r = 0; r < nregions; ++r)
         brep.region_volume.push_back(region_volume_from_shells(brep, RegionId(r)));
+    report.seconds_regions = since(t_types) - report.seconds_containment;
+    const auto t_checks = clock::now();
     check_shells(brep);
+    report.seconds_checks = since(t_checks);
 
     if (report.non_orientable)
         report.notes.push_back(std::to_string(report.non_orientable) +

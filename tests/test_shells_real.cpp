@@ -122,3 +122,35 @@ TEST_CASE("real surfaces: same regions for any triangle order and orientation", 
         }
     }
 }
+
+// Timing of the stages of this area on a big input (hidden; run with
+// MESHBREP_SHELLS_BENCH=FILE.stl test_shells_real "[.bench]").
+#include <ctime>
+#include <cstdlib>
+
+TEST_CASE("bench: shells and regions of a big closed surface", "[.bench]") {
+    const char* path = std::getenv("MESHBREP_SHELLS_BENCH");
+    if (!path) return;
+    struct clock {  // CPU time: the machine is shared
+        static std::clock_t now() { return std::clock(); }
+    };
+    auto t0 = clock::now();
+    Soup s = read_stl(path);
+    auto t1 = clock::now();
+    Brep b = brep_of(s);
+    auto t2 = clock::now();
+    Brep b2 = b;
+    auto t3 = clock::now();
+    auto shells = make_shells_from_surface(b2);
+    auto t4 = clock::now();
+    auto report = make_regions_from_surface_reported(b);
+    auto t5 = clock::now();
+    auto sec = [](std::clock_t a, std::clock_t z) { return double(z - a) / CLOCKS_PER_SEC; };
+    WARN("triangles " << b.mesh.num_triangles() << " read+weld " << sec(t0, t1) << " s, edges+orient+faces "
+                      << sec(t1, t2) << " s, MAKE_TS_G alone " << sec(t3, t4) << " s, make_regions_from_surface "
+                      << sec(t4, t5) << " s = shells " << report.seconds_shells << " + containment "
+                      << report.seconds_containment << " + types/regions/volumes " << report.seconds_regions
+                      << " + check_shells " << report.seconds_checks << " (" << report.ray_recasts
+                      << " recasts); shells " << shells.uses.size() << " ts " << b.num_shells() << " tr "
+                      << b.num_regions());
+}

@@ -1,8 +1,9 @@
 // Containment of shells (paper §7.2.2) by ray parity: a ray from a point beside a triangle of the
 // tested shell crosses each closed candidate surface an odd number of times exactly when the point
 // is inside it. Rays that touch an edge or a vertex, or lie in a triangle's plane, are cast again in
-// a new direction (exact predicates decide), so no crossing is ever miscounted.
-// O(T log T) to build an AABB tree over the T candidate triangles, then O(log T + hits) per ray.
+// a new direction (exact predicates decide), so no crossing is ever miscounted. The rays of one
+// round share a direction; the T candidate triangles are binned on a grid in the plane normal to it:
+// O(T) per round (one round unless a ray touches), O(triangles in the ray's cell) per ray.
 #pragma once
 
 #include <cstddef>

@@ -31,6 +31,9 @@ struct SurfaceRegionsReport {
     std::size_t ray_recasts = 0;          // containment rays cast again after touching an edge/vertex
     std::vector<MeshEdgeId> coplanar_edges;
     std::vector<std::string> notes;       // one line per finding
+    // CPU seconds: MAKE_TS_G with radial ordering, containment rays, the rest (types,
+    // regions, volumes), check_shells.
+    double seconds_shells = 0, seconds_containment = 0, seconds_regions = 0, seconds_checks = 0;
 };
 SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellOptions& options = {});
 
