@@ -60,6 +60,32 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
                 if (fi[a] == fj[b]) si[shared] = a, sj[shared] = b, ++shared;
         const auto& ti = tri[i];
         const auto& tj = tri[j];
+        // Floating-point filter: when the corners of j not shared with i lie clearly on one side of
+        // i's plane, the two meet at most in their shared corners / edge (a shared corner lies on
+        // the plane). The margin is far above the rounding error of the determinant.
+        if (shared >= 1) {
+            const Point& a = plc.points[fi[0]];
+            const Point& b = plc.points[fi[1]];
+            const Point& c = plc.points[fi[2]];
+            const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+            const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+            const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            int pos = 0, neg = 0, unsure = 0;
+            for (int k = 0; k < 3; ++k) {
+                bool is_shared = false;
+                for (int q = 0; q < shared; ++q) is_shared |= sj[q] == k;
+                if (is_shared) continue;
+                const Point& v = plc.points[fj[k]];
+                const double w[3] = {v[0] - a[0], v[1] - a[1], v[2] - a[2]};
+                const double d = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
+                const double bound = 1e-12 * nn * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+                if (d > bound) ++pos;
+                else if (d < -bound) ++neg;
+                else ++unsure;
+            }
+            if (!unsure && (pos == 0 || neg == 0)) return;
+        }
         bool hit = false;
         if (shared == 3) {
             hit = true;  // duplicate: reported separately too

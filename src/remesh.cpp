@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "meshbrep/errors.hpp"
@@ -20,6 +21,12 @@ V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+
+double cpu_now() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -38,9 +45,9 @@ bool valid_switch_chars(const std::string& s) {
     return true;
 }
 
-// Radius-edge ratio of a tet and its min / max dihedral angle (degrees).
+// Radius-edge ratio of a tet and the min / max cosine of its dihedral angles.
 struct TetQuality {
-    double radius_edge, min_dihedral, max_dihedral;
+    double radius_edge, min_cos, max_cos;
 };
 
 TetQuality tet_quality(const V3& a, const V3& b, const V3& c, const V3& d) {
@@ -54,18 +61,22 @@ TetQuality tet_quality(const V3& a, const V3& b, const V3& c, const V3& d) {
     const double R = norm(o);
     const V3 bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
     const double emin = std::sqrt(std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)}));
-    // Face normals (outward up to sign convention, consistent among themselves).
+    // Face normals, all outward (or all inward): the dihedral angle at an edge is pi minus the
+    // angle between the normals of its two faces.
     const V3 n[4] = {cross(bc, bd), cross(ad, ac), cross(ab, ad), cross(ac, ab)};  // opposite a, b, c, d
-    double dmin = 180, dmax = 0;
+    double inv[4];
+    for (int i = 0; i < 4; ++i) inv[i] = 1.0 / norm(n[i]);
+    double cmin = 1, cmax = -1;
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
-            const double cosv = -dot(n[i], n[j]) / (norm(n[i]) * norm(n[j]));
-            const double ang = std::acos(std::clamp(cosv, -1.0, 1.0)) * 180.0 / M_PI;
-            dmin = std::min(dmin, ang);
-            dmax = std::max(dmax, ang);
+            const double cosv = -dot(n[i], n[j]) * inv[i] * inv[j];
+            cmin = std::min(cmin, cosv);
+            cmax = std::max(cmax, cosv);
         }
-    return {R / emin, dmin, dmax};
+    return {R / emin, cmin, cmax};
 }
+
+double degrees_of(double cosv) { return std::acos(std::clamp(cosv, -1.0, 1.0)) * 180.0 / M_PI; }
 
 }  // namespace
 
@@ -91,14 +102,18 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
 
     RemeshResult result;
     auto& rep = result.report;
+    const double cpu0 = cpu_now();
     auto t0 = std::chrono::steady_clock::now();
     Plc plc = build_plc(brep, options.plc);
     rep.seconds_plc = seconds_since(t0);
+    rep.cpu_plc = cpu_now() - cpu0;
     rep.plc_facets = plc.facets.size();
     if (options.check) {
         t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_now();
         const PlcCheck check = check_plc(brep, plc);
         rep.seconds_check = seconds_since(t0);
+        rep.cpu_check = cpu_now() - c0;
         if (!check.ok()) throw InvalidInput("cannot remesh: " + check.summary());
         rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
     }
@@ -106,7 +121,10 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     // TetGen runs with one attribute per TR (TR index + 1), so that two TRs with one tag (disjoint
     // parts) stay apart; cells get the tags back below.
     for (auto& r : plc.regions) r.attribute = double(r.region.value) + 1;
+    double c1 = cpu_now();
     TetgenMesh tm = run_tetgen(plc, rep.switches);
+    rep.cpu_transfer = cpu_now() - c1;
+    c1 = cpu_now();
     rep.seconds_tetgen = tm.tetgen_seconds;
     rep.seconds_tetgen_total = tm.total_seconds;
 
@@ -157,6 +175,9 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     for (auto& r : plc.regions) r.attribute = region_attribute(brep, r.region);
     verify_remesh(brep, plc, !options.refine_surface, result);
     rep.seconds_verify = seconds_since(t0);
+    rep.cpu_verify = cpu_now() - c1;
+    rep.cpu_tetgen = tm.tetgen_cpu_seconds;
+    rep.cpu_around = cpu_now() - cpu0;
     return result;
 }
 
@@ -171,7 +192,7 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
 
     // 1. Positive volumes and quality.
     std::vector<double> rer(nt);
-    double dmin = 180, dmax = 0;
+    double cos_min = 1, cos_max = -1;
     std::size_t nonpositive = 0;
     std::uint32_t first_bad = 0;
     std::vector<double> reg_vol(brep.num_regions(), 0.0);
@@ -190,8 +211,8 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
         const TetQuality q = tet_quality(a, b, cc, d);
         rer[t] = q.radius_edge;
-        dmin = std::min(dmin, q.min_dihedral);
-        dmax = std::max(dmax, q.max_dihedral);
+        cos_min = std::min(cos_min, q.min_cos);
+        cos_max = std::max(cos_max, q.max_cos);
     }
     if (nonpositive)
         rep.problems.push_back(std::to_string(nonpositive) + " tets without positive volume (first: tet " +
@@ -204,8 +225,8 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         rep.median_radius_edge = *mid;
         rep.min_radius_edge = *std::min_element(rer.begin(), rer.end());
         rep.max_radius_edge = *std::max_element(rer.begin(), rer.end());
-        rep.min_dihedral = dmin;
-        rep.max_dihedral = dmax;
+        rep.min_dihedral = degrees_of(cos_max);
+        rep.max_dihedral = degrees_of(cos_min);
     }
 
     // 2. Region volumes against the BRep's (from its shells).
@@ -265,35 +286,59 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         if (a > b) std::swap(a, b);
         return std::array<std::uint32_t, 3>{a, b, c};
     };
-    struct FaceRec {
-        std::array<std::uint32_t, 3> key;
-        std::uint32_t owner;  // tet index, or (1<<31 | output triangle)
-        bool operator<(const FaceRec& o) const { return key != o.key ? key < o.key : owner < o.owner; }
-    };
-    std::vector<FaceRec> recs;
-    recs.reserve(4 * nt + nf);
+    // Records (face key, owner): owner = tet index, or 1<<31 | output triangle. Bucketed by the
+    // smallest corner (counting sort), then each small bucket sorted by the other two corners.
+    const std::size_t np = P.size();
+    std::vector<std::uint32_t> start(np + 1, 0);
     static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const auto& cn = m.cell_nodes.items();
+    auto sorted3 = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (a > b) std::swap(a, b);
+        if (b > c) std::swap(b, c);
+        if (a > b) std::swap(a, b);
+        return std::array<std::uint32_t, 3>{a, b, c};
+    };
     for (std::size_t t = 0; t < nt; ++t) {
-        const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
-        for (const auto& fc : kFace) recs.push_back({key3(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value), std::uint32_t(t)});
+        const MeshVertexId* c = cn.data() + 4 * t;
+        for (const auto& fc : kFace) ++start[std::min({c[fc[0]].value, c[fc[1]].value, c[fc[2]].value}) + 1];
     }
     for (std::size_t f = 0; f < nf; ++f) {
         const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
-        recs.push_back({key3(c[0].value, c[1].value, c[2].value), std::uint32_t(f) | 0x80000000u});
+        ++start[std::min({c[0].value, c[1].value, c[2].value}) + 1];
     }
-    std::sort(recs.begin(), recs.end());
+    for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> recs(start[np]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
+            const auto k = sorted3(a, b, c);
+            recs[fill[k[0]]++] = {std::uint64_t(k[1]) << 32 | k[2], owner};
+        };
+        for (std::size_t t = 0; t < nt; ++t) {
+            const MeshVertexId* c = cn.data() + 4 * t;
+            for (const auto& fc : kFace) put(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value, std::uint32_t(t));
+        }
+        for (std::size_t f = 0; f < nf; ++f) {
+            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+            put(c[0].value, c[1].value, c[2].value, std::uint32_t(f) | 0x80000000u);
+        }
+    }
+    for (std::size_t v = 0; v < np; ++v) std::sort(recs.begin() + start[v], recs.begin() + start[v + 1]);
     std::size_t overshared = 0, unmarked_boundary = 0, unmarked_interface = 0, stray_marked = 0, wrong_sides = 0,
                 duplicate_marked = 0;
     std::string first_wrong;
     auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
+    std::size_t bucket = 0;
     for (std::size_t i = 0; i < recs.size();) {
+        while (start[bucket + 1] <= i) ++bucket;
+        const std::size_t bucket_end = start[bucket + 1];
         std::size_t j = i;
         std::uint32_t tets[3];
         int ntet = 0, ntri = 0;
         std::uint32_t tri = 0;
-        while (j < recs.size() && recs[j].key == recs[i].key) {
-            if (recs[j].owner & 0x80000000u) tri = recs[j].owner & 0x7fffffffu, ++ntri;
-            else if (ntet < 3) tets[ntet++] = recs[j].owner;
+        while (j < bucket_end && recs[j].first == recs[i].first) {
+            if (recs[j].second & 0x80000000u) tri = recs[j].second & 0x7fffffffu, ++ntri;
+            else if (ntet < 3) tets[ntet++] = recs[j].second;
             else ++ntet;
             ++j;
         }

@@ -12,7 +12,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "meshbrep/errors.hpp"
@@ -26,7 +28,14 @@ struct Header {
     std::int32_t code = 0;
     std::uint64_t points = 0, tets = 0, attributes = 0, triangles = 0;
     double seconds = 0;
+    double cpu_seconds = 0;
 };
+
+double cpu_now() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 bool write_all(int fd, const void* data, std::size_t n) {
     const char* p = static_cast<const char*>(data);
@@ -121,7 +130,9 @@ std::string last_words(const std::string& log, int lines = 3) {
         std::vector<char> sw(quiet_off.begin(), quiet_off.end());
         sw.push_back('\0');
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_now();
         tetrahedralize(sw.data(), &in, &out);
+        h.cpu_seconds = cpu_now() - c0;
         h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         h.points = std::uint64_t(out.numberofpoints);
         h.tets = std::uint64_t(out.numberoftetrahedra);
@@ -135,8 +146,9 @@ std::string last_words(const std::string& log, int lines = 3) {
                         (h.attributes == 0 ||
                          write_all(fd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
                         write_all(fd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
-                        (out.trifacemarkerlist == nullptr ||
-                         write_all(fd, out.trifacemarkerlist, sizeof(int) * h.triangles));
+                        (out.trifacemarkerlist != nullptr
+                             ? write_all(fd, out.trifacemarkerlist, sizeof(int) * h.triangles)
+                             : write_all(fd, std::vector<int>(h.triangles, 0).data(), sizeof(int) * h.triangles));
         std::fflush(stdout);
         ::_exit(ok ? 0 : 3);
     } catch (int code) {
@@ -191,20 +203,52 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
     }
     ::close(fds[1]);
 
-    // Read everything the child sends, then reap it.
-    std::vector<char> buf;
-    {
-        std::vector<char> chunk(1 << 20);
-        for (;;) {
-            const ssize_t k = ::read(fds[0], chunk.data(), chunk.size());
+    // Read the header, then the arrays straight into their places.
+    auto read_exact = [&](void* dst, std::size_t n) {
+        char* p = static_cast<char*>(dst);
+        while (n > 0) {
+            const ssize_t k = ::read(fds[0], p, n);
             if (k < 0 && errno == EINTR) continue;
-            if (k <= 0) break;
-            buf.insert(buf.end(), chunk.data(), chunk.data() + k);
+            if (k <= 0) return false;
+            p += k;
+            n -= std::size_t(k);
+        }
+        return true;
+    };
+    TetgenMesh out;
+    Header h;
+    bool complete = false;
+    const bool have_header = read_exact(&h, sizeof h);
+    constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
+    if (have_header && h.status == 0 && h.points < kMax && h.tets < kMax && h.triangles < kMax && h.attributes < 64) {
+        out.points.resize(h.points);
+        out.tets.resize(h.tets);
+        out.triangles.resize(h.triangles);
+        out.triangle_marker.resize(h.triangles);
+        std::vector<double> attr(h.attributes * h.tets);
+        complete = read_exact(out.points.data(), sizeof(double) * 3 * h.points) &&
+                   read_exact(out.tets.data(), sizeof(std::uint32_t) * 4 * h.tets) &&
+                   read_exact(attr.data(), sizeof(double) * attr.size()) &&
+                   read_exact(out.triangles.data(), sizeof(std::uint32_t) * 3 * h.triangles) &&
+                   read_exact(out.triangle_marker.data(), sizeof(int) * h.triangles);
+        if (h.attributes == 1) out.tet_attribute = std::move(attr);
+        else {
+            out.tet_attribute.assign(h.tets, 0.0);
+            for (std::size_t t = 0; h.attributes > 0 && t < h.tets; ++t) out.tet_attribute[t] = attr[t * h.attributes];
         }
     }
     ::close(fds[0]);
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    if (complete) {
+        // The child is done; its exit (unmapping TetGen's memory) need not hold the caller up.
+        std::thread([pid] {
+            int st = 0;
+            while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+            }
+        }).detach();
+    } else {
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
     }
     std::string log;
     {
@@ -215,58 +259,22 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
         while ((k = std::fread(tmp, 1, sizeof tmp, log_file)) > 0) log.append(tmp, k);
         std::fclose(log_file);
     }
-    const std::string words = last_words(log);
-    auto with_words = [&](std::string what) { return words.empty() ? what : what + " (TetGen: " + words + ")"; };
-
-    Header h;
-    const bool have_header = buf.size() >= sizeof h;
-    if (have_header) std::memcpy(&h, buf.data(), sizeof h);
-    if (WIFSIGNALED(status)) {
-        const int sig = WTERMSIG(status);
-        throw TetgenError(-1, with_words("TetGen crashed (signal " + std::to_string(sig) + ", " +
-                                         strsignal(sig) + "; TetGen 1.5.0 also crashes this way when it stops on an error)"));
-    }
-    if (!have_header || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
-        throw TetgenError(-1, with_words("TetGen stopped without a result (exit status " +
+    if (!complete) {
+        const std::string words = last_words(log);
+        auto with_words = [&](std::string what) { return words.empty() ? what : what + " (TetGen: " + words + ")"; };
+        if (WIFSIGNALED(status)) {
+            const int sig = WTERMSIG(status);
+            throw TetgenError(-1, with_words("TetGen crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) +
+                                             "; TetGen 1.5.0 also crashes this way when it stops on an error)"));
+        }
+        if (have_header && h.status == 1) throw TetgenError(h.code, with_words(tetgen_reason(h.code)));
+        if (have_header && h.status == 2) throw TetgenError(-1, with_words("TetGen failed with an unknown exception"));
+        throw TetgenError(-1, with_words("TetGen stopped without a complete result (exit status " +
                                          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"));
-    if (h.status == 1) throw TetgenError(h.code, with_words(tetgen_reason(h.code)));
-    if (h.status == 2) throw TetgenError(-1, with_words("TetGen failed with an unknown exception"));
-
-    const std::size_t need = sizeof h + sizeof(double) * 3 * h.points + sizeof(int) * 4 * h.tets +
-                             sizeof(double) * h.attributes * h.tets + sizeof(int) * 3 * h.triangles;
-    if (buf.size() < need) throw TetgenError(-1, "TetGen's result arrived incomplete");
-    const bool have_markers = buf.size() >= need + sizeof(int) * h.triangles;
-
-    TetgenMesh out;
+    }
     out.log = std::move(log);
     out.tetgen_seconds = h.seconds;
-    const char* p = buf.data() + sizeof h;
-    out.points.resize(h.points);
-    for (std::size_t i = 0; i < h.points; ++i, p += 3 * sizeof(double)) std::memcpy(out.points[i].data(), p, 3 * sizeof(double));
-    out.tets.resize(h.tets);
-    std::vector<int> tmp(4 * h.tets);
-    std::memcpy(tmp.data(), p, tmp.size() * sizeof(int));
-    p += tmp.size() * sizeof(int);
-    for (std::size_t t = 0; t < h.tets; ++t) {
-        // TetGen's corner order already has positive right-handed volume (VTK/Gmsh order).
-        out.tets[t] = {std::uint32_t(tmp[4 * t]), std::uint32_t(tmp[4 * t + 1]), std::uint32_t(tmp[4 * t + 2]),
-                       std::uint32_t(tmp[4 * t + 3])};
-    }
-    out.tet_attribute.assign(h.tets, 0.0);
-    if (h.attributes > 0) {
-        std::vector<double> attr(h.attributes * h.tets);
-        std::memcpy(attr.data(), p, attr.size() * sizeof(double));
-        p += attr.size() * sizeof(double);
-        for (std::size_t t = 0; t < h.tets; ++t) out.tet_attribute[t] = attr[t * h.attributes];
-    }
-    tmp.resize(3 * h.triangles);
-    std::memcpy(tmp.data(), p, tmp.size() * sizeof(int));
-    p += tmp.size() * sizeof(int);
-    out.triangles.resize(h.triangles);
-    for (std::size_t f = 0; f < h.triangles; ++f)
-        out.triangles[f] = {std::uint32_t(tmp[3 * f]), std::uint32_t(tmp[3 * f + 1]), std::uint32_t(tmp[3 * f + 2])};
-    out.triangle_marker.assign(h.triangles, 0);
-    if (have_markers) std::memcpy(out.triangle_marker.data(), p, sizeof(int) * h.triangles);
+    out.tetgen_cpu_seconds = h.cpu_seconds;
     for (const auto& t : out.tets)
         for (auto v : t)
             if (v >= h.points) throw TetgenError(-1, "TetGen returned a tet with a vertex out of range");

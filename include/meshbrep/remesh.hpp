@@ -24,7 +24,8 @@ struct TetgenMesh {
     std::vector<std::array<std::uint32_t, 3>> triangles;  // faces on input facets
     std::vector<int> triangle_marker;                   // the facet marker (TF index + 1)
     std::vector<MeshVertexId> input_point;              // output point i < size: the PLC point (MV) it is
-    double tetgen_seconds = 0;   // inside tetrahedralize()
+    double tetgen_seconds = 0;   // inside tetrahedralize() (wall clock)
+    double tetgen_cpu_seconds = 0;  // the same in CPU time of the child
     double total_seconds = 0;    // fork, input, TetGen, transfer back
     std::string log;             // what TetGen printed
 };
@@ -64,6 +65,10 @@ struct RemeshReport {
     std::vector<std::string> notes;
     double seconds_plc = 0, seconds_check = 0, seconds_tetgen = 0, seconds_tetgen_total = 0,
            seconds_verify = 0;
+    // CPU time: TetGen's (in its child) and meshbrep's around it (this process during remesh();
+    // TetGen runs in the child, so all of it is "around").
+    double cpu_tetgen = 0, cpu_around = 0;
+    double cpu_plc = 0, cpu_check = 0, cpu_transfer = 0, cpu_verify = 0;  // parts of cpu_around
     bool ok() const { return problems.empty(); }
 };
 
