@@ -264,8 +264,11 @@ TEST_CASE("volume cells are written on their TRs; inner nodes in the volume bloc
             for (std::size_t i = 0; i < blk.rows.size(); ++i)
                 CHECK(blk.coords[i] == shuffled.points[MeshVertexId(std::uint32_t(blk.rows[i][0] - 1))]);
 
-        sc.surface_node.clear();  // identity no longer holds: refused, not written wrongly
-        CHECK_THROWS_AS(msh_text(model.brep, o), InvalidInput);
+        const std::string with_map = msh_text(model.brep, o);
+        sc.surface_node.clear();  // not the identity: found by coordinates, the same file
+        CHECK(msh_text(model.brep, o) == with_map);
+        shuffled.points.push_back(model.brep.mesh.points[MeshVertexId(0)]);  // two coincident nodes
+        CHECK_THROWS_AS(msh_text(model.brep, o), InvalidInput);       // ambiguous: refused
     }
 }
 

@@ -18,8 +18,8 @@ namespace meshbrep {
 struct VolumeCells {
     const VolumeMesh* mesh = nullptr;            // null: no volume cells (surface path)
     IdVector<CellId, RegionId> cell_region;      // the TR of every cell (all valid)
-    // Surface MV -> volume node. Empty: identity (the surface MV i is volume node i, checked by
-    // coordinates; InvalidInput when they differ).
+    // Surface MV -> volume node. Empty: found by coordinates (identity when the surface MV i is
+    // volume node i; InvalidInput when a surface point is no node or two coincident nodes).
     IdVector<MeshVertexId, MeshVertexId> surface_node;
 };
 

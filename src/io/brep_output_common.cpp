@@ -2,6 +2,7 @@
 // and the surface-MV -> output-node map of the writers. O(#MV + #MF + #cells).
 #include "io/brep_output_common.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "meshbrep/errors.hpp"
@@ -25,6 +26,40 @@ void check_rows(const Csr& csr, std::size_t rows, std::size_t limit, const char*
         require(v < limit, std::string(name) + " refers to " + std::to_string(v) + " of " +
                                std::to_string(limit));
     }
+}
+
+// Surface MV -> volume node with the same coordinates: the identity when it holds, else by
+// sorting both point sets (the surface of a volume copies its nodes' coordinates exactly).
+// O(n log n). A surface point missing from the volume, or matching two nodes, is refused.
+std::vector<std::uint32_t> match_by_coordinates(const SurfaceMesh& mesh, const VolumeMesh& vol) {
+    const std::size_t nmv = mesh.num_vertices(), nn = vol.points.size();
+    std::vector<std::uint32_t> map(nmv);
+    bool identity = nmv <= nn;
+    for (std::size_t m = 0; identity && m < nmv; ++m) {
+        identity = mesh.points[MeshVertexId(m)] == vol.points[MeshVertexId(m)];
+        map[m] = static_cast<std::uint32_t>(m);
+    }
+    if (identity) return map;
+    auto by_point = [](const auto& points) {
+        std::vector<std::uint32_t> order(points.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return points[MeshVertexId(a)] < points[MeshVertexId(b)];
+        });
+        return order;
+    };
+    const auto s = by_point(mesh.points), v = by_point(vol.points);
+    std::size_t j = 0;
+    for (std::uint32_t m : s) {
+        const Point& p = mesh.points[MeshVertexId(m)];
+        while (j < nn && vol.points[MeshVertexId(v[j])] < p) ++j;
+        require(j < nn && vol.points[MeshVertexId(v[j])] == p,
+                "surface vertex " + std::to_string(m) + " is no volume node: surface_node needed");
+        require(j + 1 == nn || vol.points[MeshVertexId(v[j + 1])] != p,
+                "surface vertex " + std::to_string(m) + " matches two coincident volume nodes: surface_node needed");
+        map[m] = v[j];
+    }
+    return map;
 }
 
 }  // namespace
@@ -67,13 +102,7 @@ OutputNodes output_nodes(const Brep& brep, const VolumeCells* volume) {
         require(vol.cell_nodes.row_size(CellId(c)) == static_cast<std::size_t>(corner_count(vol.cell_type[CellId(c)])),
                 "cell " + std::to_string(c) + " has the wrong number of corners");
     if (volume->surface_node.empty()) {
-        require(nmv <= out.count, "the surface has more vertices than the volume: surface_node needed");
-        for (std::size_t m = 0; m < nmv; ++m) {
-            require(mesh.points[MeshVertexId(m)] == vol.points[MeshVertexId(m)],
-                    "surface vertex " + std::to_string(m) + " is not volume node " + std::to_string(m) +
-                        ": surface_node needed");
-            out.surface_node[m] = static_cast<std::uint32_t>(m);
-        }
+        out.surface_node = match_by_coordinates(mesh, vol);
     } else {
         require(volume->surface_node.size() == nmv, "surface_node needs one node per surface vertex");
         for (std::size_t m = 0; m < nmv; ++m) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/brep_output_common.hpp"
+#include "io/cell_kinds.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/write_brep.hpp"
 
@@ -152,7 +153,7 @@ void write_vtu(std::ostream& out, const Brep& brep, const VtuOptions& options) {
             const auto corners = vol->cell_nodes[CellId(c)];
             const CellType type = vol->cell_type[CellId(c)];
             if (type == CellType::wedge) {
-                for (int k : {0, 2, 1, 3, 5, 4}) connectivity.push_back(corners[k].value);
+                for (int k : io::kVtkWedgeToGmsh) connectivity.push_back(corners[k].value);  // self-inverse
             } else {
                 for (MeshVertexId n : corners) connectivity.push_back(n.value);
             }
