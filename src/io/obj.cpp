@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "meshbrep/errors.hpp"
@@ -44,6 +45,11 @@ MeshInput read_obj(const std::string& file, std::string_view data, const ReadOpt
     Tag current = kNoTag;
     bool group_dirty = false;
     std::vector<ForwardRef> forward;
+    // Address space only (pages are touched as filled); vectors grow past it if needed.
+    reserve_huge(pts, data.size() / 16 + 1);
+    reserve_huge(soup.polygons.items(), data.size() / 4 + 1);
+    reserve_huge(soup.polygons.offsets(), data.size() / 12 + 2);
+    reserve_huge(tags, data.size() / 12 + 1);
     std::uint64_t faces = 0, triangles = 0, quads = 0, lines_skipped = 0, points_skipped = 0, other_skipped = 0;
     std::uint64_t texcoords = 0, normals = 0;
     auto rest_name = [&] {

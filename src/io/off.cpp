@@ -2,6 +2,7 @@
 // lines, polygons; per-vertex extras and per-face colours after the index list are ignored. O(bytes).
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "meshbrep/errors.hpp"
@@ -49,6 +50,9 @@ MeshInput read_off(const std::string& file, std::string_view data, const ReadOpt
     if (nf == 0) sc.fail_at(counts_line, "OFF without any face");
     PolygonSoup soup;
     auto& pts = soup.points.raw();
+    reserve_huge(pts, nv);
+    reserve_huge(soup.polygons.offsets(), nf + 1);
+    reserve_huge(soup.polygons.items(), 3 * nf);
     pts.resize(nv);
     for (std::uint64_t i = 0; i < nv; ++i) {
         if (sc.at_end()) sc.fail("unexpected end of file: vertex " + std::to_string(i) + " of " + std::to_string(nv));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "meshbrep/errors.hpp"
@@ -260,6 +261,7 @@ MeshInput read_ply(const std::string& file, std::string_view data, const ReadOpt
     for (const auto& e : elements) {
         if (&e == vertex) {
             auto& pts = soup.points.raw();
+            reserve_huge(pts, e.count);
             pts.resize(e.count);
             for (std::uint64_t i = 0; i < e.count; ++i)
                 for (const auto& p : e.props) {
@@ -273,6 +275,9 @@ MeshInput read_ply(const std::string& file, std::string_view data, const ReadOpt
                     }
                 }
         } else if (&e == face) {
+            reserve_huge(soup.polygons.offsets(), e.count + 1);
+            reserve_huge(soup.polygons.items(), 3 * e.count);
+            if (has_tag) reserve_huge(soup.polygon_tag.raw(), e.count);
             for (std::uint64_t f = 0; f < e.count; ++f) {
                 Tag tag = kNoTag;
                 for (const auto& p : e.props) {
