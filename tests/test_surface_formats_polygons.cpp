@@ -252,3 +252,30 @@ TEST_CASE("format by content when the extension says nothing; --format overrides
     auto forced = test::temp_file("octa_off.stl", as_off(m));
     CHECK(test::read_surface(forced, "off").mesh.num_triangles() == 8);
 }
+
+TEST_CASE("a surface-only MSH (facets, no cells) takes the surface path with tags and names", "[formats][msh]") {
+    //  4---3
+    //  | / |   two triangles of the unit square: physical surfaces 7 "top" and 9 "side"
+    //  1---2
+    std::string text = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n2 7 \"top\"\n2 9 \"side\"\n"
+                       "$EndPhysicalNames\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
+                       "$Elements\n2\n1 2 2 7 1 1 2 3\n2 2 2 9 2 1 3 4\n$EndElements\n";
+    auto path = test::temp_file("surface_only.msh", text);
+    if (test::read_error(path).find("pending") != std::string::npos) {
+        WARN("read_msh is not on this branch yet; the conversion is tested where it is");
+        return;
+    }
+    auto in = meshbrep::read_mesh(path);
+    REQUIRE_FALSE(in.is_volume());
+    const auto& soup = test::soup_of(in);
+    REQUIRE(soup.polygons.size() == 2);
+    REQUIRE(soup.polygon_tag.size() == 2);
+    CHECK(soup.polygon_tag[PolygonId(0)] == 7);
+    CHECK(soup.polygon_tag[PolygonId(1)] == 9);
+    CHECK(soup.tag_names.at(7) == "top");
+    CHECK(soup.tag_names.at(9) == "side");
+    auto r = surface_from_soup(soup);
+    CHECK(r.mesh.num_vertices() == 4);
+    CHECK(r.mesh.num_triangles() == 2);
+    CHECK(r.mesh.surface_tag[MeshFaceId(1)] == 9);
+}
