@@ -14,6 +14,7 @@
 #include "meshbrep/loops.hpp"
 #include "meshbrep/orient.hpp"
 #include "meshbrep/regions.hpp"
+#include "meshbrep/surface_shells.hpp"
 
 namespace meshbrep {
 
@@ -100,7 +101,8 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
         }
         make_regions_known(brep, tags, volumes);
     } else {
-        make_regions_from_surface(brep, {.group_levels = options.group_levels});
+        SurfaceRegionsReport shells = make_regions_from_surface_reported(brep, {.group_levels = options.group_levels});
+        for (const std::string& n : shells.notes) result.notes.push_back("shells: " + n);
     }
     clock.lap("regions");
 

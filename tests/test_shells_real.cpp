@@ -1,11 +1,14 @@
-// Shells and regions of real surfaces (tests/data/shells, provenance in SOURCES.md): nested
-// spheres, disjoint bodies, embedded sheets, a Klein bottle and an open terrain.
+// Shells and regions of real surfaces (tests/data/shells, provenance in SOURCES.md) through the
+// whole surface path (read_mesh, extract_soup): nested spheres, disjoint bodies, embedded sheets, a
+// Klein bottle and an open terrain.
 #include <catch2/catch.hpp>
 
 #include "meshbrep/regions.hpp"
 #include "meshbrep/shell_checks.hpp"
 #include "meshbrep/surface_shells.hpp"
-#include "shell_loaders.hpp"
+#include "meshbrep/extract.hpp"
+#include "meshbrep/read.hpp"
+#include "shell_fixtures.hpp"
 
 using namespace meshbrep;
 using namespace shells_test;
@@ -19,10 +22,48 @@ struct Outcome {
     SurfaceRegionsReport report;
 };
 
-Outcome run(const Soup& s, ShellOptions o = {}) {
-    Outcome out{brep_of(s), {}};
+PolygonSoup load(const std::string& name) {
+    return std::get<PolygonSoup>(read_mesh(data + name).mesh);
+}
+
+// The soup's triangle list as a fixture Soup (for scrambling), and back.
+Soup as_fixture(const PolygonSoup& p) {
+    Soup s;
+    for (const Point& x : p.points) s.points.push_back(x);
+    for (std::uint32_t i = 0; i < p.polygons.size(); ++i) {
+        auto c = p.polygons[PolygonId(i)];
+        for (std::size_t j = 1; j + 1 < c.size(); ++j) s.tris.push_back({c[0].value, c[j].value, c[j + 1].value});
+    }
+    return s;
+}
+PolygonSoup as_soup(const Soup& s) {
+    PolygonSoup p;
+    for (const Point& x : s.points) p.points.push_back(x);
+    for (const auto& t : s.tris)
+        p.polygons.push_row(std::array<MeshVertexId, 3>{MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
+    return p;
+}
+
+// extract_soup, then the regions again with the report (deterministic: the same tables).
+Outcome run(const PolygonSoup& soup, ShellOptions o = {}) {
+    ExtractOptions options;
+    options.group_levels = o.group_levels;
+    auto result = extract_soup(soup, options);
+    REQUIRE(result.verify.ok());
+    Outcome out{result.brep, {}};
     out.report = make_regions_from_surface_reported(out.brep, o);
+    CHECK(out.brep.num_shells() == result.brep.num_shells());
+    CHECK(out.brep.region_volume == result.brep.region_volume);
     return out;
+}
+PolygonSoup concat(PolygonSoup a, const PolygonSoup& b) {
+    const auto base = static_cast<std::uint32_t>(a.points.size());
+    for (const Point& x : b.points) a.points.push_back(x);
+    for (std::uint32_t i = 0; i < b.polygons.size(); ++i) {
+        for (MeshVertexId v : b.polygons[PolygonId(i)]) a.polygons.push_item(MeshVertexId(v.value + base));
+        a.polygons.close_row();
+    }
+    return a;
 }
 
 std::vector<double> sorted_volumes(const Brep& b) {
@@ -36,7 +77,7 @@ std::vector<double> sorted_volumes(const Brep& b) {
 TEST_CASE("t5: a truncated cube with 5 spherical inclusions gives 6 regions", "[shells][real]") {
     // 6 closed components, 2 sides each = 12 shells; the outer side of the cube bounds the outside
     // (no TS): 11 TS. The cube's region has its own shell and the 5 spheres' outer sides (voids).
-    auto o = run(read_stl(data + "t5_surfaces.stl"));
+    auto o = run(load("t5_surfaces.stl"));
     CHECK(o.report.shells_found == 12);
     CHECK(o.report.outside_shells == 1);
     CHECK(o.brep.num_shells() == 11);
@@ -55,28 +96,26 @@ TEST_CASE("t5: a truncated cube with 5 spherical inclusions gives 6 regions", "[
         CHECK(c.orientable);
         CHECK(c.genus == 0);
     }
-    auto g = run(read_stl(data + "t5_surfaces.stl"), {.group_levels = true});
+    auto g = run(load("t5_surfaces.stl"), {.group_levels = true});
     CHECK(g.brep.num_regions() == 2);  // the cube; the 5 inclusions on one level
 }
 
 TEST_CASE("abc5: 10 disjoint closed bodies give 10 regions", "[shells][real]") {
-    auto o = run(read_stl(data + "abc5.stl"));
+    auto o = run(load("abc5.stl"));
     CHECK(o.report.shells_found == 20);
     CHECK(o.report.outside_shells == 10);
     CHECK(o.brep.num_shells() == 10);
     CHECK(o.brep.num_regions() == 10);
     for (double v : o.brep.region_volume) CHECK(v > 0);
     for (const auto& c : o.brep.shell_checks) CHECK(c.genus == 0);
-    auto g = run(read_stl(data + "abc5.stl"), {.group_levels = true});
+    auto g = run(load("abc5.stl"), {.group_levels = true});
     CHECK(g.brep.num_regions() == 1);
 }
 
 TEST_CASE("horizons inside their domain box: two sheets in one region", "[shells][real]") {
     // The horizons lie strictly inside the box (their bounding box is inside it) and share no mesh
     // edge with it: they do not split it, they are two open shells of the box's region.
-    Soup h = read_off(data + "horizons-domain.off");
-    h.add(read_off(data + "horizons.off"));
-    auto o = run(h);
+    auto o = run(concat(load("horizons-domain.off"), load("horizons.off")));
     CHECK(o.report.shells_found == 4);
     CHECK(o.report.outside_shells == 1);
     REQUIRE(o.brep.num_regions() == 1);
@@ -90,7 +129,7 @@ TEST_CASE("horizons inside their domain box: two sheets in one region", "[shells
 }
 
 TEST_CASE("kleine: a closed non-orientable surface bounds no region and is reported", "[shells][real]") {
-    auto o = run(read_ply(data + "kleine.ply"));
+    auto o = run(load("kleine.ply"));
     CHECK(o.report.non_orientable >= 1);
     CHECK(o.brep.num_shells() == 0);
     CHECK(o.brep.num_regions() == 0);
@@ -98,7 +137,7 @@ TEST_CASE("kleine: a closed non-orientable surface bounds no region and is repor
 }
 
 TEST_CASE("terrain: an open sheet is one face and no region", "[shells][real]") {
-    auto o = run(read_stl(data + "terrain_stl_data.stl"));
+    auto o = run(load("terrain_stl_data.stl"));
     CHECK(o.report.shells_found == 1);
     CHECK(o.report.free_sheets == 1);
     CHECK(o.brep.num_shells() == 0);
@@ -107,12 +146,12 @@ TEST_CASE("terrain: an open sheet is one face and no region", "[shells][real]") 
 
 TEST_CASE("real surfaces: same regions for any triangle order and orientation", "[shells][real][property]") {
     for (const char* name : {"t5_surfaces.stl", "abc5.stl"}) {
-        Soup s = read_stl(data + name);
-        auto ref = run(s);
+        Soup s = as_fixture(load(name));
+        auto ref = run(as_soup(s));
         for (unsigned seed : {7u, 8u}) {
             std::vector<std::uint32_t> perm;
             std::vector<char> flip;
-            auto o = run(scrambled(s, seed, perm, flip));
+            auto o = run(as_soup(scrambled(s, seed, perm, flip)));
             INFO(name << " seed " << seed);
             CHECK(o.brep.num_shells() == ref.brep.num_shells());
             CHECK(o.brep.num_regions() == ref.brep.num_regions());
@@ -125,32 +164,25 @@ TEST_CASE("real surfaces: same regions for any triangle order and orientation", 
 
 // Timing of the stages of this area on a big input (hidden; run with
 // MESHBREP_SHELLS_BENCH=FILE.stl test_shells_real "[.bench]").
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 
 TEST_CASE("bench: shells and regions of a big closed surface", "[.bench]") {
     const char* path = std::getenv("MESHBREP_SHELLS_BENCH");
     if (!path) return;
-    struct clock {  // CPU time: the machine is shared
-        static std::clock_t now() { return std::clock(); }
-    };
-    auto t0 = clock::now();
-    Soup s = read_stl(path);
-    auto t1 = clock::now();
-    Brep b = brep_of(s);
-    auto t2 = clock::now();
-    Brep b2 = b;
-    auto t3 = clock::now();
-    auto shells = make_shells_from_surface(b2);
-    auto t4 = clock::now();
+    const std::clock_t c0 = std::clock();
+    auto input = read_mesh(path);
+    auto result = extract_soup(std::get<PolygonSoup>(input.mesh));
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::string stages;
+    double total = input.report.seconds;
+    for (const auto& t : result.timings) stages += t.stage + " " + std::to_string(t.seconds) + " s, ", total += t.seconds;
+    Brep b = result.brep;
     auto report = make_regions_from_surface_reported(b);
-    auto t5 = clock::now();
-    auto sec = [](std::clock_t a, std::clock_t z) { return double(z - a) / CLOCKS_PER_SEC; };
-    WARN("triangles " << b.mesh.num_triangles() << " read+weld " << sec(t0, t1) << " s, edges+orient+faces "
-                      << sec(t1, t2) << " s, MAKE_TS_G alone " << sec(t3, t4) << " s, make_regions_from_surface "
-                      << sec(t4, t5) << " s = shells " << report.seconds_shells << " + containment "
-                      << report.seconds_containment << " + types/regions/volumes " << report.seconds_regions
-                      << " + check_shells " << report.seconds_checks << " (" << report.ray_recasts
-                      << " recasts); shells " << shells.uses.size() << " ts " << b.num_shells() << " tr "
-                      << b.num_regions());
+    WARN("triangles " << b.mesh.num_triangles() << ": read " << input.report.seconds << " s, " << stages
+                      << "total " << total << " s wall, " << cpu << " s CPU; regions again, CPU: MAKE_TS_G " << report.seconds_shells
+                      << " + containment " << report.seconds_containment << " + types/regions/volumes "
+                      << report.seconds_regions << " + check_shells " << report.seconds_checks << " ("
+                      << report.ray_recasts << " recasts); shells found " << report.shells_found << " ts "
+                      << b.num_shells() << " tr " << b.num_regions());
 }
