@@ -1,5 +1,23 @@
 // Shells and regions from a surface alone (paper §7.2): MAKE_TS_G and the report of
 // make_regions_from_surface (regions.hpp), for callers that pass its findings on as notes.
+//
+// Which shells become TS (fixed by the surface_counts of every cad-truth truth.json: cube {ts 1,
+// tr 1}, two_cubes {2, 2}, box_with_void {3, 2}, and by the terrain: no shell): MAKE_TS_G finds
+// every shell, two per closed body; a shell is kept as a TS exactly when it bounds a region:
+//   - a B shell (positive signed volume with `same` = normal out of its region) bounds its own
+//     region, the bounded cell of space inside it;
+//   - a U shell (negative volume: the outer side of a closed body) is a void of the region of the
+//     innermost B shell containing it (ray parity), or, contained by none, bounds the unbounded
+//     outside, which is no region: it is not a TS (the outer side of every outermost body);
+//   - an open shell (both sides of every TF it uses, turning round at sheet MEs) is a sheet of the
+//     innermost region containing it, or, in none, not a TS (a terrain: one TF, no TS, no TR);
+//   - a shell on a non-orientable surface (touching a manifold ME whose two MFs run it the same
+//     way, or using both sides of TFs without any sheet ME: a Klein bottle) bounds nothing and is
+//     not a TS; it is reported.
+// So from a surface alone a void is one more region (box_with_void: the solid with 2 shells, the
+// void's inside with 1), and every kept TS has a valid shell_region.
+// Region ids follow the smallest id of their B shell (with group_levels: one region per depth of
+// B shells in the containment tree, outermost first).
 #pragma once
 
 #include <string>
