@@ -16,6 +16,7 @@
 #include "meshbrep/orient.hpp"
 #include "meshbrep/regions.hpp"
 #include "meshbrep/shell_checks.hpp"
+#include "meshbrep/surface_shells.hpp"
 
 namespace meshbrep {
 
@@ -102,7 +103,8 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
         }
         make_regions_known(brep, tags, volumes);
     } else {
-        make_regions_from_surface(brep, {.group_levels = options.group_levels});
+        SurfaceRegionsReport shells = make_regions_from_surface_reported(brep, {.group_levels = options.group_levels});
+        for (const std::string& n : shells.notes) result.notes.push_back("shells: " + n);
     }
     clock.lap("regions");
 
