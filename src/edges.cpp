@@ -42,13 +42,26 @@ void make_edges(Brep& brep, const EdgeOptions& options) {
                 for (MeshVertexId v : edges.ends[MeshEdgeId(i)]) at[pos[v.value]++] = MeshEdgeId(i);
     }
 
-    // TVs: 1 or 3+ bounding MEs, or 2 meeting at a corner (turning angle > corner_deg).
+    // TVs: 1 or 3+ bounding MEs, or 2 meeting at a corner (turning angle > corner_deg), or 2 that do
+    // not bound the same TFs the same number of times (the boundary of some TF turns back there,
+    // e.g. the tips of two slits meeting at a pinched MV), so that every TEU runs along a whole TE.
     const double cos_corner = std::cos(options.corner_deg * std::numbers::pi / 180.0);
     std::vector<std::uint8_t> is_tv(nv, 0);
+    std::vector<FaceId> tf1, tf2;
+    auto same_faces = [&](MeshEdgeId a, MeshEdgeId b) {
+        if (edges.face_count(a) != edges.face_count(b)) return false;
+        tf1.clear();
+        tf2.clear();
+        for (MeshFaceId f : edges.faces[a]) tf1.push_back(brep.mesh_face_face[f]);
+        for (MeshFaceId f : edges.faces[b]) tf2.push_back(brep.mesh_face_face[f]);
+        std::sort(tf1.begin(), tf1.end());
+        std::sort(tf2.begin(), tf2.end());
+        return tf1 == tf2;
+    };
     for (std::uint32_t i = 0; i < nv; ++i) {
         const std::uint32_t degree = at_off[i + 1] - at_off[i];
         if (degree == 0) continue;
-        if (degree != 2) {
+        if (degree != 2 || !same_faces(at[at_off[i]], at[at_off[i] + 1])) {
             is_tv[i] = 1;
             continue;
         }

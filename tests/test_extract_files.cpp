@@ -73,3 +73,12 @@ TEST_CASE("CAD parts: anchor and fandisk give verified, orientable BReps", "[ext
         CHECK(summary(r.brep).tf > 1);
     }
 }
+
+TEST_CASE("regression: truck.obj, where two TF boundaries turn back at one MV of degree 2", "[extract][files][regression]") {
+    // Before, an MV with exactly 2 bounding MEs and no corner was never a TV, even where the two
+    // MEs bound different TFs (tips of slits meeting at a pinch): a TEU then ran there and back
+    // along one TE and the loops did not close (verifier: "TEU ... ends at TV a, the next starts at TV b").
+    auto file = extract_file("truck_pinched_slits.obj");
+    if (!file) return;
+    CHECK(file->verify.ok());
+}
