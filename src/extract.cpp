@@ -70,7 +70,11 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     if (orient.flipped)
         result.notes.push_back("orientation: " + std::to_string(orient.flipped) + " of " +
                                std::to_string(brep.mesh.num_triangles()) + " triangles reversed to agree with their neighbours");
-    if (!orient.orientable())
+    if (orient.non_orientable_through_crossings)
+        result.notes.push_back("orientation: " + std::to_string(orient.non_orientable_through_crossings) +
+                               " surfaces are not orientable through the sheets crossing at their non-manifold edges "
+                               "(each of their pieces is)");
+    if (orient.non_orientable_pieces)
         result.notes.push_back("orientation: " + std::to_string(orient.non_orientable_pieces) + " of " +
                                std::to_string(orient.pieces) + " surface pieces are not orientable" +
                                (sides ? " as given (neighbouring triangles disagree)"

@@ -2,6 +2,9 @@
 // explicit-stack flood over manifold MEs flips neighbours to agree. O(#MF + #ME).
 #include "meshbrep/orient.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -14,18 +17,92 @@ namespace {
 
 // Flood over manifold MEs; on a mutable mesh unvisited neighbours are flipped to be compatible, on a
 // const one the orientation is only checked (volume-path input, already oriented by region).
+// Surfaces glued through crossing sheets at even non-manifold MEs (see OrientResult): union-find
+// over the pieces with the parity of their relative orientation; a contradiction makes the
+// surface non-orientable. O(#MF + sum over those MEs of m log m).
+std::size_t crossing_check(const SurfaceMesh& mesh, const MeshEdges& edges, const std::vector<std::uint32_t>& piece,
+                           std::size_t pieces) {
+    std::vector<std::uint32_t> parent(pieces), parity(pieces, 0);
+    std::vector<std::uint8_t> bad(pieces, 0);
+    for (std::uint32_t i = 0; i < pieces; ++i) parent[i] = i;
+    auto find = [&](std::uint32_t x, std::uint32_t& p) {  // root of x, p = parity of x to it
+        p = 0;
+        std::uint32_t r = x;
+        while (parent[r] != r) p ^= parity[r], r = parent[r];
+        return r;
+    };
+    std::vector<std::pair<double, MeshFaceId>> fan;
+    for (std::uint32_t i = 0; i < edges.size(); ++i) {
+        const MeshEdgeId e(i);
+        const std::size_t n = edges.face_count(e);
+        if (n < 3 || (n % 2 && n != 3)) continue;
+        const auto& ends = edges.ends[e];
+        const Point& u = mesh.points[ends[0]];
+        Point d = detail::sub(mesh.points[ends[1]], u);
+        const double len = detail::norm(d);
+        if (!(len > 0)) continue;
+        d = {d[0] / len, d[1] / len, d[2] / len};
+        const Point helper = std::abs(d[0]) < 0.6 ? Point{1, 0, 0} : Point{0, 1, 0};
+        const Point e1 = detail::cross(d, helper), e2 = detail::cross(d, e1);
+        fan.clear();
+        for (MeshFaceId f : edges.faces[e]) {
+            const auto& t = mesh.triangles[f];
+            const MeshVertexId w = t[0] != ends[0] && t[0] != ends[1] ? t[0] : t[1] != ends[0] && t[1] != ends[1] ? t[1] : t[2];
+            const Point r = detail::sub(mesh.points[w], u);
+            fan.push_back({std::atan2(detail::dot(r, e2), detail::dot(r, e1)), f});
+        }
+        std::sort(fan.begin(), fan.end());
+        std::size_t first = 0, pairs = n / 2, step = n / 2;
+        if (n == 3) {  // a sheet with a third MF attached: the two MFs closest to straight across continue
+            double best = 10;
+            for (std::size_t k = 0; k < 3; ++k) {
+                double gap = fan[(k + 1) % 3].first - fan[k].first;
+                if (gap < 0) gap += 2 * std::numbers::pi;
+                if (std::abs(gap - std::numbers::pi) < best) best = std::abs(gap - std::numbers::pi), first = k;
+            }
+            pairs = 1, step = 1;
+        }
+        for (std::size_t k = first; k < first + pairs; ++k) {
+            const MeshFaceId a = fan[k % n].second, b = fan[(k + step) % n].second;
+            const std::uint32_t rel = compatibly_oriented(mesh, edges, e, a, b) ? 0 : 1;
+            std::uint32_t pa, pb;
+            const std::uint32_t ra = find(piece[a.value], pa), rb = find(piece[b.value], pb);
+            if (ra == rb) {
+                if ((pa ^ pb) != rel) bad[ra] = 1;
+            } else {
+                parent[rb] = ra;
+                parity[rb] = pa ^ pb ^ rel;
+                bad[ra] |= bad[rb];
+            }
+        }
+    }
+    std::size_t count = 0;
+    for (std::uint32_t i = 0; i < pieces; ++i) {
+        std::uint32_t p;
+        const std::uint32_t r = find(i, p);
+        if (r == i) count += bad[i];
+        else bad[r] |= bad[i];
+    }
+    // pieces merged after being marked: recount on roots
+    count = 0;
+    for (std::uint32_t i = 0; i < pieces; ++i) count += parent[i] == i && bad[i];
+    return count;
+}
+
 template <class Mesh, class Edges>
 OrientResult flood(Mesh& mesh, Edges& edges) {
     constexpr bool flip = !std::is_const_v<Mesh>;
     OrientResult result;
     const std::size_t nf = mesh.num_triangles();
     std::vector<std::uint8_t> visited(nf, 0);
+    std::vector<std::uint32_t> piece(nf, 0);
     std::vector<MeshFaceId> stack;
     for (std::uint32_t seed = 0; seed < nf; ++seed) {
         if (visited[seed]) continue;
         ++result.pieces;
         bool incompatible = false;
         visited[seed] = 1;
+        piece[seed] = static_cast<std::uint32_t>(result.pieces - 1);
         stack.push_back(MeshFaceId(seed));
         while (!stack.empty()) {
             const MeshFaceId f = stack.back();
@@ -49,6 +126,7 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
                         }
                     }
                     visited[o.value] = 1;
+                    piece[o.value] = static_cast<std::uint32_t>(result.pieces - 1);
                     stack.push_back(o);
                 } else if (!compatible) {
                     incompatible = true;
@@ -57,6 +135,7 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
         }
         if (incompatible) ++result.non_orientable_pieces;
     }
+    if (result.non_orientable_pieces == 0) result.non_orientable_through_crossings = crossing_check(mesh, edges, piece, result.pieces);
     return result;
 }
 

@@ -45,7 +45,10 @@ TEST_CASE("moebius.ply: one TF cut by one forced TE, reported non-orientable", "
     CHECK_FALSE(d->brep.orientable);
 }
 
-TEST_CASE("kleine.ply: a valid BRep; the non-manifold MEs bound TFs", "[extract][files]") {
+TEST_CASE("kleine.ply: a valid BRep; the non-manifold MEs bound TFs; reported non-orientable", "[extract][files]") {
+    // An immersed Klein bottle: 768 manifold MEs and 8 with 3 MFs (SOURCES.md), which stop the flood,
+    // so each flood piece is orientable on its own; glued back through the sheets that continue
+    // straight across those MEs, the surface is the Klein bottle, which is not orientable.
     auto file = extract_file("kleine.ply", test::options(180, 180));
     if (!file) return;
     auto& r = *file;
@@ -59,6 +62,7 @@ TEST_CASE("kleine.ply: a valid BRep; the non-manifold MEs bound TFs", "[extract]
             CHECK(r.brep.mesh_edge_edge[MeshEdgeId(e)].valid());
         }
     CHECK(nonmanifold == 8);
+    CHECK_FALSE(r.brep.orientable);
     CHECK(extract_file("kleine.ply")->verify.ok());
 }
 

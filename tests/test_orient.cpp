@@ -103,3 +103,20 @@ TEST_CASE("orient: check_orientation never flips, only reports", "[orient]") {
     CHECK(m.triangles == before.triangles);
     CHECK(check_orientation(test::cube(), build_mesh_edges(test::cube())).orientable());
 }
+
+TEST_CASE("orient: sheets crossing at non-manifold MEs are glued back for the orientability report", "[orient]") {
+    // Two cubes touching along one edge (x = y = 0): the edge has 4 MFs; straight across it, the
+    // faces of one cube continue into the other's in the planes x = 0 and y = 0, with normals
+    // pointing opposite ways: consistent, so still orientable.
+    SurfaceMesh two = test::cube();
+    for (auto p : test::cube().points) two.points.push_back({p[0] - 1, p[1] - 1, p[2]});
+    for (auto t : test::cube().triangles) two.triangles.push_back({MeshVertexId(t[0].value + 8), MeshVertexId(t[1].value + 8), MeshVertexId(t[2].value + 8)});
+    // weld the shared edge: cube 2's vertices (1,1,z) -> cube 1's (0,0,z), i.e. 8+3 -> 0, 8+7 -> 4
+    for (auto& t : two.triangles)
+        for (auto& v : t) v = v.value == 11 ? MeshVertexId(0) : v.value == 15 ? MeshVertexId(4) : v;
+    MeshEdges e = build_mesh_edges(two);
+    const OrientResult r = orient_triangulation(two, e);
+    CHECK(r.pieces == 2);
+    CHECK(r.non_orientable_through_crossings == 0);
+    CHECK(r.orientable());
+}

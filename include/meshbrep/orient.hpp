@@ -12,7 +12,13 @@ struct OrientResult {
     std::size_t pieces = 0;          // flood-connected pieces
     std::size_t flipped = 0;         // triangles whose corner order was reversed
     std::size_t non_orientable_pieces = 0;
-    bool orientable() const { return non_orientable_pieces == 0; }
+    // Pieces glued into one surface through non-manifold MEs with an even number 2m of MFs, the MF
+    // at radial position i continuing into the one at i + m (sheets crossing there, as at the
+    // self-intersection of an immersed Klein bottle), or with 3 MFs, the two whose radial gap is
+    // closest to 180 degrees continuing into each other (a sheet with a fin): such surfaces that are
+    // not orientable although each of their pieces is. Reported only; nothing is flipped for it.
+    std::size_t non_orientable_through_crossings = 0;
+    bool orientable() const { return non_orientable_pieces == 0 && non_orientable_through_crossings == 0; }
 };
 
 // Reverses triangles of MESH in place (swapping corners 1 and 2, which keeps edge ids valid once
