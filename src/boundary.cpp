@@ -325,7 +325,7 @@ private:
         if (saw_duplicates) return true;
         if (r.overshared_faces) {
             std::string s = std::to_string(r.overshared_faces) + " faces are shared by 3 or more cells, so the regions "
-                            "around them are undefined: ";
+                            "around them are undefined (ids from 0, in input order): ";
             for (std::size_t k = 0; k < overshared.size(); ++k) s += (k ? "; " : "") + overshared[k];
             if (r.overshared_faces > overshared.size()) s += "; ...";
             throw InvalidInput(s);

@@ -337,3 +337,18 @@ TEST_CASE("warped hexes: the cells' volume equals the volume their surface enclo
     for (std::uint32_t r = 0; r < 2; ++r)
         CHECK(volume_from_surface(vb, RegionId(r)) == Approx(vb.region_volume[RegionId(r)]).epsilon(1e-13));
 }
+
+TEST_CASE("an empty volume mesh gives an empty surface and no region", "[boundary][bad]") {
+    VolumeMesh m;
+    auto vb = extract_boundary(m);
+    CHECK(vb.surface.num_triangles() == 0);
+    CHECK(vb.region_tag.empty());
+    m.points.push_back({0, 0, 0});
+    CHECK(extract_boundary(m).report.unused_nodes == 1);
+}
+
+TEST_CASE("a cell whose node count does not fit its kind is refused", "[boundary][bad]") {
+    VolumeMesh m = one_tet();
+    m.cell_type[CellId(0)] = CellType::hex;
+    CHECK_THROWS_AS(extract_boundary(m), InvalidInput);
+}

@@ -17,3 +17,8 @@ meshbrep_add_test(test_volume_extract test_volume_extract.cpp)
 add_test(NAME test_volume_info_box
   COMMAND sh -c "\"$1\" info \"$2\" | grep -q '^Totals: #tv .*, #ts 11, #tr 6$'" sh ${MESHBREP_CLI_EXE}
     ${CMAKE_CURRENT_SOURCE_DIR}/data/volume/t5.msh)
+# Bad topology ends in one clear line naming the file, and a non-zero status.
+add_test(NAME test_volume_bad_three_on_a_face
+  COMMAND sh -c "! \"$1\" extract \"$2\" 2> \"$3\" && grep -q '^meshbrep: error: .*bad_three_tets_on_a_face.msh: 1 faces are shared by 3 or more cells' \"$3\""
+    sh ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/volume-brep/bad_three_tets_on_a_face.msh
+    ${CMAKE_CURRENT_BINARY_DIR}/volume-bad-three.err)

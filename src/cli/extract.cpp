@@ -44,8 +44,13 @@ void add_extract_command(CLI::App& app) {
             throw CLI::ValidationError("--weld-tolerance", "must be a non-negative fraction of the bounding-box diagonal");
 
         MeshInput in = read_mesh(args->input, args->read);
-        ExtractResult result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)
-                                              : extract_soup(std::get<PolygonSoup>(in.mesh), o);
+        ExtractResult result;
+        try {
+            result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)
+                                    : extract_soup(std::get<PolygonSoup>(in.mesh), o);
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(args->input + ": " + e.what());  // name the file (DESIGN.md)
+        }
         result.timings.insert(result.timings.begin(), StageTime{"read", in.report.seconds});
         std::vector<std::string> notes = in.report.notes;
         notes.insert(notes.end(), result.notes.begin(), result.notes.end());
