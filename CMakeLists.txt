@@ -34,7 +34,7 @@ target_include_directories(meshbrep
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meshbrep PRIVATE meshbrep_build_flags ZLIB::ZLIB CGAL::CGAL TetGen::tet nlohmann_json::nlohmann_json)
-target_sources(meshbrep PRIVATE src/io/file_bytes.cpp src/io/read.cpp src/io/readers_pending.cpp)
+target_sources(meshbrep PRIVATE src/io/file_bytes.cpp src/io/read.cpp)
 
 # Each area lists its own sources (and tests) in a fragment of its own.
 include(src/io/surface_formats.cmake)
