@@ -228,9 +228,9 @@ PlcCheck check_plc(const Brep& brep, const Plc& plc) {
                 open_edges += sum != 0;
                 i = j;
             }
-            const bool flagged_open = s.value < brep.shell_checks.size() && !brep.shell_checks[s].closed &&
-                                      brep.shell_checks[s].mesh_faces > 0;
-            if (open_edges || flagged_open) {
+            // (A sheet inside the region, used from both sides, balances: TetGen keeps it as an
+            // internal facet.)
+            if (open_edges) {
                 for (const FaceUse& use : brep.shell_uses[s]) faces_of.push_back(use.face.value);
                 std::sort(faces_of.begin(), faces_of.end());
                 faces_of.erase(std::unique(faces_of.begin(), faces_of.end()), faces_of.end());
