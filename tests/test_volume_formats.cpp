@@ -9,6 +9,7 @@
 #include <vector>
 #include <string>
 
+#include "io/readers.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 
@@ -312,4 +313,108 @@ TEST_CASE("VTK: --region-array selects the array; a missing name is an error", "
     CHECK(cells_per_tag(v) == cells_per_tag(read_volume("pripyrtet.msh")));
     opt.region_array = "nosuch";
     CHECK_THROWS_AS(read_mesh(kDir + "pripyrtet_51.vtk", opt), IoError);
+}
+
+TEST_CASE("TetGen: example.1.* from any of its three files, equal to its MSH export", "[volume_formats][tetgen]") {
+    ReadReport r;
+    auto t = read_volume("example.1.ele", &r);
+    CHECK(r.format == "tetgen");
+    CHECK(t.points.size() == 6704);
+    CHECK(cells_per_tag(t) == std::map<Tag, std::size_t>{{10, 27129}, {20, 3258}});
+    CHECK(t.num_facets() == 8260);
+    for (const char* name : {"example.1.node", "example.1.face"}) {
+        INFO(name);
+        auto u = read_volume(name);
+        require_identical(t, u);
+        CHECK(t.facet_nodes == u.facet_nodes);
+    }
+    auto m = read_volume("example.1.msh");  // written by gen_tetgen_msh.py with meshio
+    require_identical(t, m);
+    CHECK(t.points == m.points);
+    CHECK(t.facet_nodes == m.facet_nodes);
+    CHECK(t.facet_tag == m.facet_tag);
+}
+
+TEST_CASE("Abaqus: 3d_test_cube_two_materials.inp, ELSETs as regions", "[volume_formats][abaqus]") {
+    ReadReport r;
+    auto m = read_volume("3d_test_cube_two_materials.inp", &r);
+    CHECK(r.format == "abaqus");
+    CHECK(m.points.size() == 27);
+    CHECK(cells_per_type(m) == std::map<CellType, std::size_t>{{CellType::hex, 8}});
+    CHECK(cells_per_tag(m) == std::map<Tag, std::size_t>{{1, 5}, {2, 3}});
+    CHECK(m.region_names == std::map<Tag, std::string>{{1, "EB1"}, {2, "EB2"}});
+    CHECK(positive_cells(m, CellType::hex) == 8);
+    bool surface_noted = false;
+    for (const auto& n : r.notes) surface_noted = surface_noted || n.find("*SURFACE") != std::string::npos;
+    CHECK(surface_noted);
+}
+
+TEST_CASE("Abaqus: continuation lines, *ELSET lists and GENERATE, suffixed types, comments", "[volume_formats][abaqus]") {
+    // Two unit tets sharing face 2-3-4: tet 1 = (1,2,3,4), tet 2 = (5,2,4,3) with node 5 at (1,1,1).
+    // Element 1 is C3D4 written over two lines; element 2 is a C3D10M reduced to its 4 corners.
+    // *ELEMENT gives no ELSET: regions come from *ELSET (A: element 1 by GENERATE; B: element 2).
+    const char* text =
+        "** comment\n*Heading\n two tets\n*Node\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n5, 1, 1, 1\n"
+        "6, .5, 0, 0\n7, .5, .5, 0\n8, 0, .5, 0\n9, 0, 0, .5\n10, .5, 0, .5\n11, 0, .5, .5\n"
+        "*element, type=C3D4H\n1, 1, 2,\n 3, 4\n*ELEMENT, TYPE=C3D10M\n2, 5, 2, 4, 3, 6, 7, 8, 9, 10,\n11\n"
+        "*ELSET, ELSET=A, GENERATE\n1, 1, 1\n*Elset, elset=B\n2,\n";
+    std::string path = "/tmp/meshbrep_abaqus_test.inp";
+    { FILE* f = std::fopen(path.c_str(), "w"); REQUIRE(f); std::fputs(text, f); std::fclose(f); }
+    MeshInput in = read_mesh(path);
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    REQUIRE(m.num_cells() == 2);
+    CHECK(m.cell_tag[CellId(0)] == 1);
+    CHECK(m.cell_tag[CellId(1)] == 2);
+    CHECK(m.region_names == std::map<Tag, std::string>{{1, "A"}, {2, "B"}});
+    CHECK(m.cell_nodes[CellId(1)][0] == MeshVertexId(4));
+    CHECK(in.report.elements.at("tet10") == 1);
+    CHECK(in.report.elements.at("tet4") == 1);
+}
+
+TEST_CASE("MSH 4.1 binary: as1-tu-203_assembly.msh, 5 named physical volumes over 18 entities", "[volume_formats][msh]") {
+    ReadReport r;
+    auto m = read_volume("as1-tu-203_assembly.msh", &r);
+    CHECK(r.format == "msh-4.1-binary");
+    CHECK(m.points.size() == 11888);
+    CHECK(m.num_cells() == 43924);
+    auto tags = cells_per_tag(m);
+    REQUIRE(tags.size() == 5);
+    CHECK(tags.begin()->first == 1);
+    CHECK(tags.rbegin()->first == 5);
+    CHECK(m.region_names == std::map<Tag, std::string>{
+                                {1, "Rod"}, {2, "Nuts and bolts"}, {3, "Left bracket"}, {4, "Right bracket"}, {5, "Plate"}});
+}
+
+TEST_CASE("surface-only MSH gives a VolumeMesh without cells (reader level)", "[volume_formats][msh]") {
+    // two triangles of the unit square, physical surface 5; one line element (skipped, counted)
+    std::string text =
+        "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n$EndNodes\n"
+        "$Elements\n3\n1 1 2 0 1 10 20\n2 2 2 5 1 10 20 30\n3 2 2 5 1 10 30 40\n$EndElements\n";
+    MeshInput in = io::read_msh("square.msh", text, {});
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    CHECK(m.num_cells() == 0);
+    CHECK(facets_per_tag(m) == std::map<Tag, std::size_t>{{5, 2}});
+    CHECK(m.facet_nodes[FacetId(1)][2] == MeshVertexId(3));  // node 40 is the 4th point (sparse tags mapped)
+    CHECK(in.report.elements.at("line2") == 1);
+}
+
+TEST_CASE("VTK/VTU: dataset field data, point data and extra arrays are skipped", "[volume_formats][vtk][vtu]") {
+    std::string vtk =
+        "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nFIELD FieldData 1\nTIME 1 1 double\n0.5\n"
+        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\nPOINT_DATA 4\n"
+        "SCALARS p float\nLOOKUP_TABLE default\n1 2 3 4\nCELL_DATA 1\nSCALARS q float 1\nLOOKUP_TABLE default\n0.5\n"
+        "FIELD f 1\nmat 1 1 int\n7\n";
+    MeshInput a = io::read_vtk("a.vtk", vtk, {});
+    CHECK(std::get<VolumeMesh>(a.mesh).cell_tag[CellId(0)] == 7);  // first integer array (q is float)
+    std::string vtu =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n<UnstructuredGrid>\n"
+        "<FieldData><DataArray type=\"String\" Name=\"s\" format=\"ascii\">65 0</DataArray></FieldData>\n"
+        "<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<PointData><DataArray type=\"Float32\" Name=\"p\">1 2 3 4"
+        "</DataArray></PointData>\n<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\">0 0 0 1 0 0 0 1 0 0 0 1"
+        "</DataArray></Points>\n<Cells><DataArray type=\"Int32\" Name=\"connectivity\">0 1 2 3</DataArray>"
+        "<DataArray type=\"Int32\" Name=\"offsets\">4</DataArray><DataArray type=\"UInt8\" Name=\"types\">10</DataArray>"
+        "</Cells>\n<CellData><DataArray type=\"Int32\" Name=\"material\">3</DataArray></CellData>\n</Piece>\n"
+        "</UnstructuredGrid>\n</VTKFile>\n";
+    MeshInput b = io::read_vtu("b.vtu", vtu, {});
+    CHECK(std::get<VolumeMesh>(b.mesh).cell_tag[CellId(0)] == 3);
 }
