@@ -21,6 +21,18 @@ def canonical(tri):
     return tri[k:] + tri[:k]
 
 
+def first_uses(uses):
+    """Gmsh's reader keeps only the first use of an entity listed twice in a bounding list (a seam
+    TE used both ways by one TF, a sheet TF used twice by one TR); it does the same with the seams
+    of its own OpenCASCADE spheres read back from MSH. The file itself lists every use."""
+    seen, out = set(), []
+    for d, t in uses:
+        if abs(t) not in seen:
+            seen.add(abs(t))
+            out.append((d, t))
+    return out
+
+
 def node_table():
     tags, xyz, _ = gmsh.model.mesh.getNodes()
     return tags, {int(t): (xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) for i, t in enumerate(tags)}
@@ -67,7 +79,8 @@ def check_msh(msh, brep, fail):
         by_face.setdefault(f, []).append(canonical([mv[i] for i in tris[t]]))
     total = 0
     for f, face in enumerate(brep["faces"]):
-        want = [(1, signed(u["edge"], u["orientation"])) for l in face["loops"] for u in brep["loops"][l]["uses"]]
+        want = first_uses([(1, signed(u["edge"], u["orientation"]))
+                           for l in face["loops"] for u in brep["loops"][l]["uses"]])
         bnd = gmsh.model.getBoundary([(2, f + 1)], combined=False, oriented=True)
         fail.check(list(bnd) == want, f"surface {f + 1} bounded by {list(bnd)}, TF {f}'s loops give {want}")
         types, _, nodes = gmsh.model.mesh.getElements(2, f + 1)
@@ -82,7 +95,8 @@ def check_msh(msh, brep, fail):
     fail.check(total == len(tris), f"{total} triangles on surfaces, the mesh has {len(tris)}")
 
     for r, region in enumerate(brep["regions"]):
-        want = [(2, signed(u["face"], u["orientation"])) for sh in region["shells"] for u in brep["shells"][sh]["uses"]]
+        want = first_uses([(2, signed(u["face"], u["orientation"]))
+                           for sh in region["shells"] for u in brep["shells"][sh]["uses"]])
         bnd = gmsh.model.getBoundary([(3, r + 1)], combined=False, oriented=True)
         fail.check(list(bnd) == want, f"volume {r + 1} bounded by {list(bnd)}, TR {r}'s shells give {want}")
 
