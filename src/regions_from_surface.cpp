@@ -2,6 +2,7 @@
 // volume, the containment tree by ray parity, and one region per B shell with its voids and sheets.
 // O(#MF) plus the containment cost (containment.hpp) when more than one body could nest.
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -42,8 +43,18 @@ enum class Kind : int { bounded, unbounded, sheet, non_orientable };
 }  // namespace
 
 SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellOptions& options) {
+    // CPU time of this thread's process (the stages are single-threaded; wall time on a shared
+    // machine says more about the neighbours).
+    struct clock {
+        using time_point = std::clock_t;
+        static time_point now() { return std::clock(); }
+    };
+    auto since = [](clock::time_point t) { return double(std::clock() - t) / CLOCKS_PER_SEC; };
+    const auto t_start = clock::now();
     SurfaceRegionsReport report;
     SurfaceShells shells = make_shells_from_surface(brep);
+    report.seconds_shells = since(t_start);
+    const auto t_types = clock::now();
     const std::size_t ns = shells.uses.size();
     const std::size_t nf = brep.num_faces();
     report.shells_found = ns;
@@ -59,24 +70,36 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
     for (MeshEdgeId e : shells.incompatible_edges)
         for (MeshFaceId f : brep.mesh_edges.faces[e]) face_bad[brep.mesh_face_face[f].value] = 1;
 
+    // TFs with a sheet ME (one MF): where a walk turns round to the other side of an open surface.
+    std::vector<char> face_open(nf, 0);
+    for (std::uint32_t e = 0; e < brep.mesh_edges.size(); ++e) {
+        auto fs = brep.mesh_edges.faces[MeshEdgeId(e)];
+        if (fs.size() == 1) face_open[brep.mesh_face_face[fs[0]].value] = 1;
+    }
+
     // Type of each shell from its signed volume (TFs it uses twice cancel and are left out).
     const std::vector<double> v6 = face_volumes6(brep);
     std::vector<double> volume6(ns, 0.0);
     std::vector<Kind> kind(ns, Kind::unbounded);
     std::vector<char> closed(ns, 1);
     for (std::uint32_t s = 0; s < ns; ++s) {
-        bool bad = false;
+        bool bad = false, twice = false, open = false;
         std::size_t once = 0;
         for (const FaceUse& u : shells.uses[ShellId(s)]) {
             const std::uint32_t f = u.face.value;
             bad = bad || face_bad[f];
             if (side_shell[2 * f] == side_shell[2 * f + 1]) {
                 closed[s] = 0;
+                twice = true;
+                open = open || face_open[f];
                 continue;
             }
             ++once;
             volume6[s] += u.reversed ? -v6[f] : v6[f];
         }
+        // Both sides of a TF in one shell without any boundary to turn round at: the walk went
+        // through the surface, which is one-sided (a closed non-orientable surface, e.g. a Klein bottle).
+        if (twice && !open) bad = true;
         if (bad)
             kind[s] = Kind::non_orientable;
         else if (once == 0)
@@ -125,8 +148,10 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
         }
     }
     ContainmentResult tree;
+    const auto t_containment = clock::now();
     if (!trivial) {
         tree = shell_containment(brep.mesh, candidates, origins);
+        report.seconds_containment = since(t_containment);
         report.ray_recasts = tree.recasts;
         if (tree.undecided)
             report.notes.push_back(std::to_string(tree.undecided) +
@@ -202,7 +227,10 @@ SurfaceRegionsReport make_regions_from_surface_reported(Brep& brep, const ShellO
     }
     for (std::uint32_t r = 0; r < nregions; ++r)
         brep.region_volume.push_back(region_volume_from_shells(brep, RegionId(r)));
+    report.seconds_regions = since(t_types) - report.seconds_containment;
+    const auto t_checks = clock::now();
     check_shells(brep);
+    report.seconds_checks = since(t_checks);
 
     if (report.non_orientable)
         report.notes.push_back(std::to_string(report.non_orientable) +
