@@ -135,9 +135,35 @@ TEST_CASE("mixed cells: fichera-mixed.mesh (volume 7) and pripyrtet.msh", "[volu
 
 TEST_CASE("as1-tu-203 assembly: 18 parts touching without shared faces are 18 regions of one shell",
           "[volume][real]") {
-    auto v = load("volume-brep/as1-tu-203_assembly.msh");
+    auto v = load("volume/as1-tu-203_assembly.msh");
     CHECK(v.brep.num_regions() == 18);
     CHECK(v.brep.num_shells() == 18);
     CHECK(v.boundary.report.interface_faces == 0);
     check_consistent(v);
+}
+
+TEST_CASE("3d_test_cube_two_materials.inp: 8 unit hexes, 5 + 3, meeting on 5 quads", "[volume][real]") {
+    // EB1: the 4 hexes of x < 0 and (x > 0, y < 0, z > 0); EB2: the other 3 of x > 0. Interfaces:
+    // 3 quads on x = 0, one on z = 0 and one on y = 0 around EB1's fifth hex.
+    auto v = load("volume/3d_test_cube_two_materials.inp");
+    CHECK(v.boundary.report.boundary_faces == 2 * 24);
+    CHECK(v.boundary.report.interface_faces == 2 * 5);
+    CHECK(shells_by_tag(v.brep).size() == 2);
+    std::vector<double> vols(v.brep.region_volume.begin(), v.brep.region_volume.end());
+    std::sort(vols.begin(), vols.end());
+    CHECK(vols[0] == Approx(3).epsilon(1e-12));
+    CHECK(vols[1] == Approx(5).epsilon(1e-12));
+    check_consistent(v);
+}
+
+TEST_CASE("TetGen example.1 (.node/.ele and its MSH copy): the same regions 10 and 20", "[volume][real]") {
+    auto a = load("volume/example.1.ele");
+    auto b = load("volume/example.1.msh");
+    CHECK(a.boundary.surface.triangles == b.boundary.surface.triangles);
+    CHECK(a.brep.shell_uses == b.brep.shell_uses);
+    std::vector<Tag> tags(a.brep.region_tag.begin(), a.brep.region_tag.end());
+    std::sort(tags.begin(), tags.end());
+    CHECK(tags == std::vector<Tag>{10, 20});
+    CHECK(a.boundary.report.unmatched_facets == 0);  // every .face triangle is on the surface
+    check_consistent(a);
 }
