@@ -142,6 +142,41 @@ Seed find_seed(const Brep& brep, RegionId r) {
     return best;
 }
 
+// One hole point per shell that has a TF with the outside on one side: from the centroid of one of
+// its MFs, half way along the outward normal to the first triangle hit (none: the unbounded
+// outside, which TetGen removes anyway). O(#shells x #MF).
+void add_void_holes(const Brep& brep, Plc& plc) {
+    const auto& P = brep.mesh.points;
+    const auto& T = brep.mesh.triangles;
+    for (std::uint32_t s = 0; s < brep.num_shells(); ++s) {
+        const ShellId sh(s);
+        const RegionId r = brep.shell_region[sh];
+        if (!r.valid() || !plc.meshed[r]) continue;
+        for (const FaceUse& use : brep.shell_uses[sh]) {
+            const RegionPair rp = brep.face_regions[use.face];
+            const bool out_front = !rp.front.valid(), out_back = !rp.back.valid();
+            if (out_front == out_back) continue;
+            const MeshFaceId mf = brep.face_mesh_faces[use.face][0];
+            const auto& t = T[mf];
+            const V3 a = P[t[0]], b = P[t[1]], c = P[t[2]];
+            V3 n = cross(sub(b, a), sub(c, a));
+            const double len = norm(n);
+            if (!(len > 0)) continue;
+            n = mul(n, (out_front ? 1.0 : -1.0) / len);
+            const V3 o = mul(add(add(a, b), c), 1.0 / 3.0);
+            const double size = std::max({norm(sub(b, a)), norm(sub(c, b)), norm(sub(a, c))});
+            double hit = std::numeric_limits<double>::infinity();
+            for (std::uint32_t j = 0; j < T.size(); ++j) {
+                if (j == mf.value) continue;
+                const auto& u = T[MeshFaceId(j)];
+                hit = std::min(hit, ray_hit(o, n, P[u[0]], P[u[1]], P[u[2]], 1e-12 * size));
+            }
+            if (std::isfinite(hit)) plc.holes.push_back(add(o, mul(n, hit / 2)));
+            break;
+        }
+    }
+}
+
 bool contains(const std::vector<Tag>& v, Tag t) { return std::find(v.begin(), v.end(), t) != v.end(); }
 
 }  // namespace
@@ -182,8 +217,16 @@ IdVector<RegionId, double> region_volumes_from_surface(const Brep& brep) {
 }
 
 Plc build_plc(const Brep& brep, const PlcOptions& options) {
-    if (brep.num_regions() == 0)
-        throw InvalidInput("nothing to mesh: the surface bounds no closed region (is it open?)");
+    if (brep.num_regions() == 0) {
+        std::string why = "nothing to mesh: the surface bounds no closed region";
+        for (std::uint32_t s = 0; s < brep.shell_checks.size(); ++s)
+            if (brep.shell_checks[ShellId(s)].boundary_loops > 0) {
+                why += " (shell " + std::to_string(s) + " is open: " +
+                       std::to_string(brep.shell_checks[ShellId(s)].boundary_loops) + " boundary loops)";
+                break;
+            }
+        throw InvalidInput(why);
+    }
     Plc plc;
     plc.points = brep.mesh.points;
     plc.max_volume = options.max_volume;
@@ -218,6 +261,10 @@ Plc build_plc(const Brep& brep, const PlcOptions& options) {
             plc.holes.push_back(seed.at);
         }
     }
+
+    // Voids: space outside every TR but enclosed by a shell (a cavity the input left unmeshed).
+    // TetGen would fill it, so each shell with an outside side gets a hole point just outside it.
+    add_void_holes(brep, plc);
 
     const std::size_t nf = brep.mesh.num_triangles();
     plc.facets.reserve(nf);
