@@ -37,6 +37,14 @@ def run(*args):
     return r
 
 
+def remesh_ok(name, path, out):
+    r = run("remesh", path, "-o", out)
+    if not check(r.returncode == 0, f"{name}: remesh failed: {r.stderr.strip()}"):
+        return False
+    print(r.stdout, end="")
+    return True
+
+
 def extract_json(path, name):
     out = os.path.join(WORK, name + ".json")
     r = run("extract", path, "--json", out)
@@ -114,10 +122,8 @@ def same_brep(a, b, what):
 def volume_case(name, path, only_loop=False):
     print(f"== {name}: {path}", flush=True)
     out = os.path.join(WORK, name + ".msh")
-    r = run("remesh", path, "-o", out)
-    if not check(r.returncode == 0, f"{name}: remesh failed: {r.stderr.strip()}"):
+    if not remesh_ok(name, path, out):
         return
-    print(r.stdout, end="")
     s = summary(out)
     bin_ = extract_json(path, name + ".in")
     vin = input_volumes(path, bin_)
@@ -145,10 +151,8 @@ def volume_case(name, path, only_loop=False):
 def surface_case(name, path):
     print(f"== {name}: {path}", flush=True)
     out = os.path.join(WORK, name + ".msh")
-    r = run("remesh", path, "-o", out)
-    if not check(r.returncode == 0, f"{name}: remesh failed: {r.stderr.strip()}"):
+    if not remesh_ok(name, path, out):
         return
-    print(r.stdout, end="")
     brep = extract_json(path, name + ".in")
     s = summary(out)
     n_regions = len(brep["regions"])
