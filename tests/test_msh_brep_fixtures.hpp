@@ -14,13 +14,12 @@
 //                12 TV, 20 TE, 11 TL, 11 TF, 2 TS, 2 TR.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "meshbrep/brep.hpp"
 #include "meshbrep/write_brep.hpp"
@@ -190,63 +189,6 @@ inline void add_hexes(VolumeMesh& vol, IdVector<CellId, RegionId>& cell_region, 
                 vol.cell_tag.push_back(tag);
                 cell_region.push_back(RegionId(static_cast<std::uint32_t>(r)));
             }
-}
-
-// The BRep JSON of DESIGN.md (the fields the Python checks read).
-inline nlohmann::json to_json(const Brep& b) {
-    using nlohmann::json;
-    auto id = [](auto x) { return x.valid() ? json(x.value) : json(nullptr); };
-    json j;
-    const auto s = summary(b);
-    j["schema_version"] = 1;
-    j["summary"] = {{"tv", s.tv}, {"te", s.te}, {"tl", s.tl}, {"tf", s.tf}, {"ts", s.ts}, {"tr", s.tr}};
-    json pts = json::array(), tris = json::array(), tf = json::array();
-    for (const auto& p : b.mesh.points) pts.push_back({p[0], p[1], p[2]});
-    for (const auto& t : b.mesh.triangles) tris.push_back({t[0].value, t[1].value, t[2].value});
-    for (FaceId f : b.mesh_face_face) tf.push_back(f.value);
-    j["mesh"] = {{"vertices", pts}, {"triangles", tris}, {"triangle_face", tf}};
-    j["vertices"] = json::array();
-    for (MeshVertexId mv : b.vertex_mesh_vertex) j["vertices"].push_back({{"mesh_vertex", mv.value}});
-    j["edges"] = json::array();
-    for (std::uint32_t e = 0; e < b.num_edges(); ++e) {
-        json chain = json::array();
-        for (MeshVertexId mv : b.edge_chain[EdgeId(e)]) chain.push_back(mv.value);
-        const auto ends = b.edge_ends[EdgeId(e)];
-        j["edges"].push_back({{"vertices", {ends[0].value, ends[1].value}}, {"closed", ends[0] == ends[1]},
-                              {"mesh_vertices", chain}});
-    }
-    j["loops"] = json::array();
-    for (std::uint32_t l = 0; l < b.num_loops(); ++l) {
-        json uses = json::array();
-        for (const EdgeUse& u : b.loop_uses[LoopId(l)])
-            uses.push_back({{"edge", u.edge.value}, {"orientation", u.reversed ? "reversed" : "same"}});
-        j["loops"].push_back({{"face", b.loop_face[LoopId(l)].value}, {"uses", uses}});
-    }
-    j["faces"] = json::array();
-    for (std::uint32_t f = 0; f < b.num_faces(); ++f) {
-        json loops = json::array();
-        for (LoopId l : b.face_loops[FaceId(f)]) loops.push_back(l.value);
-        const Tag t = b.face_surface_tag[FaceId(f)];
-        j["faces"].push_back({{"loops", loops}, {"front_region", id(b.face_regions[FaceId(f)].front)},
-                              {"back_region", id(b.face_regions[FaceId(f)].back)},
-                              {"surface_tag", t == kNoTag ? json(nullptr) : json(t)}});
-    }
-    j["shells"] = json::array();
-    for (std::uint32_t s2 = 0; s2 < b.num_shells(); ++s2) {
-        json uses = json::array();
-        for (const FaceUse& u : b.shell_uses[ShellId(s2)])
-            uses.push_back({{"face", u.face.value}, {"orientation", u.reversed ? "reversed" : "same"}});
-        j["shells"].push_back({{"region", id(b.shell_region[ShellId(s2)])}, {"closed", true}, {"uses", uses}});
-    }
-    j["regions"] = json::array();
-    for (std::uint32_t r = 0; r < b.num_regions(); ++r) {
-        json shells = json::array();
-        for (ShellId s2 : b.region_shells[RegionId(r)]) shells.push_back(s2.value);
-        const Tag t = b.region_tag[RegionId(r)];
-        j["regions"].push_back({{"tag", t == kNoTag ? json(nullptr) : json(t)}, {"shells", shells},
-                                {"volume", b.region_volume[RegionId(r)]}});
-    }
-    return j;
 }
 
 }  // namespace fixture

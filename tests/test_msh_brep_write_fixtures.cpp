@@ -1,9 +1,9 @@
 // Writes the hand-built boxes of test_msh_brep_fixtures.hpp as MSH (ASCII and binary), VTU and
-// the BRep JSON into a folder, for the Python checks with Gmsh's and meshio's own readers.
+// the BRep JSON (write_brep_json) into a folder, for the Python checks with Gmsh's and meshio's own readers.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "meshbrep/json.hpp"
 #include "test_msh_brep_fixtures.hpp"
 
 using namespace meshbrep;
@@ -21,7 +21,7 @@ void write_all(const std::string& prefix, const Brep& b, const VolumeCells* cell
     write_vtu(prefix + ".vtu", b, vtu);
     vtu.binary = false;
     write_vtu(prefix + ".ascii.vtu", b, vtu);
-    std::ofstream(prefix + ".json") << fixture::to_json(b).dump(1);
+    write_brep_json(prefix + ".json", b);
 }
 
 }  // namespace

@@ -6,17 +6,20 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "meshbrep/boundary.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/json.hpp"
 #include "meshbrep/read.hpp"
+#include "meshbrep/write_brep.hpp"
 
 namespace meshbrep::cli {
 
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json;
+        std::string input, json, msh, vtu;
+        bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
         bool timings = false;
@@ -24,6 +27,12 @@ void add_extract_command(CLI::App& app) {
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
     cmd->add_option("--json", args->json, "write the BRep as JSON to this file");
+    cmd->add_option("--msh", args->msh, "write Gmsh MSH 4.1 whose entities are the BRep (points = TV, curves = TE, "
+                                        "surfaces = TF, volumes = TR), the mesh classified on them");
+    cmd->add_flag("--binary", args->binary, "with --msh: binary MSH instead of ASCII");
+    cmd->add_option("--vtu", args->vtu, "write VTU for ParaView: triangles with face/front_region/back_region/shell, "
+                                        "TEs as lines with edge, point data vertex");
+    cmd->add_flag("--vtu-volume", args->vtu_volume, "with --vtu: also the volume cells with their region");
     cmd->add_option("--crease", args->extract.crease_deg,
                     "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
                     "than this angle, degrees 0..180 (default 30)");
@@ -53,6 +62,20 @@ void add_extract_command(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             write_brep_json(args->json, result.brep, {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes});
             result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+        }
+        if (!args->msh.empty() || !args->vtu.empty()) {  // the cells' TRs: extract_volume keeps the boundary's ids
+            const auto start = std::chrono::steady_clock::now();
+            VolumeCells cells;
+            if (in.is_volume() && (!args->msh.empty() || args->vtu_volume)) {
+                cells.mesh = &std::get<VolumeMesh>(in.mesh);
+                cells.cell_region = extract_boundary(*cells.mesh).cell_region;
+            }
+            const VolumeCells* volume = cells.mesh ? &cells : nullptr;
+            if (!args->msh.empty())
+                for (auto& n : write_msh(args->msh, result.brep, {.binary = args->binary, .volume = volume})) notes.push_back(n);
+            if (args->vtu_volume && !volume) notes.push_back("--vtu-volume: the input has no volume cells");
+            if (!args->vtu.empty()) write_vtu(args->vtu, result.brep, {.volume = args->vtu_volume ? volume : nullptr});
+            result.timings.push_back({"outputs", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
         }
 
         const Brep& b = result.brep;
