@@ -27,7 +27,7 @@ if(MESHBREP_SANITIZE)
   target_link_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_library(meshbrep)
+add_library(meshbrep SHARED)  # SHARED: see the install block at the end of this file
 add_library(meshbrep::meshbrep ALIAS meshbrep)
 target_compile_features(meshbrep PUBLIC cxx_std_20)
 target_include_directories(meshbrep
@@ -53,4 +53,34 @@ target_link_libraries(meshbrep_cli PRIVATE meshbrep meshbrep_build_flags CLI11::
 if(MESHBREP_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- embedding: in-memory API, installable CMake package, example, Python bindings (issue 10) ----
+# meshbrep is a SHARED library: CGAL (with GMP/MPFR), TetGen and zlib are PRIVATE dependencies linked
+# into libmeshbrep.so, and no public header includes them. A static archive would carry them as
+# link-time dependencies of every consumer, so the exported package would have to find CGAL, TetGen
+# and zlib again (and export the build-flags target); shared, a consumer needs only the headers and
+# the .so: find_package(meshbrep) + target_link_libraries(sim PRIVATE meshbrep::meshbrep).
+include(src/embed.cmake)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(meshbrep PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME meshbrep)
+set_target_properties(meshbrep_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS meshbrep EXPORT meshbrepTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS meshbrep_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/meshbrep DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT meshbrepTargets NAMESPACE meshbrep:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshbrep)
+configure_package_config_file(cmake/meshbrepConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/meshbrepConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshbrep)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/meshbrepConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/meshbrepConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/meshbrepConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/meshbrep)
+add_subdirectory(examples)
+option(MESHBREP_PYTHON "Build the Python bindings (pybind11, /usr/bin/python3)" ON)
+if(MESHBREP_PYTHON AND NOT MESHBREP_SANITIZE)  # an ASan .so cannot be loaded into a plain python3
+  add_subdirectory(python)
 endif()
