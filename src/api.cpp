@@ -42,9 +42,6 @@ IdVector<MeshVertexId, Point> points_from(std::span<const double> xyz) {
 template <class Index, class Name, class Push>
 void rows_from(std::span<const Index> nodes, int width, std::size_t npoints, std::int64_t base, Name what,
                Push push) {
-    if (nodes.size() % width)
-        throw InvalidInput(what(nodes.size() / width) + ": " + std::to_string(nodes.size()) +
-                           " indices is not a multiple of " + std::to_string(width));
     MeshVertexId row[8];
     for (std::size_t r = 0; r * width < nodes.size(); ++r) {
         for (int j = 0; j < width; ++j) {
@@ -60,6 +57,12 @@ void rows_from(std::span<const Index> nodes, int width, std::size_t npoints, std
         }
         push(std::span<const MeshVertexId>(row, width));
     }
+}
+
+void check_rows(std::size_t indices, int width, const std::string& what) {
+    if (indices % width)
+        throw InvalidInput(what + ": " + std::to_string(indices) + " indices is not a multiple of " +
+                           std::to_string(width));
 }
 
 void check_tags(std::size_t tags, std::size_t rows, const std::string& what) {
@@ -91,6 +94,7 @@ VolumeMesh volume_mesh_from_arrays(std::span<const double> points, std::span<con
         const int w = corner_count(blk.type);
         if (w == 0) throw InvalidInput("cell block " + std::to_string(b) + ": unknown cell type");
         const std::size_t rows = blk.nodes.size() / w;
+        check_rows(blk.nodes.size(), w, "cell block " + std::to_string(b));
         check_tags(blk.tags.size(), rows, "cell block " + std::to_string(b));
         rows_from<Index>(
             blk.nodes, w, m.points.size(), index_base,
@@ -114,6 +118,7 @@ VolumeMesh volume_mesh_from_arrays(std::span<const double> points, std::span<con
             throw InvalidInput("facet block " + std::to_string(b) + ": " + std::to_string(blk.corners) +
                                " corners (3 or 4)");
         const std::size_t rows = blk.nodes.size() / blk.corners;
+        check_rows(blk.nodes.size(), blk.corners, "facet block " + std::to_string(b));
         check_tags(blk.tags.size(), rows, "facet block " + std::to_string(b));
         rows_from<Index>(
             blk.nodes, blk.corners, m.points.size(), index_base,
@@ -136,6 +141,7 @@ SurfaceMesh surface_mesh_from_arrays(std::span<const double> points, std::span<c
                                      std::span<const Tag> surface_tags, std::int64_t index_base) {
     SurfaceMesh m;
     m.points = points_from(points);
+    check_rows(triangles.size(), 3, "triangles");
     check_tags(surface_tags.size(), triangles.size() / 3, "triangles");
     rows_from<Index>(
         triangles, 3, m.points.size(), index_base,

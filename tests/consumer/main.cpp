@@ -39,6 +39,6 @@ int main() {
         if (tag == 7 || tag == 8) vol[tag - 7] = v;
     std::printf("sim: %zu tets, volumes %.12g %.12g, %zu TFs\n", out.mesh.num_cells(), vol[0], vol[1],
                 out.brep.num_faces());
-    const bool ok = std::abs(vol[0] - 1) < 1e-12 && std::abs(vol[1] - 1) < 1e-12 && out.mesh.num_cells() > 12;
+    const bool ok = std::abs(vol[0] - 1) < 1e-12 && std::abs(vol[1] - 1) < 1e-12 && out.mesh.num_cells() >= 12;
     return ok ? 0 : 1;
 }

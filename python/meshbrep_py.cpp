@@ -1,0 +1,442 @@
+// Python bindings (pybind11) of the in-memory API: meshbrep.read, extract, remesh, the BRep as numpy
+// arrays. Meshes follow meshio's habits (points, cells as [(type, array)], cell_data {name: [array
+// per block]}); result arrays are handed over without a copy (a capsule owns the C++ vector, or
+// the BRep object is the array's base). O(size) conversions at the boundary only.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "meshbrep/meshbrep.hpp"
+
+namespace py = pybind11;
+using namespace meshbrep;
+
+namespace {
+
+// A vector handed to numpy: moved into the heap, freed by the capsule when the array dies.
+template <class T>
+py::array_t<T> give(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
+    auto* owner = new std::vector<T>(std::move(v));
+    py::capsule cap(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+    return py::array_t<T>(shape, owner->data(), cap);
+}
+
+// A read-only view into memory owned by `base` (a Brep object).
+template <class T>
+py::array view(const T* data, std::vector<py::ssize_t> shape, py::handle base) {
+    py::array a(py::dtype::of<T>(), shape, data, base);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return a;
+}
+
+const char* meshio_name(CellType t) {
+    switch (t) {
+        case CellType::tet: return "tetra";
+        case CellType::hex: return "hexahedron";
+        case CellType::wedge: return "wedge";
+        case CellType::pyramid: return "pyramid";
+    }
+    return "?";
+}
+
+bool cell_type_of(const std::string& name, CellType& t) {
+    if (name == "tetra") t = CellType::tet;
+    else if (name == "hexahedron") t = CellType::hex;
+    else if (name == "wedge") t = CellType::wedge;
+    else if (name == "pyramid") t = CellType::pyramid;
+    else return false;
+    return true;
+}
+
+// What read() returns and extract()/remesh() accept: meshio's three fields.
+struct MeshData {
+    py::array points;
+    py::list cells;      // [(type, array)]
+    py::dict cell_data;  // name -> [array per block]
+    std::string kind;    // "volume" or "surface"
+    std::string format;  // as read, or "remesh"
+    std::vector<std::string> notes;
+    py::object to_meshio() const {
+        py::object meshio = py::module_::import("meshio");
+        return meshio.attr("Mesh")(points, cells, py::arg("cell_data") = cell_data);
+    }
+};
+
+MeshData from_volume(const VolumeMesh& m) {
+    MeshData d;
+    d.kind = "volume";
+    std::vector<double> xyz;
+    xyz.reserve(3 * m.points.size());
+    for (const Point& p : m.points) xyz.insert(xyz.end(), p.begin(), p.end());
+    d.points = give(std::move(xyz), {py::ssize_t(m.points.size()), 3});
+    py::list tags;
+    // One block per cell type, in order of first appearance; cells keep their relative order.
+    for (CellType t : {CellType::tet, CellType::hex, CellType::wedge, CellType::pyramid}) {
+        std::vector<std::int64_t> conn;
+        std::vector<std::int32_t> tg;
+        for (std::uint32_t c = 0; c < m.num_cells(); ++c)
+            if (m.cell_type[CellId(c)] == t) {
+                for (MeshVertexId v : m.cell_nodes[CellId(c)]) conn.push_back(v.value);
+                tg.push_back(m.cell_tag[CellId(c)]);
+            }
+        if (tg.empty()) continue;
+        const py::ssize_t n = py::ssize_t(tg.size());
+        d.cells.append(py::make_tuple(meshio_name(t), give(std::move(conn), {n, corner_count(t)})));
+        tags.append(give(std::move(tg), {n}));
+    }
+    for (int w : {3, 4}) {
+        std::vector<std::int64_t> conn;
+        std::vector<std::int32_t> tg;
+        for (std::uint32_t f = 0; f < m.num_facets(); ++f)
+            if (m.facet_nodes.row_size(FacetId(f)) == std::size_t(w)) {
+                for (MeshVertexId v : m.facet_nodes[FacetId(f)]) conn.push_back(v.value);
+                tg.push_back(m.facet_tag[FacetId(f)]);
+            }
+        if (tg.empty()) continue;
+        const py::ssize_t n = py::ssize_t(tg.size());
+        d.cells.append(py::make_tuple(w == 3 ? "triangle" : "quad", give(std::move(conn), {n, w})));
+        tags.append(give(std::move(tg), {n}));
+    }
+    d.cell_data["tag"] = tags;
+    return d;
+}
+
+MeshData from_soup(const PolygonSoup& s) {
+    MeshData d;
+    d.kind = "surface";
+    std::vector<double> xyz;
+    for (const Point& p : s.points) xyz.insert(xyz.end(), p.begin(), p.end());
+    d.points = give(std::move(xyz), {py::ssize_t(s.points.size()), 3});
+    py::list tags;
+    std::vector<std::size_t> sizes;
+    for (std::uint32_t p = 0; p < s.polygons.size(); ++p) sizes.push_back(s.polygons.row_size(PolygonId(p)));
+    std::sort(sizes.begin(), sizes.end());
+    sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
+    for (std::size_t w : sizes) {
+        std::vector<std::int64_t> conn;
+        std::vector<std::int32_t> tg;
+        for (std::uint32_t p = 0; p < s.polygons.size(); ++p)
+            if (s.polygons.row_size(PolygonId(p)) == w) {
+                for (MeshVertexId v : s.polygons[PolygonId(p)]) conn.push_back(v.value);
+                tg.push_back(s.polygon_tag.empty() ? 0 : s.polygon_tag[PolygonId(p)]);
+            }
+        const py::ssize_t n = py::ssize_t(tg.size());
+        d.cells.append(py::make_tuple(w == 3 ? "triangle" : w == 4 ? "quad" : "polygon",
+                                      give(std::move(conn), {n, py::ssize_t(w)})));
+        tags.append(give(std::move(tg), {n}));
+    }
+    d.cell_data["tag"] = tags;
+    return d;
+}
+
+MeshData read_py(const std::string& path, const std::string& format, const std::string& region_array) {
+    MeshInput in = read_mesh(path, {.format = format, .region_array = region_array});
+    MeshData d = in.is_volume() ? from_volume(std::get<VolumeMesh>(in.mesh)) : from_soup(std::get<PolygonSoup>(in.mesh));
+    d.format = in.report.format;
+    d.notes = in.report.notes;
+    return d;
+}
+
+// ---- arrays in: anything with points / cells / cell_data (meshio.Mesh, MeshData) ----
+
+using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+using TagArray = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
+using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::vector<std::pair<std::string, py::object>> cell_blocks(py::handle cells) {
+    std::vector<std::pair<std::string, py::object>> out;
+    for (py::handle b : cells) {
+        if (py::hasattr(b, "type") && py::hasattr(b, "data"))  // meshio.CellBlock
+            out.push_back({py::str(b.attr("type")), b.attr("data")});
+        else {
+            py::tuple t = py::reinterpret_borrow<py::object>(b).cast<py::tuple>();
+            out.push_back({t[0].cast<std::string>(), t[1]});
+        }
+    }
+    return out;
+}
+
+// The cell_data array holding the tags: `key`, or the first of meshio's usual names present.
+py::object tag_list(py::handle cell_data, const std::string& key) {
+    py::dict cd = py::reinterpret_borrow<py::dict>(cell_data);
+    if (!key.empty()) {
+        if (!cd.contains(key)) throw InvalidInput("cell_data has no '" + key + "'");
+        return cd[key.c_str()];
+    }
+    for (const char* k : {"tag", "region", "gmsh:physical", "medit:ref", "CellEntityIds", "material", "tetgen:ref"})
+        if (cd.contains(k)) return cd[k];
+    return py::none();
+}
+
+struct Input {
+    std::variant<VolumeMesh, SurfaceMesh, PolygonSoup> mesh;
+};
+
+Input mesh_from(py::handle obj, const std::string& key) {
+    if (py::isinstance<py::str>(obj)) {
+        MeshInput in = read_mesh(obj.cast<std::string>());
+        if (in.is_volume()) return {std::move(std::get<VolumeMesh>(in.mesh))};
+        return {std::move(std::get<PolygonSoup>(in.mesh))};
+    }
+    PointArray pts = PointArray::ensure(obj.attr("points"));
+    if (!pts || pts.ndim() != 2 || pts.shape(1) != 3) throw InvalidInput("points must be an (N, 3) array");
+    auto blocks = cell_blocks(obj.attr("cells"));
+    py::object tags = py::hasattr(obj, "cell_data") ? tag_list(obj.attr("cell_data"), key) : py::none();
+    std::vector<IndexArray> conn;
+    std::vector<TagArray> tg;
+    bool volume = false;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        CellType t;
+        volume = volume || cell_type_of(blocks[i].first, t);
+        conn.push_back(IndexArray::ensure(blocks[i].second));
+        tg.push_back(tags.is_none() ? TagArray() : TagArray::ensure(tags[py::int_(i)]));
+        if (!tg.back()) tg.back() = TagArray(0);
+    }
+    std::span<const double> xyz(pts.data(), std::size_t(pts.size()));
+    if (volume) {
+        std::vector<CellBlock<std::int64_t>> cb;
+        std::vector<FacetBlock<std::int64_t>> fb;
+        for (std::size_t i = 0; i < blocks.size(); ++i) {
+            std::span<const std::int64_t> n(conn[i].data(), std::size_t(conn[i].size()));
+            std::span<const Tag> t(tg[i].data(), std::size_t(tg[i].size()));
+            CellType ct;
+            if (cell_type_of(blocks[i].first, ct)) cb.push_back({ct, n, t});
+            else if (blocks[i].first == "triangle") fb.push_back({3, n, t});
+            else if (blocks[i].first == "quad") fb.push_back({4, n, t});
+            // lines, vertices: not part of a volume mesh's BRep input
+        }
+        return {volume_mesh_from_arrays<std::int64_t>(xyz, cb, fb, 0)};
+    }
+    bool triangles_only = true;
+    for (auto& b : blocks) triangles_only = triangles_only && b.first == "triangle";
+    if (triangles_only && blocks.size() == 1) {
+        std::span<const std::int64_t> n(conn[0].data(), std::size_t(conn[0].size()));
+        std::span<const Tag> t(tg[0].data(), std::size_t(tg[0].size()));
+        return {surface_mesh_from_arrays<std::int64_t>(xyz, n, t, 0)};
+    }
+    throw InvalidInput("surface arrays: one block of triangles expected (read polygon files by path)");
+}
+
+// ---- the BRep, owned by Python, viewed by numpy ----
+
+struct PyBrep {
+    ExtractResult result;
+};
+
+std::int64_t rid(RegionId r) { return r.valid() ? std::int64_t(r.value) : -1; }
+
+template <class I, class T, class F>
+py::tuple csr(const CsrList<I, T>& l, F item) {
+    std::vector<std::uint32_t> off = l.offsets();
+    std::vector<std::int64_t> it;
+    it.reserve(l.items().size());
+    for (const T& x : l.items()) it.push_back(item(x));
+    const py::ssize_t n = py::ssize_t(it.size());
+    return py::make_tuple(give(std::move(off), {py::ssize_t(l.size() + 1)}), give(std::move(it), {n}));
+}
+
+Options options_from(double crease, double corner, double quality, double max_volume, bool refine_surface,
+                     const std::string& tetgen, py::object log) {
+    Options o;
+    o.extract.crease_deg = crease;
+    o.extract.corner_deg = corner;
+    o.remesh.quality = quality;
+    o.remesh.plc.max_volume = max_volume;
+    o.remesh.refine_surface = refine_surface;
+    o.remesh.tetgen = tetgen;
+    if (!log.is_none())
+        o.log = [log](std::string_view stage, std::string_view msg) {
+            py::gil_scoped_acquire g;
+            log(std::string(stage), std::string(msg));
+        };
+    return o;
+}
+
+std::shared_ptr<PyBrep> extract_py(py::object mesh, const std::string& tag, double crease, double corner, py::object log) {
+    Options o = options_from(crease, corner, 0, 0, false, "", log);
+    Input in = mesh_from(mesh, tag);
+    auto b = std::make_shared<PyBrep>();
+    if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) b->result = extract(*v, o);
+    else if (auto* s = std::get_if<SurfaceMesh>(&in.mesh)) b->result = extract(*s, o);
+    else b->result = extract_soup(std::get<PolygonSoup>(in.mesh), o.extract);
+    return b;
+}
+
+MeshData remesh_out(RemeshOutput&& out) {
+    MeshArrays a = to_arrays(out, 0);
+    MeshData d;
+    d.kind = "volume";
+    d.format = "remesh";
+    d.notes = out.notes;
+    const py::ssize_t np = py::ssize_t(a.points.size() / 3), nt = py::ssize_t(a.tet_tags.size()),
+                      nf = py::ssize_t(a.triangle_tags.size());
+    d.points = give(std::move(a.points), {np, 3});
+    d.cells.append(py::make_tuple("tetra", give(std::move(a.tets), {nt, 4})));
+    d.cells.append(py::make_tuple("triangle", give(std::move(a.triangles), {nf, 3})));
+    py::list tag, face;
+    tag.append(give(std::move(a.tet_tags), {nt}));
+    tag.append(give(std::move(a.triangle_tags), {nf}));
+    face.append(give(std::vector<std::int32_t>(std::size_t(nt), -1), {nt}));
+    face.append(give(std::move(a.triangle_face), {nf}));
+    d.cell_data["tag"] = tag;
+    d.cell_data["face"] = face;
+    return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(meshbrep, m) {
+    m.doc() = "meshbrep: boundary representation of meshes (Krysl & Ortiz) and TetGen remeshing. "
+              "Meshes are meshio-like: points (N,3), cells [(type, array)], cell_data {name: [array per block]}.";
+    py::register_exception<IoError>(m, "IoError", PyExc_OSError);
+    py::register_exception<InvalidInput>(m, "InvalidInput", PyExc_ValueError);
+    py::register_exception<TetgenError>(m, "TetgenError", PyExc_RuntimeError);
+
+    py::class_<MeshData>(m, "Mesh", "points / cells / cell_data as meshio has them; cell_data['tag'] holds the "
+                                    "region tag of cells and the surface tag of triangles/quads")
+        .def_readonly("points", &MeshData::points)
+        .def_readonly("cells", &MeshData::cells)
+        .def_readonly("cell_data", &MeshData::cell_data)
+        .def_readonly("kind", &MeshData::kind)
+        .def_readonly("format", &MeshData::format)
+        .def_readonly("notes", &MeshData::notes)
+        .def("to_meshio", &MeshData::to_meshio, "this mesh as a meshio.Mesh (same arrays)");
+
+    m.def("read", &read_py, py::arg("path"), py::arg("format") = "", py::arg("region_array") = "",
+          "Reads a mesh file (any format of the CLI, .gz too). Returns a Mesh; raises IoError.");
+
+    py::class_<PyBrep, std::shared_ptr<PyBrep>>(m, "Brep", "The BRep; array properties are read-only views into it")
+        .def_property_readonly("summary", [](const PyBrep& b) {
+            Summary s = summary(b.result.brep);
+            py::dict d;
+            d["tv"] = s.tv, d["te"] = s.te, d["tl"] = s.tl, d["tf"] = s.tf, d["ts"] = s.ts, d["tr"] = s.tr;
+            return d;
+        })
+        .def_property_readonly("points", [](py::object self) {
+            const auto& p = self.cast<const PyBrep&>().result.brep.mesh.points.raw();
+            return view(p.empty() ? nullptr : p[0].data(), {py::ssize_t(p.size()), 3}, self);
+        }, "(N,3) float64: the surface the BRep is built on")
+        .def_property_readonly("triangles", [](py::object self) {
+            const auto& t = self.cast<const PyBrep&>().result.brep.mesh.triangles.raw();
+            static_assert(sizeof(std::array<MeshVertexId, 3>) == 3 * sizeof(std::uint32_t));
+            return view(reinterpret_cast<const std::uint32_t*>(t.data()), {py::ssize_t(t.size()), 3}, self);
+        }, "(M,3) uint32: oriented triangles")
+        .def_property_readonly("triangle_face", [](py::object self) {
+            const auto& t = self.cast<const PyBrep&>().result.brep.mesh_face_face.raw();
+            return view(reinterpret_cast<const std::uint32_t*>(t.data()), {py::ssize_t(t.size())}, self);
+        }, "(M,) uint32: the TF of each triangle")
+        .def_property_readonly("face_regions", [](const PyBrep& b) {
+            std::vector<std::int64_t> v;
+            for (const RegionPair& p : b.result.brep.face_regions) v.insert(v.end(), {rid(p.front), rid(p.back)});
+            const py::ssize_t n = py::ssize_t(v.size() / 2);
+            return give(std::move(v), {n, 2});
+        }, "(F,2) int64: region in front (normal side) and behind each TF; -1 = outside")
+        .def_property_readonly("face_surface_tag", [](const PyBrep& b) {
+            std::vector<std::int32_t> v(b.result.brep.face_surface_tag.raw());
+            return give(std::move(v), {py::ssize_t(b.result.brep.face_surface_tag.size())});
+        })
+        .def_property_readonly("edge_ends", [](py::object self) {
+            const auto& e = self.cast<const PyBrep&>().result.brep.edge_ends.raw();
+            return view(reinterpret_cast<const std::uint32_t*>(e.data()), {py::ssize_t(e.size()), 2}, self);
+        }, "(E,2) uint32: the TVs at the ends of each TE (equal for a cycle)")
+        .def_property_readonly("vertex_mesh_vertex", [](py::object self) {
+            const auto& v = self.cast<const PyBrep&>().result.brep.vertex_mesh_vertex.raw();
+            return view(reinterpret_cast<const std::uint32_t*>(v.data()), {py::ssize_t(v.size())}, self);
+        })
+        .def_property_readonly("edge_chains", [](const PyBrep& b) {
+            return csr(b.result.brep.edge_chain, [](MeshVertexId v) { return std::int64_t(v.value); });
+        }, "(offsets, mesh vertices): CSR of each TE's MV chain")
+        .def_property_readonly("loop_uses", [](const PyBrep& b) {
+            return csr(b.result.brep.loop_uses, [](EdgeUse u) { return u.reversed ? -1 - std::int64_t(u.edge.value) : std::int64_t(u.edge.value); });
+        }, "(offsets, uses): CSR; a use is the TE id, or -1 - id when reversed")
+        .def_property_readonly("face_loops", [](const PyBrep& b) {
+            return csr(b.result.brep.face_loops, [](LoopId l) { return std::int64_t(l.value); });
+        })
+        .def_property_readonly("shell_uses", [](const PyBrep& b) {
+            return csr(b.result.brep.shell_uses, [](FaceUse u) { return u.reversed ? -1 - std::int64_t(u.face.value) : std::int64_t(u.face.value); });
+        }, "(offsets, uses): CSR; a use is the TF id, or -1 - id when reversed")
+        .def_property_readonly("shell_region", [](const PyBrep& b) {
+            std::vector<std::int64_t> v;
+            for (RegionId r : b.result.brep.shell_region) v.push_back(rid(r));
+            const py::ssize_t n = py::ssize_t(v.size());
+            return give(std::move(v), {n});
+        })
+        .def_property_readonly("shell_checks", [](const PyBrep& b) {
+            py::list l;
+            for (const ShellCheck& c : b.result.brep.shell_checks) {
+                py::dict d;
+                d["components"] = c.components, d["orientable"] = c.orientable, d["closed"] = c.closed;
+                d["euler"] = c.euler, d["boundary_loops"] = c.boundary_loops;
+                d["genus"] = c.genus ? py::object(py::int_(*c.genus)) : py::object(py::none());
+                l.append(d);
+            }
+            return l;
+        })
+        .def_property_readonly("region_tag", [](const PyBrep& b) {
+            std::vector<std::int32_t> v(b.result.brep.region_tag.raw());
+            const py::ssize_t n = py::ssize_t(v.size());
+            return give(std::move(v), {n});
+        }, "(R,) int32: input tag of each TR (INT32_MIN without tags)")
+        .def_property_readonly("region_volume", [](const PyBrep& b) {
+            std::vector<double> v(b.result.brep.region_volume.raw());
+            const py::ssize_t n = py::ssize_t(v.size());
+            return give(std::move(v), {n});
+        })
+        .def_property_readonly("region_shells", [](const PyBrep& b) {
+            return csr(b.result.brep.region_shells, [](ShellId s) { return std::int64_t(s.value); });
+        })
+        .def_property_readonly("shells_ok", [](const PyBrep& b) { return shells_ok(b.result.brep); })
+        .def_property_readonly("verify_ok", [](const PyBrep& b) { return b.result.verify.ok(); })
+        .def_property_readonly("problems", [](const PyBrep& b) { return b.result.verify.problems; })
+        .def_property_readonly("notes", [](const PyBrep& b) { return b.result.notes; })
+        .def("faces_between", [](const PyBrep& b, Tag x, Tag y) {
+            std::vector<std::int64_t> v;
+            for (FaceId f : faces_between(b.result.brep, x, y)) v.push_back(f.value);
+            return v;
+        }, py::arg("a"), py::arg("b"), "TF ids between the regions tagged a and b (meshbrep.OUTSIDE = outside)")
+        .def("to_meshio", [](py::object self) {
+            const PyBrep& b = self.cast<const PyBrep&>();
+            py::object meshio = py::module_::import("meshio");
+            py::object pts = self.attr("points"), tri = self.attr("triangles");
+            py::array_t<std::int64_t> front(py::ssize_t(b.result.brep.mesh.num_triangles())),
+                back(py::ssize_t(b.result.brep.mesh.num_triangles()));
+            for (std::uint32_t t = 0; t < b.result.brep.mesh.num_triangles(); ++t) {
+                const RegionPair p = b.result.brep.face_regions[b.result.brep.mesh_face_face[MeshFaceId(t)]];
+                front.mutable_at(t) = rid(p.front);
+                back.mutable_at(t) = rid(p.back);
+            }
+            py::list cells;
+            cells.append(py::make_tuple("triangle", tri));
+            py::dict cd;
+            cd["face"] = py::list(py::make_tuple(self.attr("triangle_face")));
+            cd["front_region"] = py::list(py::make_tuple(front));
+            cd["back_region"] = py::list(py::make_tuple(back));
+            return meshio.attr("Mesh")(pts, cells, py::arg("cell_data") = cd);
+        }, "the BRep's surface as a meshio.Mesh with cell_data face, front_region, back_region");
+    m.attr("OUTSIDE") = py::int_(kNoTag);
+
+    m.def("extract", &extract_py, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0,
+          py::arg("corner") = 45.0, py::arg("log") = py::none(),
+          "BRep of a mesh: a path, meshbrep.Mesh or meshio.Mesh (volume cells -> volume path with cell_data tags; "
+          "one triangle block -> surface path). tag: cell_data name of the tags (default: tag, region, "
+          "gmsh:physical, medit:ref, ...). log: callable(stage, message). Raises InvalidInput, IoError.");
+    m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
+                       double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
+                       py::object log) {
+        Options o = options_from(crease, corner, quality, max_volume, refine_surface, tetgen, log);
+        o.carry_surface_tags = carry_surface_tags;
+        if (py::isinstance<PyBrep>(mesh)) return remesh_out(remesh_brep(mesh.cast<const PyBrep&>().result.brep, o));
+        Input in = mesh_from(mesh, tag);
+        if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) return remesh_out(remesh_volume(*v, o));
+        ExtractResult e = std::holds_alternative<SurfaceMesh>(in.mesh) ? extract(std::get<SurfaceMesh>(in.mesh), o)
+                                                                       : extract_soup(std::get<PolygonSoup>(in.mesh), o.extract);
+        return remesh_out(remesh_brep(std::move(e.brep), o));
+    }, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
+       py::arg("quality") = 0.0, py::arg("max_volume") = 0.0, py::arg("refine_surface") = false,
+       py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("log") = py::none(),
+       "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
+       "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
+       "tets). Raises InvalidInput, TetgenError.");
+}
