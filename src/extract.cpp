@@ -2,6 +2,7 @@
 // (§3), TF (§4), TE/TV (§5), TL (§6), shells and regions (§7), verify (§9), each stage timed.
 #include "meshbrep/extract.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -14,6 +15,8 @@
 #include "meshbrep/loops.hpp"
 #include "meshbrep/orient.hpp"
 #include "meshbrep/regions.hpp"
+#include "meshbrep/shell_checks.hpp"
+#include "meshbrep/surface_shells.hpp"
 
 namespace meshbrep {
 
@@ -70,7 +73,11 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     if (orient.flipped)
         result.notes.push_back("orientation: " + std::to_string(orient.flipped) + " of " +
                                std::to_string(brep.mesh.num_triangles()) + " triangles reversed to agree with their neighbours");
-    if (!orient.orientable())
+    if (orient.non_orientable_through_crossings)
+        result.notes.push_back("orientation: " + std::to_string(orient.non_orientable_through_crossings) +
+                               " surfaces are not orientable through the sheets crossing at their non-manifold edges "
+                               "(each of their pieces is)");
+    if (orient.non_orientable_pieces)
         result.notes.push_back("orientation: " + std::to_string(orient.non_orientable_pieces) + " of " +
                                std::to_string(orient.pieces) + " surface pieces are not orientable" +
                                (sides ? " as given (neighbouring triangles disagree)"
@@ -100,7 +107,8 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
         }
         make_regions_known(brep, tags, volumes);
     } else {
-        make_regions_from_surface(brep, {.group_levels = options.group_levels});
+        SurfaceRegionsReport shells = make_regions_from_surface_reported(brep, {.group_levels = options.group_levels});
+        for (const std::string& n : shells.notes) result.notes.push_back("shells: " + n);
     }
     clock.lap("regions");
 
@@ -141,7 +149,17 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
     VolumeBoundary boundary = extract_boundary(mesh);
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
-    return run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+    result = run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+    // cross-check: each region's volume from its cells against the one its shells enclose
+    for (std::uint32_t r = 0; r < result.brep.num_regions(); ++r) {
+        const double cells = result.brep.region_volume[RegionId(r)];
+        const double shells = region_volume_from_shells(result.brep, RegionId(r));
+        if (std::abs(cells - shells) > 1e-9 * std::max(std::abs(cells), std::abs(shells)))
+            result.notes.push_back("regions: TR " + std::to_string(r) + " has volume " + std::to_string(cells) +
+                                   " from its cells but its shells enclose " + std::to_string(shells) +
+                                   " (overlapping or tangled cells?)");
+    }
+    return result;
 }
 
 }  // namespace meshbrep
