@@ -23,7 +23,8 @@ add_library(meshbrep_build_flags INTERFACE)
 target_compile_options(meshbrep_build_flags INTERFACE -Wall -Wextra)
 if(MESHBREP_SANITIZE)
   target_compile_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined)
+    -fno-sanitize-recover=undefined
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # GCC false positives under ASan instrumentation
   target_link_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -83,8 +83,9 @@ double degrees_of(double cosv) { return std::acos(std::clamp(cosv, -1.0, 1.0)) *
 std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
     std::string s = "pzQA";
     if (!options.refine_surface) s += "Y";
-    if (options.quality > 0) s += "q" + fmt(options.quality);
-    if (plc.max_volume > 0) s += "a" + fmt(plc.max_volume);
+    // Appended piecewise: `"q" + fmt(...)` trips GCC 12's false -Wrestrict (bug 105329).
+    if (options.quality > 0) s.append("q").append(fmt(options.quality));
+    if (plc.max_volume > 0) s.append("a").append(fmt(plc.max_volume));
     if (plc.has_region_max_volume()) s += "a";
     s += options.tetgen;
     return s;

@@ -76,8 +76,12 @@ void add_extract_command(CLI::App& app) {
                 cells.cell_region = extract_boundary(*cells.mesh).cell_region;
             }
             const VolumeCells* volume = cells.mesh ? &cells : nullptr;
-            if (!args->msh.empty())
-                for (auto& n : write_msh(args->msh, result.brep, {.binary = args->binary, .volume = volume})) notes.push_back(n);
+            if (!args->msh.empty()) {
+                MshOptions msh_options;
+                msh_options.binary = args->binary;
+                msh_options.volume = volume;
+                for (auto& n : write_msh(args->msh, result.brep, msh_options)) notes.push_back(n);
+            }
             if (args->vtu_volume && !volume) notes.push_back("--vtu-volume: the input has no volume cells");
             if (!args->vtu.empty()) write_vtu(args->vtu, result.brep, {.volume = args->vtu_volume ? volume : nullptr});
             result.timings.push_back({"outputs", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
