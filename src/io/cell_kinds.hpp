@@ -180,4 +180,24 @@ private:
 // Largest number of points/cells a table may hold (ids are 32-bit, one value is "invalid").
 inline constexpr std::uint64_t kMaxTableSize = 0xfffffffeull;
 
+// Element type numbers of the writers: Gmsh MSH element types and VTK cell types of each cell kind.
+inline constexpr int gmsh_cell_type(CellType t) {
+    switch (t) {
+        case CellType::tet: return 4;
+        case CellType::hex: return 5;
+        case CellType::wedge: return 6;
+        case CellType::pyramid: return 7;
+    }
+    return 0;
+}
+inline constexpr std::uint8_t vtk_cell_type(CellType t) {
+    switch (t) {
+        case CellType::tet: return 10;
+        case CellType::hex: return 12;
+        case CellType::wedge: return 13;
+        case CellType::pyramid: return 14;
+    }
+    return 0;
+}
+
 }  // namespace meshbrep::io

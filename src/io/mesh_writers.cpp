@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 
+#include "io/cell_kinds.hpp"
 #include "io/file_bytes.hpp"
 #include "io/text_out.hpp"
 #include "meshbrep/errors.hpp"
@@ -16,25 +17,7 @@ namespace {
 
 using io::TextOut;
 
-int msh_type(CellType t) {
-    switch (t) {
-        case CellType::tet: return 4;
-        case CellType::hex: return 5;
-        case CellType::wedge: return 6;
-        case CellType::pyramid: return 7;
-    }
-    return 0;
-}
 int msh_facet_type(std::size_t n) { return n == 3 ? 2 : 3; }
-int vtk_type(CellType t) {
-    switch (t) {
-        case CellType::tet: return 10;
-        case CellType::hex: return 12;
-        case CellType::wedge: return 13;
-        case CellType::pyramid: return 14;
-    }
-    return 0;
-}
 
 std::string base_of(const std::string& path) {
     const auto dot = path.find_last_of('.');
@@ -72,7 +55,7 @@ std::vector<Group> groups(const VolumeMesh& m) {
         if (fresh) out.push_back({tag, type, dim, {}});
         out[it->second].items.push_back(i);
     };
-    for (std::uint32_t c = 0; c < m.num_cells(); ++c) put(3, m.cell_tag[CellId(c)], msh_type(m.cell_type[CellId(c)]), c);
+    for (std::uint32_t c = 0; c < m.num_cells(); ++c) put(3, m.cell_tag[CellId(c)], io::gmsh_cell_type(m.cell_type[CellId(c)]), c);
     for (std::uint32_t f = 0; f < m.num_facets(); ++f)
         put(2, m.facet_tag[FacetId(f)], msh_facet_type(m.facet_nodes.row_size(FacetId(f))), f);
     std::stable_sort(out.begin(), out.end(), [](const Group& a, const Group& b) { return a.dim > b.dim; });
@@ -244,7 +227,7 @@ void write_vtu(const std::string& path, const VolumeMesh& m) {
     for (std::uint32_t c = 0; c < nc; ++c) o << (off += m.cell_nodes.row_size(CellId(c))) << '\n';
     for (std::uint32_t f = 0; f < nf; ++f) o << (off += m.facet_nodes.row_size(FacetId(f))) << '\n';
     o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::uint32_t c = 0; c < nc; ++c) o << vtk_type(m.cell_type[CellId(c)]) << '\n';
+    for (std::uint32_t c = 0; c < nc; ++c) o << int(io::vtk_cell_type(m.cell_type[CellId(c)])) << '\n';
     for (std::uint32_t f = 0; f < nf; ++f) o << (m.facet_nodes.row_size(FacetId(f)) == 3 ? 5 : 9) << '\n';
     o << "</DataArray>\n</Cells>\n<CellData Scalars=\"region\">\n"
       << "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";

@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 
+#include "io/cell_kinds.hpp"
 #include "io/brep_output_common.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/write_brep.hpp"
@@ -109,15 +110,6 @@ Box finished(Box b) {
     return b;
 }
 
-int gmsh_cell_type(CellType t) {
-    switch (t) {
-        case CellType::tet: return 4;
-        case CellType::hex: return 5;
-        case CellType::wedge: return 6;
-        case CellType::pyramid: return 7;
-    }
-    return 0;
-}
 
 // Physical tag of each TR (0: none) and of each TF, with the notes on tags Gmsh cannot hold.
 struct Physicals {
@@ -420,7 +412,7 @@ std::vector<std::string> write_msh(std::ostream& out, const Brep& brep, const Ms
     }
     for (std::size_t k = 0; k + 1 < cell_start.size(); ++k) {
         if (cell_start[k + 1] == cell_start[k]) continue;
-        block(3, k / 4, gmsh_cell_type(static_cast<CellType>(k % 4)), cell_start[k + 1] - cell_start[k]);
+        block(3, k / 4, io::gmsh_cell_type(static_cast<CellType>(k % 4)), cell_start[k + 1] - cell_start[k]);
         for (std::size_t i = cell_start[k]; i < cell_start[k + 1]; ++i) {
             s.size(++element);
             for (MeshVertexId n : vol->cell_nodes[CellId(cell_order[i])]) s.size(n.value + 1);

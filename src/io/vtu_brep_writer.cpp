@@ -80,15 +80,6 @@ private:
     bool binary_;
 };
 
-std::uint8_t vtk_cell_type(CellType t) {
-    switch (t) {
-        case CellType::tet: return 10;
-        case CellType::hex: return 12;
-        case CellType::wedge: return 13;
-        case CellType::pyramid: return 14;
-    }
-    return 0;
-}
 
 }  // namespace
 
@@ -157,7 +148,7 @@ void write_vtu(std::ostream& out, const Brep& brep, const VtuOptions& options) {
             } else {
                 for (MeshVertexId n : corners) connectivity.push_back(n.value);
             }
-            close_cell(vtk_cell_type(type), -1, -1, id(options.volume->cell_region[CellId(c)]));
+            close_cell(io::vtk_cell_type(type), -1, -1, id(options.volume->cell_region[CellId(c)]));
         }
     }
 
