@@ -11,3 +11,7 @@ add_test(NAME remesh_e2e COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/
   ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/remesh_e2e)
 add_test(NAME remesh_bad COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/remesh_bad.py
   ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_BINARY_DIR}/remesh_bad)
+# The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
+add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/poly_tetgen.py
+  ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/poly_tetgen)
+set_tests_properties(poly_tetgen PROPERTIES SKIP_RETURN_CODE 77)
