@@ -22,8 +22,8 @@ foreach(case IN LISTS cad_truth_cases)
   foreach(stl surface surface_oriented)
     set(dir ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case})
     if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/${stl}.stl AND EXISTS ${dir}/truth.json)
-      add_test(NAME cad_truth_faces_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cad_truth_faces.py
-        ${MESHBREP_CLI_EXE} ${dir} ${stl}.stl ${CMAKE_CURRENT_BINARY_DIR}/cad_truth)
+      add_test(NAME cad_truth_faces_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cad_truth.py
+        ${MESHBREP_CLI_EXE} ${dir} ${stl}.stl surface ${CMAKE_CURRENT_BINARY_DIR}/cad_truth --only faces)
     endif()
   endforeach()
 endforeach()

@@ -6,10 +6,11 @@ meshbrep_add_test(test_volume_report test_volume_report.cpp ${PROJECT_SOURCE_DIR
 meshbrep_add_test(test_volume_real test_volume_real.cpp)
 # Every cad-truth case from volume.msh and volume.mesh passes check_brep.py --path volume.
 foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
-  add_test(NAME test_volume_cad_truth_${case}
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_volume_cad_truth.sh ${MESHBREP_CLI_EXE} ${MESHBREP_PYTHON}
-      ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_brep.py ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case}
-      ${CMAKE_CURRENT_BINARY_DIR}/volume-cad-truth)
+  foreach(input volume.msh volume.mesh)
+    add_test(NAME test_volume_cad_truth_${case}_${input}
+      COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cad_truth.py ${MESHBREP_CLI_EXE}
+        ${CMAKE_CURRENT_SOURCE_DIR}/data/cad-truth/${case} ${input} volume ${CMAKE_CURRENT_BINARY_DIR}/cad_truth)
+  endforeach()
 endforeach()
 meshbrep_add_test(test_volume_extract test_volume_extract.cpp)
 # `meshbrep info` prints the summary box: t5 has 6 regions and 11 shells (5 inclusions, each bounding
