@@ -10,7 +10,7 @@ if(NOT pybind11_FOUND OR NOT Python_FOUND)
   message(STATUS "meshbrep: pybind11 or ${Python_EXECUTABLE} not found, Python bindings not built")
   return()
 endif()
-pybind11_add_module(meshbrep_python MODULE THIN_LTO meshbrep_py.cpp)
+pybind11_add_module(meshbrep_python MODULE NO_EXTRAS meshbrep_py.cpp)  # no LTO: quiet, fast link
 set_target_properties(meshbrep_python PROPERTIES OUTPUT_NAME meshbrep
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(meshbrep_python PRIVATE meshbrep meshbrep_build_flags)

@@ -149,7 +149,9 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
     VolumeBoundary boundary = extract_boundary(mesh);
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
+    IdVector<CellId, RegionId> cell_region = std::move(boundary.cell_region);
     result = run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
+    result.cell_region = std::move(cell_region);
     // cross-check: each region's volume from its cells against the one its shells enclose
     for (std::uint32_t r = 0; r < result.brep.num_regions(); ++r) {
         const double cells = result.brep.region_volume[RegionId(r)];

@@ -28,6 +28,7 @@ struct ExtractResult {
     VerifyReport verify;
     std::vector<StageTime> timings;
     std::vector<std::string> notes;  // what was dropped or repaired, and why (never silent)
+    IdVector<CellId, RegionId> cell_region;  // volume path: the TR of every cell (empty otherwise)
 };
 
 // Surface path. When mesh.sides is filled (it came from a volume), shells and regions come from the

@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "meshbrep/boundary.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/json.hpp"
@@ -68,12 +67,12 @@ void add_extract_command(CLI::App& app) {
             write_brep_json(args->json, result.brep, {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes});
             result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
         }
-        if (!args->msh.empty() || !args->vtu.empty()) {  // the cells' TRs: extract_volume keeps the boundary's ids
+        if (!args->msh.empty() || !args->vtu.empty()) {
             const auto start = std::chrono::steady_clock::now();
             VolumeCells cells;
             if (in.is_volume() && (!args->msh.empty() || args->vtu_volume)) {
                 cells.mesh = &std::get<VolumeMesh>(in.mesh);
-                cells.cell_region = extract_boundary(*cells.mesh).cell_region;
+                cells.cell_region = result.cell_region;
             }
             const VolumeCells* volume = cells.mesh ? &cells : nullptr;
             if (!args->msh.empty()) {
