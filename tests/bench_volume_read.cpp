@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <string>
 
 #include "io/file_bytes.hpp"
@@ -34,6 +35,12 @@ int main(int argc, char** argv) {
         MeshInput in = reader(path, data, {});
         double w2 = wall_now(), c2 = cpu_now();
         bytes = data.size();
+        if (reader == io::read_tetgen)  // the siblings are loaded and parsed too
+            for (const char* sib : {".ele", ".face"}) {
+                std::string p = path.substr(0, path.rfind('.')) + sib;
+                std::error_code ec;
+                if (p != path && std::filesystem::exists(p, ec)) bytes += std::filesystem::file_size(p, ec);
+            }
         cells = std::get<VolumeMesh>(in.mesh).num_cells();
         best_load[0] = std::min(best_load[0], w1 - w0), best_load[1] = std::min(best_load[1], c1 - c0);
         best_parse[0] = std::min(best_parse[0], w2 - w1), best_parse[1] = std::min(best_parse[1], c2 - c1);

@@ -315,6 +315,28 @@ TEST_CASE("VTK: --region-array selects the array; a missing name is an error", "
     CHECK_THROWS_AS(read_mesh(kDir + "pripyrtet_51.vtk", opt), IoError);
 }
 
+TEST_CASE("VTK 5.1: the fixed-width vtktype* names (meshio writes int32 cell data as vtktypeint32)", "[volume_formats][vtk]") {
+    // The same file with its cell-data array declared as each 32/16-bit vtktype name: the values are
+    // small integers, so every integer width must give the tags of the int64 original.
+    std::FILE* in = std::fopen((kDir + "pripyrtet_51.vtk").c_str(), "rb");
+    REQUIRE(in);
+    std::string text;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, in)) > 0;) text.append(buf, n);
+    std::fclose(in);
+    const std::string decl = "gmsh:geometrical 1 356 vtktypeint64";
+    REQUIRE(text.find(decl) != std::string::npos);
+    auto original = read_volume("pripyrtet_51.vtk");
+    for (const char* type : {"vtktypeint32", "vtktypeuint32", "vtktypeint16", "vtktypeuint16"}) {
+        INFO(type);
+        std::string t = text;
+        t.replace(t.find(decl), decl.size(), std::string("gmsh:geometrical 1 356 ") + type);
+        auto v = std::get<VolumeMesh>(io::read_vtk("variant.vtk", t, ReadOptions{}).mesh);
+        CHECK(v.cell_tag == original.cell_tag);
+        CHECK(v.cell_nodes == original.cell_nodes);
+    }
+}
+
 TEST_CASE("TetGen: example.1.* from any of its three files, equal to its MSH export", "[volume_formats][tetgen]") {
     ReadReport r;
     auto t = read_volume("example.1.ele", &r);

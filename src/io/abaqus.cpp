@@ -76,6 +76,15 @@ ElementKind abaqus_kind(const std::string& type) {
     return {};
 }
 
+// Lines of the data block that starts at `pos` (up to the next line starting with '*'): an upper
+// bound on its records, so the tables are reserved once instead of regrown (a memory-speed pass).
+std::size_t lines_in_block(std::string_view data, std::size_t pos) {
+    std::size_t end = pos;
+    while ((end = data.find('*', end)) != std::string_view::npos && end > 0 && data[end - 1] != '\n') ++end;  // '*' is rare
+    if (end == std::string_view::npos) end = data.size();
+    return static_cast<std::size_t>(std::count(data.begin() + static_cast<std::ptrdiff_t>(pos), data.begin() + static_cast<std::ptrdiff_t>(end), '\n')) + 1;
+}
+
 struct ElsetDef {
     std::size_t set;  // set number (order of first appearance)
     std::vector<std::int64_t> ids;
@@ -169,6 +178,9 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
             }
             if (kw == "NODE") {
                 mode = Mode::node;
+                const std::size_t n = lines_in_block(data, sc.pos());
+                b.reserve_points(n);
+                nodes.reserve(nodes.size() + n);
             } else if (kw == "ELEMENT") {
                 mode = Mode::element;
                 if (!params.count("TYPE")) sc.fail_at(line, "*ELEMENT without TYPE=");
@@ -176,6 +188,12 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
                 kind = abaqus_kind(type_name);
                 if (kind.nodes == 0) notes.push_back("skipped elements of unsupported type " + type_name);
                 cur_elset = params.count("ELSET") ? static_cast<std::int64_t>(set_of(params["ELSET"])) : -1;
+                if (kind.nodes != 0) {
+                    const std::size_t n = lines_in_block(data, sc.pos());
+                    VolumeBuilder::grow(elems, n);
+                    VolumeBuilder::grow(elem_line, n);
+                    VolumeBuilder::grow(node_refs, n * static_cast<std::size_t>(kind.corners));
+                }
             } else if (kw == "ELSET") {
                 if (!params.count("ELSET")) sc.fail_at(line, "*ELSET without ELSET=");
                 mode = Mode::elset;
@@ -294,6 +312,12 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
                 if (used[s] & 1) b.mesh.region_names[set_tag[s]] = set_names[s];
                 if (used[s] & 2) b.mesh.surface_names[set_tag[s]] = set_names[s];
             }
+    }
+    {
+        std::size_t cells = 0, corners = 0;
+        for (const Elem& e : elems)
+            if (e.kind.cls == ElementClass::cell) ++cells, corners += static_cast<std::size_t>(e.kind.corners);
+        b.reserve_cells(cells, cells ? static_cast<int>((corners + cells - 1) / cells) : 4);
     }
     std::uint32_t nv[27];
     for (std::size_t i = 0; i < elems.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 
@@ -53,10 +54,10 @@ public:
     std::map<std::string, std::uint64_t> counts;    // element counts per type name as read
     std::map<std::string, std::uint64_t> skipped;   // skipped element counts per type name
 
-    void reserve_points(std::uint64_t n) { mesh.points.reserve(static_cast<std::size_t>(n)); }
+    void reserve_points(std::uint64_t n) { grow(mesh.points.raw(), static_cast<std::size_t>(n)); }
     void add_point(double x, double y, double z) { mesh.points.push_back({x, y, z}); }
     // Room for n more cells of `corners` corners (n must already be bounded by the file size).
-    // Grows geometrically, so many small blocks stay linear.
+    // Grows geometrically, so many small blocks stay linear; big tables go on huge pages.
     void reserve_cells(std::uint64_t n, int corners = 4) {
         grow(mesh.cell_type.raw(), static_cast<std::size_t>(n));
         grow(mesh.cell_tag.raw(), static_cast<std::size_t>(n));
@@ -65,7 +66,7 @@ public:
     }
     template <class V>
     static void grow(V& v, std::size_t extra) {
-        if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, 2 * v.capacity()));
+        if (v.size() + extra > v.capacity()) reserve_huge(v, std::max(v.size() + extra, 2 * v.capacity()));
     }
 
     // nodes: 0-based point indices, already checked against the points table.
@@ -126,7 +127,9 @@ private:
 class NodeMap {
 public:
     void add(std::int64_t file_id, std::uint32_t index) { pairs_.emplace_back(file_id, index); }
-    void reserve(std::size_t n) { pairs_.reserve(n); }
+    void reserve(std::size_t n) {  // geometric, so many small blocks stay linear
+        if (n > pairs_.capacity()) reserve_huge(pairs_, std::max(n, 2 * pairs_.capacity()));
+    }
     std::size_t size() const { return pairs_.size(); }
 
     // Returns false (and the duplicated id) when a node number occurs twice.

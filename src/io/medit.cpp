@@ -117,6 +117,7 @@ MeshInput read_medit(const std::string& file, std::string_view data, const ReadO
             if (n > sc.remaining() / (2 * (k.nodes + 1)) + 1)
                 sc.fail(std::string("number of ") + blk->keyword + " " + std::to_string(n) + " is more than the remaining " +
                         std::to_string(sc.remaining()) + " bytes can hold");
+            if (k.cls == ElementClass::cell) b.reserve_cells(n, k.corners);
             for (std::uint64_t e = 0; e < n; ++e) {
                 for (int j = 0; j < k.nodes; ++j) {
                     auto v = sc.integer("a vertex index");

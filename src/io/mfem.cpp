@@ -105,6 +105,7 @@ MeshInput read_mfem(const std::string& file, std::string_view data, const ReadOp
     if (!have[0]) sc.fail("no 'elements' section");
     if (!have[2]) sc.fail("no 'vertices' section");
     (void)dim;
+    b.reserve_cells(rows[0].size(), rows[0].empty() ? 4 : rows[0][0].kind.corners);
     for (int which = 0; which < 2; ++which)
         for (const auto& r : rows[which]) {
             for (int j = 0; j < r.kind.nodes; ++j)

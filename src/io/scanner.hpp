@@ -2,6 +2,7 @@
 // number for errors; numbers go through std::from_chars and must be finite and in range.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <cmath>
@@ -10,6 +11,8 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
+#include <vector>
 
 #include "meshbrep/errors.hpp"
 
@@ -109,6 +112,37 @@ public:
         return v;
     }
 
+    // The fast path of big ASCII arrays: the whitespace-separated numbers up to byte `end` are
+    // appended to `out` (double or int64) with the checks of parse_real/parse_integer; lines are
+    // counted in one pass at the end, or up to a bad number to name its line.
+    template <class T>
+    void number_run(std::size_t end, std::vector<T>& out, std::string_view what) {
+        const char* s = text_.data();
+        std::size_t p = pos_;
+        end = std::min(end, text_.size());
+        while (true) {
+            while (p < end && is_space(s[p])) ++p;
+            if (p >= end) break;
+            std::size_t q = p;
+            while (q < end && !is_space(s[q])) ++q;
+            const char* b = s + p;
+            if (*b == '+') ++b;
+            T v{};
+            auto [e, ec] = std::from_chars(b, s + q, v);
+            bool good = ec == std::errc() && e == s + q;
+            if constexpr (std::is_floating_point_v<T>) good = good && std::isfinite(v);
+            if (!good) {
+                line_ += static_cast<std::uint64_t>(std::count(s + pos_, s + p, '\n'));
+                pos_ = q;
+                if constexpr (std::is_floating_point_v<T>) parse_real(text_.substr(p, q - p), what);
+                else parse_integer(text_.substr(p, q - p), what);
+            }
+            out.push_back(v);
+            p = q;
+        }
+        line_ += static_cast<std::uint64_t>(std::count(s + pos_, s + p, '\n'));
+        pos_ = p;
+    }
     [[noreturn]] void fail(const std::string& what) const { throw IoError(file_, line_, what); }
     [[noreturn]] void fail_at(std::uint64_t line, const std::string& what) const { throw IoError(file_, line, what); }
 

@@ -114,6 +114,7 @@ MeshInput read_tetgen(const std::string& file, std::string_view data, const Read
         if (ne > sc.remaining() / (2 * static_cast<std::uint64_t>(1 + npt + nattr)) + 1)
             sc.fail("number of tetrahedra " + std::to_string(ne) + " is more than the remaining " + std::to_string(sc.remaining()) +
                     " bytes can hold");
+        b.reserve_cells(ne, 4);
         for (std::uint64_t e = 0; e < ne; ++e) {
             sc.integer("a tetrahedron index");
             for (int j = 0; j < npt; ++j) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "io/vtk_cells.hpp"
@@ -20,16 +21,17 @@ struct VtkType {
 };
 
 VtkType vtk_type(std::string_view t) {
-    if (t == "float") return {4, false};
-    if (t == "double") return {8, false};
-    if (t == "int") return {4, true};
-    if (t == "unsigned_int") return {4, true, false};
+    // Classic names, and the fixed-width vtktype* names of VTK 5.1 files (meshio writes them).
+    if (t == "float" || t == "vtktypefloat32") return {4, false};
+    if (t == "double" || t == "vtktypefloat64") return {8, false};
+    if (t == "int" || t == "vtktypeint32") return {4, true};
+    if (t == "unsigned_int" || t == "vtktypeuint32") return {4, true, false};
     if (t == "long" || t == "vtktypeint64" || t == "vtkIdType") return {8, true};
     if (t == "unsigned_long" || t == "vtktypeuint64") return {8, true, false};
-    if (t == "short") return {2, true};
-    if (t == "unsigned_short") return {2, true, false};
-    if (t == "char") return {1, true};
-    if (t == "unsigned_char") return {1, true, false};
+    if (t == "short" || t == "vtktypeint16") return {2, true};
+    if (t == "unsigned_short" || t == "vtktypeuint16") return {2, true, false};
+    if (t == "char" || t == "signed_char" || t == "vtktypeint8") return {1, true};
+    if (t == "unsigned_char" || t == "vtktypeuint8") return {1, true, false};
     return {};
 }
 
@@ -161,11 +163,13 @@ private:
         if (n > sc_.remaining() / 2 + 1)
             sc_.fail(std::to_string(n) + " values are more than the remaining " + std::to_string(sc_.remaining()) + " bytes can hold");
         if (ints) {
-            ints->resize(static_cast<std::size_t>(n));
-            for (auto& v : *ints) v = sc_.integer("an integer value");
+            ints->clear();
+            reserve_huge(*ints, static_cast<std::size_t>(n));
+            for (std::uint64_t i = 0; i < n; ++i) ints->push_back(sc_.integer("an integer value"));
         } else {
-            reals.resize(static_cast<std::size_t>(n));
-            for (auto& v : reals) v = t.integer ? static_cast<double>(sc_.integer("an integer value")) : sc_.real("a number");
+            reals.clear();
+            reserve_huge(reals, static_cast<std::size_t>(n));
+            for (std::uint64_t i = 0; i < n; ++i) reals.push_back(t.integer ? static_cast<double>(sc_.integer("an integer value")) : sc_.real("a number"));
         }
     }
 

@@ -95,6 +95,7 @@ inline void add_vtk_cells(VolumeBuilder& b, const std::string& file, const std::
     if (region) notes.push_back("region tags from cell-data array '" + region->name + "'");
     else if (!arrays.empty()) notes.push_back("no integer cell-data array: cells have no region tag");
     std::uint64_t npoints = b.mesh.points.size();
+    b.reserve_cells(ncells, ncells ? static_cast<int>(std::min<std::uint64_t>(8, conn.size() / ncells)) : 4);
     std::uint32_t nodes[27];
     for (std::uint64_t c = 0; c < ncells; ++c) {
         std::int64_t b0 = offsets[c], e0 = offsets[c + 1];

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/cell_kinds.hpp"
+#include "io/huge_pages.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 #include "io/vtk_cells.hpp"
@@ -276,14 +278,14 @@ public:
             }
             if (r.section == "Points") {
                 if (r.components != 3) fail(r.line, "Points must have 3 components");
-                decode(r, appended_base, &points, nullptr);
+                decode(r, appended_base, &points, nullptr, 3 * npoints);
                 have_points = true;
                 points_line = r.line;
             } else if (r.section == "Cells") {
                 cells_line = cells_line ? cells_line : r.line;
-                if (r.name == "connectivity") decode(r, appended_base, nullptr, &conn);
-                else if (r.name == "offsets") decode(r, appended_base, nullptr, &offsets);
-                else if (r.name == "types") decode(r, appended_base, nullptr, &types);
+                if (r.name == "connectivity") decode(r, appended_base, nullptr, &conn, 4 * ncells);
+                else if (r.name == "offsets") decode(r, appended_base, nullptr, &offsets, ncells + 1);
+                else if (r.name == "types") decode(r, appended_base, nullptr, &types, ncells);
                 else notes_.push_back("ignored Cells array '" + r.name + "'");
             } else if (r.section == "CellData") {
                 VtkArray a;
@@ -291,7 +293,7 @@ public:
                 a.components = r.components;
                 a.integer = r.type.integer;
                 a.line = r.line;
-                decode(r, appended_base, &a.values, nullptr);
+                decode(r, appended_base, &a.values, nullptr, ncells * r.components);
                 arrays.push_back(std::move(a));
             }
         }
@@ -383,14 +385,23 @@ private:
         }
     }
 
-    void decode(const ArrayRef& r, std::size_t appended_base, std::vector<double>* reals, std::vector<std::int64_t>* ints) {
+    // `expect`: the values the array should hold (from the piece's counts; 0 when unknown).
+    void decode(const ArrayRef& r, std::size_t appended_base, std::vector<double>* reals, std::vector<std::int64_t>* ints,
+                std::uint64_t expect = 0) {
         if (r.format == "ascii") {
-            std::string_view text = data_.substr(0, r.content_end);
-            Scanner sc(file_, text, r.content_begin);
+            Scanner sc(file_, data_.substr(0, r.content_end));
             sc.seek(r.content_begin, r.line);
-            while (!sc.at_end()) {
-                if (ints) ints->push_back(sc.integer("an integer"));
-                else reals->push_back(r.type.integer ? static_cast<double>(sc.integer("an integer")) : sc.real("a number"));
+            // ASCII numbers take 2 bytes at least: the reserve is bounded by the text.
+            const std::size_t n = static_cast<std::size_t>(bound_count(expect, r.content_end - r.content_begin, 2));
+            if (ints || r.type.integer) {
+                std::vector<std::int64_t> local;
+                std::vector<std::int64_t>& out = ints ? *ints : local;
+                reserve_huge(out, n);
+                sc.number_run(r.content_end, out, "an integer");
+                if (!ints) reals->assign(local.begin(), local.end());
+            } else {
+                reserve_huge(*reals, n);
+                sc.number_run(r.content_end, *reals, "a number");
             }
             return;
         }
