@@ -7,8 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <exception>
+#include <span>
 #include <sstream>
+#include <thread>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep {
@@ -133,26 +137,29 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     VolumeMesh& m = result.mesh;
     m.points.raw() = std::move(tm.points);
     const std::size_t nt = tm.tets.size();
-    m.cell_type.resize(nt, CellType::tet);
-    m.cell_tag.resize(nt);
-    result.cell_region.resize(nt);
+    // Filled by push_back into tables reserved once: no zero fill, no regrowth.
+    io::reserve_huge(m.cell_type.raw(), nt);
+    m.cell_type.raw().assign(nt, CellType::tet);
+    io::reserve_huge(m.cell_tag.raw(), nt);
+    io::reserve_huge(result.cell_region.raw(), nt);
     auto& offs = m.cell_nodes.offsets();
     auto& items = m.cell_nodes.items();
-    offs.resize(nt + 1);
-    items.resize(4 * nt);
+    io::reserve_huge(offs, nt + 1);
+    io::reserve_huge(items, 4 * nt);
     std::size_t unknown_attr = 0;
     for (std::size_t t = 0; t < nt; ++t) {
-        offs[t + 1] = std::uint32_t(4 * (t + 1));
-        for (int k = 0; k < 4; ++k) items[4 * t + k] = MeshVertexId(tm.tets[t][k]);
+        offs.push_back(std::uint32_t(4 * (t + 1)));
+        for (int k = 0; k < 4; ++k) items.push_back(MeshVertexId(tm.tets[t][k]));
         const double a = tm.tet_attribute[t];
         const std::uint64_t r = a >= 1 && a <= double(brep.num_regions()) ? std::uint64_t(a) - 1 : UINT64_MAX;
         if (r == UINT64_MAX || double(r + 1) != a || !plc.meshed[RegionId(std::uint32_t(r))]) {
             ++unknown_attr;
-            m.cell_tag[CellId(std::uint32_t(t))] = kNoTag;
+            m.cell_tag.push_back(kNoTag);
+            result.cell_region.push_back(RegionId());
             continue;
         }
-        result.cell_region[CellId(std::uint32_t(t))] = RegionId(std::uint32_t(r));
-        m.cell_tag[CellId(std::uint32_t(t))] = Tag(region_attribute(brep, RegionId(std::uint32_t(r))));
+        result.cell_region.push_back(RegionId(std::uint32_t(r)));
+        m.cell_tag.push_back(Tag(region_attribute(brep, RegionId(std::uint32_t(r)))));
     }
     if (unknown_attr)
         rep.problems.push_back(std::to_string(unknown_attr) + " tets carry a region attribute no region has");
@@ -182,6 +189,113 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     return result;
 }
 
+namespace {
+
+// Conformity of the output (verification step 4): the tets' faces sorted; each appears once
+// (boundary) or twice (interior), marked triangles lie on tets and separate their TF's regions.
+struct Conformity {
+    std::size_t overshared = 0, unmarked_boundary = 0, unmarked_interface = 0, stray_marked = 0, wrong_sides = 0,
+                duplicate_marked = 0;
+    std::string first_wrong;
+};
+
+Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult& result) {
+    const VolumeMesh& m = result.mesh;
+    const auto& P = m.points;
+    const std::size_t nt = m.num_cells(), nf = m.num_facets();
+    Conformity out;
+    // Records (face key, owner): owner = tet index, or 1<<31 | output triangle. Bucketed by the
+    // smallest corner (counting sort), then each small bucket sorted by the other two corners.
+    const std::size_t np = P.size();
+    std::vector<std::uint32_t> start(np + 1, 0);
+    static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const auto& cn = m.cell_nodes.items();
+    auto sorted3 = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        if (a > b) std::swap(a, b);
+        if (b > c) std::swap(b, c);
+        if (a > b) std::swap(a, b);
+        return std::array<std::uint32_t, 3>{a, b, c};
+    };
+    for (std::size_t t = 0; t < nt; ++t) {
+        const MeshVertexId* c = cn.data() + 4 * t;
+        for (const auto& fc : kFace) ++start[std::min({c[fc[0]].value, c[fc[1]].value, c[fc[2]].value}) + 1];
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+        const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+        ++start[std::min({c[0].value, c[1].value, c[2].value}) + 1];
+    }
+    for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    struct Rec {
+        std::uint64_t first;   // the face's two larger corners
+        std::uint32_t second;  // owner
+        bool operator<(const Rec& o) const { return first != o.first ? first < o.first : second < o.second; }
+    };
+    const auto rec_buf = io::uninitialized_huge<Rec>(start[np]);  // every slot is written below
+    const std::span<Rec> recs(rec_buf.get(), start[np]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
+            const auto k = sorted3(a, b, c);
+            recs[fill[k[0]]++] = {std::uint64_t(k[1]) << 32 | k[2], owner};
+        };
+        for (std::size_t t = 0; t < nt; ++t) {
+            const MeshVertexId* c = cn.data() + 4 * t;
+            for (const auto& fc : kFace) put(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value, std::uint32_t(t));
+        }
+        for (std::size_t f = 0; f < nf; ++f) {
+            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+            put(c[0].value, c[1].value, c[2].value, std::uint32_t(f) | 0x80000000u);
+        }
+    }
+    for (std::size_t v = 0; v < np; ++v) std::sort(recs.begin() + start[v], recs.begin() + start[v + 1]);
+    auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = out;
+    auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
+    std::size_t bucket = 0;
+    for (std::size_t i = 0; i < recs.size();) {
+        while (start[bucket + 1] <= i) ++bucket;
+        const std::size_t bucket_end = start[bucket + 1];
+        std::size_t j = i;
+        std::uint32_t tets[3];
+        int ntet = 0, ntri = 0;
+        std::uint32_t tri = 0;
+        while (j < bucket_end && recs[j].first == recs[i].first) {
+            if (recs[j].second & 0x80000000u) tri = recs[j].second & 0x7fffffffu, ++ntri;
+            else if (ntet < 3) tets[ntet++] = recs[j].second;
+            else ++ntet;
+            ++j;
+        }
+        if (ntet > 2) ++overshared;
+        else if (ntri > 1) ++duplicate_marked;
+        else if (ntri == 0) {
+            if (ntet == 1) ++unmarked_boundary;
+            else if (ntet == 2 && result.cell_region[CellId(tets[0])] != result.cell_region[CellId(tets[1])])
+                ++unmarked_interface;
+        } else if (ntet == 0) {
+            ++stray_marked;
+        } else {
+            // Marked triangle: the regions on its sides are the TF's (unmeshed = outside).
+            const FaceId tf = result.facet_face[FacetId(tri)];
+            if (tf.valid()) {
+                const RegionPair rp = brep.face_regions[tf];
+                RegionId want[2] = {outside_or_unmeshed(rp.front) ? RegionId() : rp.front,
+                                    outside_or_unmeshed(rp.back) ? RegionId() : rp.back};
+                RegionId have[2] = {result.cell_region[CellId(tets[0])],
+                                    ntet == 2 ? result.cell_region[CellId(tets[1])] : RegionId()};
+                const bool same = (want[0] == have[0] && want[1] == have[1]) || (want[0] == have[1] && want[1] == have[0]);
+                if (!same) {
+                    if (!wrong_sides)
+                        first_wrong = "TF " + std::to_string(tf.value) + " (output triangle " + std::to_string(tri) + ")";
+                    ++wrong_sides;
+                }
+            }
+        }
+        i = j;
+    }
+    return out;
+}
+
+}  // namespace
+
 void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshResult& result) {
     auto& rep = result.report;
     const VolumeMesh& m = result.mesh;
@@ -191,8 +305,24 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
     rep.tets = nt;
     rep.triangles = nf;
 
+    // Step 4 (the face sort, the biggest part) runs on a second thread while steps 1-3 run here; its
+    // findings are reported in the same order either way, so the report does not depend on it.
+    Conformity conf;
+    std::exception_ptr conf_error;
+    auto run_conformity = [&] {
+        try {
+            conf = check_conformity(brep, plc, result);
+        } catch (...) {
+            conf_error = std::current_exception();
+        }
+    };
+    std::thread conf_thread;
+    if (std::thread::hardware_concurrency() > 1) conf_thread = std::thread(run_conformity);
+    else run_conformity();
+
     // 1. Positive volumes and quality.
-    std::vector<double> rer(nt);
+    const auto rer_buf = io::uninitialized_huge<double>(nt);
+    const std::span<double> rer(rer_buf.get(), nt);
     double cos_min = 1, cos_max = -1;
     std::size_t nonpositive = 0;
     std::uint32_t first_bad = 0;
@@ -280,96 +410,16 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         rep.problems.push_back(s);
     }
 
-    // 4. Conformity: sort the tets' faces; each appears once (boundary) or twice (interior).
+    // 4. Conformity, computed beside steps 1-3 on a second core (see check_conformity).
     auto key3 = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         if (a > b) std::swap(a, b);
         if (b > c) std::swap(b, c);
         if (a > b) std::swap(a, b);
         return std::array<std::uint32_t, 3>{a, b, c};
     };
-    // Records (face key, owner): owner = tet index, or 1<<31 | output triangle. Bucketed by the
-    // smallest corner (counting sort), then each small bucket sorted by the other two corners.
-    const std::size_t np = P.size();
-    std::vector<std::uint32_t> start(np + 1, 0);
-    static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-    const auto& cn = m.cell_nodes.items();
-    auto sorted3 = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        if (a > b) std::swap(a, b);
-        if (b > c) std::swap(b, c);
-        if (a > b) std::swap(a, b);
-        return std::array<std::uint32_t, 3>{a, b, c};
-    };
-    for (std::size_t t = 0; t < nt; ++t) {
-        const MeshVertexId* c = cn.data() + 4 * t;
-        for (const auto& fc : kFace) ++start[std::min({c[fc[0]].value, c[fc[1]].value, c[fc[2]].value}) + 1];
-    }
-    for (std::size_t f = 0; f < nf; ++f) {
-        const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
-        ++start[std::min({c[0].value, c[1].value, c[2].value}) + 1];
-    }
-    for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> recs(start[np]);
-    {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
-            const auto k = sorted3(a, b, c);
-            recs[fill[k[0]]++] = {std::uint64_t(k[1]) << 32 | k[2], owner};
-        };
-        for (std::size_t t = 0; t < nt; ++t) {
-            const MeshVertexId* c = cn.data() + 4 * t;
-            for (const auto& fc : kFace) put(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value, std::uint32_t(t));
-        }
-        for (std::size_t f = 0; f < nf; ++f) {
-            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
-            put(c[0].value, c[1].value, c[2].value, std::uint32_t(f) | 0x80000000u);
-        }
-    }
-    for (std::size_t v = 0; v < np; ++v) std::sort(recs.begin() + start[v], recs.begin() + start[v + 1]);
-    std::size_t overshared = 0, unmarked_boundary = 0, unmarked_interface = 0, stray_marked = 0, wrong_sides = 0,
-                duplicate_marked = 0;
-    std::string first_wrong;
-    auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
-    std::size_t bucket = 0;
-    for (std::size_t i = 0; i < recs.size();) {
-        while (start[bucket + 1] <= i) ++bucket;
-        const std::size_t bucket_end = start[bucket + 1];
-        std::size_t j = i;
-        std::uint32_t tets[3];
-        int ntet = 0, ntri = 0;
-        std::uint32_t tri = 0;
-        while (j < bucket_end && recs[j].first == recs[i].first) {
-            if (recs[j].second & 0x80000000u) tri = recs[j].second & 0x7fffffffu, ++ntri;
-            else if (ntet < 3) tets[ntet++] = recs[j].second;
-            else ++ntet;
-            ++j;
-        }
-        if (ntet > 2) ++overshared;
-        else if (ntri > 1) ++duplicate_marked;
-        else if (ntri == 0) {
-            if (ntet == 1) ++unmarked_boundary;
-            else if (ntet == 2 && result.cell_region[CellId(tets[0])] != result.cell_region[CellId(tets[1])])
-                ++unmarked_interface;
-        } else if (ntet == 0) {
-            ++stray_marked;
-        } else {
-            // Marked triangle: the regions on its sides are the TF's (unmeshed = outside).
-            const FaceId tf = result.facet_face[FacetId(tri)];
-            if (tf.valid()) {
-                const RegionPair rp = brep.face_regions[tf];
-                RegionId want[2] = {outside_or_unmeshed(rp.front) ? RegionId() : rp.front,
-                                    outside_or_unmeshed(rp.back) ? RegionId() : rp.back};
-                RegionId have[2] = {result.cell_region[CellId(tets[0])],
-                                    ntet == 2 ? result.cell_region[CellId(tets[1])] : RegionId()};
-                const bool same = (want[0] == have[0] && want[1] == have[1]) || (want[0] == have[1] && want[1] == have[0]);
-                if (!same) {
-                    if (!wrong_sides)
-                        first_wrong = "TF " + std::to_string(tf.value) + " (output triangle " + std::to_string(tri) + ")";
-                    ++wrong_sides;
-                }
-            }
-        }
-        i = j;
-    }
+    if (conf_thread.joinable()) conf_thread.join();
+    if (conf_error) std::rethrow_exception(conf_error);
+    const auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = conf;
     const bool conforming = !overshared && !unmarked_boundary && !unmarked_interface && !stray_marked && !duplicate_marked;
     if (conforming) rep.checks.push_back("conforming: every interior face is shared by 2 tets; the boundary faces are exactly the marked triangles");
     else {

@@ -1,6 +1,7 @@
 // Runs TetGen's library (tetgenio / tetrahedralize) on a PLC in a forked child process: TetGen's
 // thrown ints become TetgenError with its reason, and its exit/abort/crash never kills the caller.
 // The result comes back through a pipe; TetGen's printing goes to a temporary file. O(output).
+#include <fcntl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
 
@@ -202,7 +204,9 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
         child_run(plc, used, local, switches, fds[1]);
     }
     ::close(fds[1]);
-
+#ifdef F_SETPIPE_SZ
+    ::fcntl(fds[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for a big result; the default if refused
+#endif
     // Read the header, then the arrays straight into their places.
     auto read_exact = [&](void* dst, std::size_t n) {
         char* p = static_cast<char*>(dst);
@@ -221,11 +225,13 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
     const bool have_header = read_exact(&h, sizeof h);
     constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
     if (have_header && h.status == 0 && h.points < kMax && h.tets < kMax && h.triangles < kMax && h.attributes < 64) {
-        out.points.resize(h.points);
-        out.tets.resize(h.tets);
-        out.triangles.resize(h.triangles);
-        out.triangle_marker.resize(h.triangles);
-        std::vector<double> attr(h.attributes * h.tets);
+        auto sized = [](auto& v, std::uint64_t n) { io::reserve_huge(v, std::size_t(n)), v.resize(std::size_t(n)); };
+        sized(out.points, h.points);
+        sized(out.tets, h.tets);
+        sized(out.triangles, h.triangles);
+        sized(out.triangle_marker, h.triangles);
+        std::vector<double> attr;
+        sized(attr, h.attributes * h.tets);
         complete = read_exact(out.points.data(), sizeof(double) * 3 * h.points) &&
                    read_exact(out.tets.data(), sizeof(std::uint32_t) * 4 * h.tets) &&
                    read_exact(attr.data(), sizeof(double) * attr.size()) &&

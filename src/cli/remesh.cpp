@@ -1,6 +1,7 @@
 // `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
 // prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -15,6 +16,12 @@
 namespace meshbrep::cli {
 namespace {
 
+// CPU seconds of this process (TetGen's child not included).
+double cpu_seconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 double since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -136,10 +143,11 @@ void add_remesh_command(CLI::App& app) {
         const RemeshReport& rep = r.report;
         r.mesh.region_names = region_names;
         t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_seconds();
         WriteOptions w;
         w.msh_version = a.msh_version;
         write_volume_mesh(a.output, r.mesh, w);
-        const double t_write = since(t0);
+        const double t_write = since(t0), cpu_write = cpu_seconds() - c0;
 
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",
@@ -161,10 +169,11 @@ void add_remesh_command(CLI::App& app) {
                     rep.seconds_plc, rep.seconds_check, rep.seconds_tetgen_total - rep.seconds_tetgen,
                     rep.seconds_verify, t_write, around, rep.seconds_tetgen,
                     rep.seconds_tetgen > 0 ? 100 * around / rep.seconds_tetgen : 0.0, t_read, t_extract);
+        const double cpu_around = rep.cpu_around + cpu_write;
         std::printf("cpu: TetGen %.3f s; meshbrep around it %.3f s (%.1f%%: plc %.3f, checks %.3f, transfer %.3f, "
-                    "verify %.3f)\n",
-                    rep.cpu_tetgen, rep.cpu_around, rep.cpu_tetgen > 0 ? 100 * rep.cpu_around / rep.cpu_tetgen : 0.0,
-                    rep.cpu_plc, rep.cpu_check, rep.cpu_transfer, rep.cpu_verify);
+                    "verify %.3f, write %.3f)\n",
+                    rep.cpu_tetgen, cpu_around, rep.cpu_tetgen > 0 ? 100 * cpu_around / rep.cpu_tetgen : 0.0,
+                    rep.cpu_plc, rep.cpu_check, rep.cpu_transfer, rep.cpu_verify, cpu_write);
         for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
         if (!rep.ok()) {
             std::string all;

@@ -4,8 +4,13 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <type_traits>
 
 namespace meshbrep::io {
 
@@ -21,6 +26,24 @@ void reserve_huge(V& v, std::size_t n) {
 #ifdef MADV_HUGEPAGE
     if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 #endif
+}
+
+// An uninitialised array of N trivial T on huge pages (when big): for tables that are filled
+// before they are read, so that neither vector's zero fill nor 4 KiB page faults are paid.
+struct FreeDeleter {
+    void operator()(void* p) const { std::free(p); }
+};
+template <class T>
+std::unique_ptr<T[], FreeDeleter> uninitialized_huge(std::size_t n) {
+    static_assert(std::is_trivial_v<T>);
+    constexpr std::size_t huge = std::size_t(2) << 20;
+    const std::size_t bytes = std::max<std::size_t>(n * sizeof(T), 1);
+    void* p = bytes >= 2 * huge ? std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge) : std::malloc(bytes);
+    if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    if (bytes >= 2 * huge) ::madvise(p, (bytes + huge - 1) / huge * huge, MADV_HUGEPAGE);
+#endif
+    return std::unique_ptr<T[], FreeDeleter>(static_cast<T*>(p));
 }
 
 }  // namespace meshbrep::io

@@ -17,6 +17,13 @@ namespace {
 
 using io::TextOut;
 
+// About the bytes of a text mesh file (coordinates in shortest round-trip form, ids, tags): the
+// writers' buffer is reserved once instead of regrown.
+std::size_t text_bytes(const VolumeMesh& m) {
+    return 80 * m.points.size() + 10 * (m.cell_nodes.items().size() + m.facet_nodes.items().size()) +
+           16 * (m.num_cells() + m.num_facets());
+}
+
 int msh_facet_type(std::size_t n) { return n == 3 ? 2 : 3; }
 
 std::string base_of(const std::string& path) {
@@ -86,7 +93,7 @@ void write_physical_names(TextOut& o, const VolumeMesh& m, const std::map<Tag, i
 }
 
 void write_msh4(const std::string& path, const VolumeMesh& m) {
-    TextOut o(path);
+    TextOut o(path, text_bytes(m));
     o << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
     const auto gs = groups(m);
     std::map<Tag, int> vol_entity, surf_entity;
@@ -145,7 +152,7 @@ void write_msh4(const std::string& path, const VolumeMesh& m) {
 }
 
 void write_msh2(const std::string& path, const VolumeMesh& m) {
-    TextOut o(path);
+    TextOut o(path, text_bytes(m));
     o << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
     const auto gs = groups(m);
     std::map<Tag, int> vol_entity, surf_entity;
@@ -170,7 +177,7 @@ void write_msh2(const std::string& path, const VolumeMesh& m) {
 }
 
 void write_medit(const std::string& path, const VolumeMesh& m) {
-    TextOut o(path);
+    TextOut o(path, text_bytes(m));
     o << "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n" << m.points.size() << '\n';
     for (const auto& p : m.points) o << p[0] << ' ' << p[1] << ' ' << p[2] << " 0\n";
     auto facets = [&](std::size_t n, const char* kw) {
@@ -206,7 +213,7 @@ void write_medit(const std::string& path, const VolumeMesh& m) {
 }
 
 void write_vtu(const std::string& path, const VolumeMesh& m) {
-    TextOut o(path);
+    TextOut o(path, text_bytes(m));
     const std::size_t nc = m.num_cells(), nf = m.num_facets();
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
@@ -247,7 +254,7 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
             throw IoError(path, 0, "TetGen .ele holds tets only (cell " + std::to_string(c) + " is a " +
                                        cell_type_name(m.cell_type[CellId(c)]) + ")");
     {
-        TextOut o(base + ".node");
+        TextOut o(base + ".node", text_bytes(m));
         o << m.points.size() << " 3 0 0\n";
         std::size_t i = 1;
         for (const auto& p : m.points) o << i++ << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
@@ -255,7 +262,7 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
     }
     {
         // TetGen's corner order is the VTK/Gmsh one (positive right-handed volume).
-        TextOut o(base + ".ele");
+        TextOut o(base + ".ele", text_bytes(m));
         o << m.num_cells() << " 4 1\n";
         for (std::uint32_t c = 0; c < m.num_cells(); ++c) {
             const auto n = m.cell_nodes[CellId(c)];
@@ -265,7 +272,7 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
         o.save();
     }
     {
-        TextOut o(base + ".face");
+        TextOut o(base + ".face", text_bytes(m));
         std::size_t tri = 0;
         for (std::uint32_t f = 0; f < m.num_facets(); ++f) tri += m.facet_nodes.row_size(FacetId(f)) == 3;
         o << tri << " 1\n";

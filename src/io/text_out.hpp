@@ -2,18 +2,23 @@
 // round-trip form for doubles, locale-free), written to the file in one go. Throws IoError.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep::io {
 
 class TextOut {
 public:
-    explicit TextOut(std::string path) : path_(std::move(path)) { buf_.reserve(1 << 20); }
+    // expected: the bytes the text will take about (room reserved once, on huge pages).
+    explicit TextOut(std::string path, std::size_t expected = 1 << 20) : path_(std::move(path)) {
+        reserve_huge(buf_, std::max<std::size_t>(expected, 1 << 20));
+    }
     TextOut& operator<<(std::string_view s) { buf_.append(s); return *this; }
     TextOut& operator<<(char c) { buf_.push_back(c); return *this; }
     TextOut& operator<<(double v) { return num(v); }
