@@ -115,11 +115,30 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
     return found;
 }
 
+void add_self_intersections(const Plc& plc, std::vector<std::string>& problems) {
+    const auto pairs = self_intersections(plc, 8);
+    if (!pairs.empty()) {
+        std::ostringstream s;
+        s << "the surface intersects itself:";
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+            const auto [a, b] = pairs[k];
+            s << (k ? "," : "") << " MF " << plc.facet_mesh_face[a].value << " (TF " << plc.facet_marker[a] - 1
+              << ") x MF " << plc.facet_mesh_face[b].value << " (TF " << plc.facet_marker[b] - 1 << ")";
+        }
+        if (pairs.size() == 8) s << " ...";
+        problems.push_back(s.str());
+    }
+}
+
 }  // namespace
 
-PlcCheck check_plc(const Brep& brep, const Plc& plc) {
+PlcCheck check_plc(const Brep& brep, const Plc& plc, PlcChecks which) {
     PlcCheck out;
     auto& problems = out.problems;
+    if (which == PlcChecks::intersections_only) {
+        add_self_intersections(plc, problems);
+        return out;
+    }
     const auto& P = plc.points;
 
     // Finite coordinates and extent, over the points the facets use.
@@ -247,20 +266,8 @@ PlcCheck check_plc(const Brep& brep, const Plc& plc) {
             problems.push_back(s.str());
         }
     }
-    if (!out.ok()) return out;  // intersection tests assume sane, non-degenerate facets
-
-    const auto pairs = self_intersections(plc, 8);
-    if (!pairs.empty()) {
-        std::ostringstream s;
-        s << "the surface intersects itself:";
-        for (std::size_t k = 0; k < pairs.size(); ++k) {
-            const auto [a, b] = pairs[k];
-            s << (k ? "," : "") << " MF " << plc.facet_mesh_face[a].value << " (TF " << plc.facet_marker[a] - 1
-              << ") x MF " << plc.facet_mesh_face[b].value << " (TF " << plc.facet_marker[b] - 1 << ")";
-        }
-        if (pairs.size() == 8) s << " ...";
-        problems.push_back(s.str());
-    }
+    if (!out.ok() || which == PlcChecks::without_intersections) return out;  // intersection tests assume sane facets
+    add_self_intersections(plc, problems);
     return out;
 }
 

@@ -6,11 +6,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <ctime>
 #include <exception>
 #include <span>
 #include <sstream>
 #include <thread>
+
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
@@ -116,19 +120,67 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     if (options.check) {
         t0 = std::chrono::steady_clock::now();
         const double c0 = cpu_now();
-        const PlcCheck check = check_plc(brep, plc);
+        const PlcCheck check = check_plc(brep, plc, PlcChecks::without_intersections);
         rep.seconds_check = seconds_since(t0);
         rep.cpu_check = cpu_now() - c0;
         if (!check.ok()) throw InvalidInput("cannot remesh: " + check.summary());
-        rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
     }
     rep.switches = remesh_switches(plc, options);
     // TetGen runs with one attribute per TR (TR index + 1), so that two TRs with one tag (disjoint
     // parts) stay apart; cells get the tags back below.
     for (auto& r : plc.regions) r.attribute = double(r.region.value) + 1;
+    // The self-intersection test runs on a second thread while TetGen runs in its child (it does
+    // not need TetGen's result, and TetGen leaves this process idle); when it finds an
+    // intersection it kills the child, and its finding is reported instead of whatever TetGen did.
+    PlcCheck crossing;
+    std::exception_ptr crossing_error;
+    double crossing_seconds = 0;
+    std::thread crossing_thread;
+    int child = -1;  // pidfd of TetGen's child: a signal through it never reaches a reused pid
+    double crossing_cpu = 0;
+    auto test_crossings = [&] {
+        const auto c0 = std::chrono::steady_clock::now();
+        timespec ts0{}, ts1{};
+        ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts0);
+        try {
+            crossing = check_plc(brep, plc, PlcChecks::intersections_only);
+        } catch (...) {
+            crossing_error = std::current_exception();
+        }
+        crossing_seconds = seconds_since(c0);
+        ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts1);
+        crossing_cpu = double(ts1.tv_sec - ts0.tv_sec) + 1e-9 * double(ts1.tv_nsec - ts0.tv_nsec);
+        if ((!crossing.ok() || crossing_error) && child >= 0) ::syscall(SYS_pidfd_send_signal, child, SIGKILL, nullptr, 0);
+    };
+    auto finish_crossings = [&] {
+        const auto w0 = std::chrono::steady_clock::now();
+        if (crossing_thread.joinable()) crossing_thread.join();
+        else if (crossing.ok() && !crossing_error) test_crossings();  // TetGen never started
+        if (child >= 0) ::close(child), child = -1;
+        rep.seconds_check_after = seconds_since(w0);
+        rep.seconds_check_beside = crossing_seconds - rep.seconds_check_after;
+        rep.seconds_check += rep.seconds_check_after;
+        rep.cpu_check += crossing_cpu;
+        if (crossing_error) std::rethrow_exception(crossing_error);
+        if (!crossing.ok()) throw InvalidInput("cannot remesh: " + crossing.summary());
+    };
     double c1 = cpu_now();
-    TetgenMesh tm = run_tetgen(plc, rep.switches);
-    rep.cpu_transfer = cpu_now() - c1;
+    TetgenMesh tm;
+    try {
+        tm = run_tetgen(plc, rep.switches, [&](int pid) {
+            if (!options.check) return;
+            child = int(::syscall(SYS_pidfd_open, pid, 0));  // -1 on old kernels: then TetGen is not stopped
+            crossing_thread = std::thread(test_crossings);
+        });
+    } catch (...) {
+        if (options.check) finish_crossings();  // an intersection explains TetGen's failure better
+        throw;
+    }
+    if (options.check) {
+        finish_crossings();
+        rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
+    }
+    rep.cpu_transfer = cpu_now() - c1 - crossing_cpu;
     c1 = cpu_now();
     rep.seconds_tetgen = tm.tetgen_seconds;
     rep.seconds_tetgen_total = tm.total_seconds;

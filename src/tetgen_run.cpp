@@ -168,7 +168,7 @@ std::string last_words(const std::string& log, int lines = 3) {
 
 }  // namespace
 
-TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
+TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started) {
     const auto t0 = std::chrono::steady_clock::now();
     // Compact the points to those the facets use (TetGen would insert stray ones too).
     std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
@@ -204,6 +204,18 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches) {
         child_run(plc, used, local, switches, fds[1]);
     }
     ::close(fds[1]);
+    if (started) {
+        try {
+            started(int(pid));
+        } catch (...) {
+            ::kill(pid, SIGKILL);
+            while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+            }
+            ::close(fds[0]);
+            std::fclose(log_file);
+            throw;
+        }
+    }
 #ifdef F_SETPIPE_SZ
     ::fcntl(fds[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for a big result; the default if refused
 #endif

@@ -2,7 +2,10 @@
 // verification; TetGen failures become TetgenError and never kill the caller.
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <stdexcept>
 #include <set>
 
 #include "meshbrep/errors.hpp"
@@ -97,7 +100,7 @@ TEST_CASE("raw TetGen switches are validated", "[remesh][bad]") {
     RemeshOptions o;
     o.tetgen = "q1.2; rm -rf";
     CHECK_THROWS_AS(remesh(test::cube_brep(), o), InvalidInput);
-    o.tetgen = "r";
+    o.tetgen = std::string(1, 'r');  // not = "r": GCC 12 false -Wrestrict (bug 105329)
     CHECK_THROWS_AS(remesh(test::cube_brep(), o), InvalidInput);
     o.tetgen = "O2T1e-12";
     CHECK(remesh(test::cube_brep(), o).report.ok());
@@ -168,6 +171,19 @@ TEST_CASE("run_tetgen on a cube: positive tets, input points first", "[tetgen]")
     }
     CHECK(tm.tetgen_seconds >= 0);
     CHECK(tm.total_seconds >= tm.tetgen_seconds);
+}
+
+TEST_CASE("run_tetgen: the started callback sees the live child; when it throws, TetGen is stopped", "[tetgen]") {
+    const Plc plc = build_plc(test::cube_brep());
+    int seen = -1;
+    bool alive = false;
+    run_tetgen(plc, "pzQ", [&](int pid) { seen = pid, alive = ::kill(pid, 0) == 0; });
+    CHECK(seen > 0);
+    CHECK(alive);  // not reaped before the callback returns
+    // A kill by the callback (as the self-intersection test beside TetGen does) is a TetGen error.
+    // (Switch a1e-5 asks for ~10^5 tets: TetGen cannot be done before the signal arrives.)
+    CHECK_THROWS_AS(run_tetgen(plc, "pzQa1e-5", [](int pid) { ::kill(pid, SIGKILL); }), TetgenError);
+    CHECK_THROWS_AS(run_tetgen(plc, "pzQ", [](int) { throw std::runtime_error("stop"); }), std::runtime_error);
 }
 
 TEST_CASE("bench: time around TetGen on a ~500k-tet remesh", "[.][bench]") {

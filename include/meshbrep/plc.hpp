@@ -64,7 +64,11 @@ struct PlcCheck {
     std::string summary(std::size_t max_lines = 8) const;  // problems joined with "; "
 };
 
-PlcCheck check_plc(const Brep& brep, const Plc& plc);
+// Which of them: remesh runs the cheap ones before TetGen and the self-intersection test (the
+// costly one) on a second core while TetGen runs, stopping TetGen when it finds one.
+enum class PlcChecks { all, without_intersections, intersections_only };
+
+PlcCheck check_plc(const Brep& brep, const Plc& plc, PlcChecks which = PlcChecks::all);
 
 // Signed volume of each TR from its shells (divergence theorem over the TFUs' triangles).
 IdVector<RegionId, double> region_volumes_from_surface(const Brep& brep);

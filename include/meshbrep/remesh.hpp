@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,9 @@ struct TetgenMesh {
 
 // Runs TetGen's library (tetrahedralize) with these switches on the PLC. Throws TetgenError with
 // TetGen's code and reason (-1: it crashed or exited, with the signal / status and its last words).
-TetgenMesh run_tetgen(const Plc& plc, const std::string& switches);
+// `started`, when given, is called with the child's pid right after the fork (the child cannot have
+// been reaped before it returns), e.g. to work beside TetGen and stop it with a signal.
+TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started = {});
 
 // ---- remesh ----
 
@@ -65,6 +68,9 @@ struct RemeshReport {
     std::vector<std::string> notes;
     double seconds_plc = 0, seconds_check = 0, seconds_tetgen = 0, seconds_tetgen_total = 0,
            seconds_verify = 0;
+    // The self-intersection test runs beside TetGen: its wall time there, and what it added after
+    // TetGen had finished (included in seconds_check).
+    double seconds_check_beside = 0, seconds_check_after = 0;
     // CPU time: TetGen's (in its child) and meshbrep's around it (this process during remesh();
     // TetGen runs in the child, so all of it is "around").
     double cpu_tetgen = 0, cpu_around = 0;

@@ -164,9 +164,9 @@ void add_remesh_command(CLI::App& app) {
         for (const auto& c : rep.checks) std::printf("check: %s: ok\n", c.c_str());
         const double around = rep.seconds_plc + rep.seconds_check + (rep.seconds_tetgen_total - rep.seconds_tetgen) +
                               rep.seconds_verify + t_write;
-        std::printf("time: plc %.3f s, checks %.3f s, transfer %.3f s, verify %.3f s, write %.3f s: %.3f s around "
-                    "TetGen's %.3f s (%.1f%%); read %.3f s, extract %.3f s\n",
-                    rep.seconds_plc, rep.seconds_check, rep.seconds_tetgen_total - rep.seconds_tetgen,
+        std::printf("time: plc %.3f s, checks %.3f s (and %.3f s beside TetGen), transfer %.3f s, verify %.3f s, "
+                    "write %.3f s: %.3f s around TetGen's %.3f s (%.1f%%); read %.3f s, extract %.3f s\n",
+                    rep.seconds_plc, rep.seconds_check, rep.seconds_check_beside, rep.seconds_tetgen_total - rep.seconds_tetgen,
                     rep.seconds_verify, t_write, around, rep.seconds_tetgen,
                     rep.seconds_tetgen > 0 ? 100 * around / rep.seconds_tetgen : 0.0, t_read, t_extract);
         const double cpu_around = rep.cpu_around + cpu_write;
