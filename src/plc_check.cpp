@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "meshbrep/plc.hpp"
+#include "self_intersections.hpp"
 
 namespace meshbrep {
 namespace {
@@ -32,9 +33,74 @@ std::string region_name(const Brep& brep, RegionId r) {
     return s.str();
 }
 
+// Floating-point filter before the exact tests: true when a plane certainly separates triangles
+// FA and FB except for the corners they share: the plane of either triangle, or a plane through
+// an edge of either, perpendicular to it (so that flat, coplanar neighbourhoods, where every pair
+// of nearby facets is coplanar, are decided here too). A shared corner must lie on the plane;
+// the other corners of the far triangle must lie clearly on the far side, by a margin far above
+// the rounding error of the products. False means "not sure": the exact tests decide.
+bool separated(const Plc& plc, const std::array<MeshVertexId, 3>& fa, const std::array<MeshVertexId, 3>& fb) {
+    using V = std::array<double, 3>;
+    auto sub = [](const Point& x, const Point& y) { return V{x[0] - y[0], x[1] - y[1], x[2] - y[2]}; };
+    auto cross = [](const V& x, const V& y) {
+        return V{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+    };
+    auto dot = [](const V& x, const V& y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+    auto len = [&](const V& x) { return std::sqrt(dot(x, x)); };
+    // Is every corner of `far` not in `near` strictly on the side of the plane (origin o, normal w)
+    // opposite to `sign`, with every corner of `far` that is in `near` on one of `on` (the plane's
+    // own corners of `near`)?
+    auto beyond = [&](const std::array<MeshVertexId, 3>& near, const std::array<MeshVertexId, 3>& far, const Point& o,
+                      const V& w, double sign, MeshVertexId on0, MeshVertexId on1) {
+        const double wl = len(w);
+        for (MeshVertexId v : far) {
+            if (v == near[0] || v == near[1] || v == near[2]) {
+                if (v != on0 && v != on1) return false;
+                continue;
+            }
+            const V d = sub(plc.points[v], o);
+            const double x = dot(w, d) * sign;
+            if (!(x > 1e-12 * wl * len(d))) return false;
+        }
+        return true;
+    };
+    for (int side = 0; side < 2; ++side) {
+        const auto& a = side == 0 ? fa : fb;
+        const auto& b = side == 0 ? fb : fa;
+        const Point& a0 = plc.points[a[0]];
+        const V n = cross(sub(plc.points[a[1]], a0), sub(plc.points[a[2]], a0));
+        // The plane of a: b's other corners all on one side (either).
+        {
+            // (A corner shared with a lies on a's plane whichever it is.)
+            bool pos = true, neg = true;
+            const double nl = len(n);
+            for (MeshVertexId v : b) {
+                if (v == a[0] || v == a[1] || v == a[2]) continue;
+                const V d = sub(plc.points[v], a0);
+                const double x = dot(n, d), m = 1e-12 * nl * len(d);
+                pos = pos && x > m;
+                neg = neg && x < -m;
+            }
+            if (pos || neg) return true;
+        }
+        // Planes through an edge of a, perpendicular to a; a's third corner on the negative side.
+        for (int k = 0; k < 3; ++k) {
+            const Point& p = plc.points[a[k]];
+            const V e = sub(plc.points[a[(k + 1) % 3]], p);
+            const V w = cross(e, n);  // w . (third - p) = (e x n) . (c - p) = -|n|^2 < 0
+            if (beyond(a, b, p, w, 1.0, a[k], a[(k + 1) % 3])) return true;
+        }
+    }
+    return false;
+}
+
 // Pairs of facets (indices into plc.facets) whose triangles intersect other than in the vertices
 // and edges they share. Same treatment of shared features as CGAL's PMP self_intersections.
-std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Plc& plc, std::size_t max_pairs) {
+}  // namespace
+
+namespace detail {
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Plc& plc, std::size_t max_pairs, bool filter) {
     using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
     std::vector<Box> boxes;
     boxes.reserve(plc.facets.size());
@@ -60,32 +126,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
                 if (fi[a] == fj[b]) si[shared] = a, sj[shared] = b, ++shared;
         const auto& ti = tri[i];
         const auto& tj = tri[j];
-        // Floating-point filter: when the corners of j not shared with i lie clearly on one side of
-        // i's plane, the two meet at most in their shared corners / edge (a shared corner lies on
-        // the plane). The margin is far above the rounding error of the determinant.
-        if (shared >= 1) {
-            const Point& a = plc.points[fi[0]];
-            const Point& b = plc.points[fi[1]];
-            const Point& c = plc.points[fi[2]];
-            const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-            const double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-            const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-            const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-            int pos = 0, neg = 0, unsure = 0;
-            for (int k = 0; k < 3; ++k) {
-                bool is_shared = false;
-                for (int q = 0; q < shared; ++q) is_shared |= sj[q] == k;
-                if (is_shared) continue;
-                const Point& v = plc.points[fj[k]];
-                const double w[3] = {v[0] - a[0], v[1] - a[1], v[2] - a[2]};
-                const double d = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
-                const double bound = 1e-12 * nn * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-                if (d > bound) ++pos;
-                else if (d < -bound) ++neg;
-                else ++unsure;
-            }
-            if (!unsure && (pos == 0 || neg == 0)) return;
-        }
+        if (filter && shared < 3 && separated(plc, fi, fj)) return;
         bool hit = false;
         if (shared == 3) {
             hit = true;  // duplicate: reported separately too
@@ -115,8 +156,12 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
     return found;
 }
 
+}  // namespace detail
+
+namespace {
+
 void add_self_intersections(const Plc& plc, std::vector<std::string>& problems) {
-    const auto pairs = self_intersections(plc, 8);
+    const auto pairs = detail::self_intersections(plc, 8);
     if (!pairs.empty()) {
         std::ostringstream s;
         s << "the surface intersects itself:";
