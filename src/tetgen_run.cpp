@@ -1,7 +1,9 @@
 // Runs TetGen's library (tetgenio / tetrahedralize) on a PLC in a forked child process: TetGen's
 // thrown ints become TetgenError with its reason, and its exit/abort/crash never kills the caller.
-// The result comes back through a pipe; TetGen's printing goes to a temporary file. O(output).
+// The result comes back through a memory file (memfd; the pipe when there is none) after a header on a
+// pipe; TetGen's printing goes to a temporary file. O(output).
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -85,7 +87,7 @@ std::string last_words(const std::string& log, int lines = 3) {
 
 // Child side: fill tetgenio, run, stream the result. Never returns.
 [[noreturn]] void child_run(const Plc& plc, const std::vector<MeshVertexId>& used,
-                            const std::vector<std::uint32_t>& local, const std::string& switches, int fd) {
+                            const std::vector<std::uint32_t>& local, const std::string& switches, int fd, int data_fd) {
     Header h;
     try {
         tetgenio in, out;
@@ -142,15 +144,19 @@ std::string last_words(const std::string& log, int lines = 3) {
         h.triangles = std::uint64_t(out.numberoftrifaces);
         std::fflush(stdout);
         if (out.numberofcorners != 4) throw 2;
-        const bool ok = write_all(fd, &h, sizeof h) &&
-                        write_all(fd, out.pointlist, sizeof(REAL) * 3 * h.points) &&
-                        write_all(fd, out.tetrahedronlist, sizeof(int) * 4 * h.tets) &&
+        // The arrays go to the shared memory file when there is one (written at once, read by the
+        // caller after the header: no ping-pong through the pipe), else after the header.
+        const int arrays_fd = data_fd >= 0 ? data_fd : fd;
+        if (data_fd < 0 && !write_all(fd, &h, sizeof h)) ::_exit(3);
+        const bool ok = write_all(arrays_fd, out.pointlist, sizeof(REAL) * 3 * h.points) &&
+                        write_all(arrays_fd, out.tetrahedronlist, sizeof(int) * 4 * h.tets) &&
                         (h.attributes == 0 ||
-                         write_all(fd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
-                        write_all(fd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
+                         write_all(arrays_fd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
+                        write_all(arrays_fd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
                         (out.trifacemarkerlist != nullptr
-                             ? write_all(fd, out.trifacemarkerlist, sizeof(int) * h.triangles)
-                             : write_all(fd, std::vector<int>(h.triangles, 0).data(), sizeof(int) * h.triangles));
+                             ? write_all(arrays_fd, out.trifacemarkerlist, sizeof(int) * h.triangles)
+                             : write_all(arrays_fd, std::vector<int>(h.triangles, 0).data(), sizeof(int) * h.triangles)) &&
+                        (data_fd < 0 || write_all(fd, &h, sizeof h));
         std::fflush(stdout);
         ::_exit(ok ? 0 : 3);
     } catch (int code) {
@@ -186,12 +192,15 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         std::fclose(log_file);
         throw TetgenError(-1, std::string("cannot create a pipe: ") + std::strerror(errno));
     }
+    // The result's arrays come back through a memory file (-1 if unavailable: then the pipe).
+    const int data_fd = ::memfd_create("meshbrep-tetgen", MFD_CLOEXEC);
     std::fflush(stdout);
     std::fflush(stderr);
     const pid_t pid = ::fork();
     if (pid < 0) {
         ::close(fds[0]);
         ::close(fds[1]);
+        if (data_fd >= 0) ::close(data_fd);
         std::fclose(log_file);
         throw TetgenError(-1, std::string("cannot fork: ") + std::strerror(errno));
     }
@@ -201,7 +210,7 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         ::close(fds[0]);
         ::dup2(fileno(log_file), 1);
         ::dup2(fileno(log_file), 2);
-        child_run(plc, used, local, switches, fds[1]);
+        child_run(plc, used, local, switches, fds[1], data_fd);
     }
     ::close(fds[1]);
     if (started) {
@@ -212,6 +221,7 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
             while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
             }
             ::close(fds[0]);
+            if (data_fd >= 0) ::close(data_fd);
             std::fclose(log_file);
             throw;
         }
@@ -220,19 +230,22 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
     ::fcntl(fds[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for a big result; the default if refused
 #endif
     // Read the header, then the arrays straight into their places.
+    TetgenMesh out;
+    Header h;
+    std::uint64_t data_offset = 0;
     auto read_exact = [&](void* dst, std::size_t n) {
         char* p = static_cast<char*>(dst);
         while (n > 0) {
-            const ssize_t k = ::read(fds[0], p, n);
+            const ssize_t k = data_fd >= 0 && dst != &h ? ::pread(data_fd, p, n, off_t(data_offset))
+                                                         : ::read(fds[0], p, n);
             if (k < 0 && errno == EINTR) continue;
             if (k <= 0) return false;
             p += k;
             n -= std::size_t(k);
+            if (dst != &h) data_offset += std::uint64_t(k);
         }
         return true;
     };
-    TetgenMesh out;
-    Header h;
     bool complete = false;
     const bool have_header = read_exact(&h, sizeof h);
     constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
@@ -256,6 +269,7 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         }
     }
     ::close(fds[0]);
+    if (data_fd >= 0) ::close(data_fd);
     int status = 0;
     if (complete) {
         // The child is done; its exit (unmapping TetGen's memory) need not hold the caller up.

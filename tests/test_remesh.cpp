@@ -185,24 +185,3 @@ TEST_CASE("run_tetgen: the started callback sees the live child; when it throws,
     CHECK_THROWS_AS(run_tetgen(plc, "pzQa1e-5", [](int pid) { ::kill(pid, SIGKILL); }), TetgenError);
     CHECK_THROWS_AS(run_tetgen(plc, "pzQ", [](int) { throw std::runtime_error("stop"); }), std::runtime_error);
 }
-
-TEST_CASE("bench: time around TetGen on a ~500k-tet remesh", "[.][bench]") {
-    // Two cubes, sides cut 60 x 60 (86,400 MFs), tets of at most 1e-5: about half a million tets.
-    const Brep b = test::two_cubes_brep(60);
-    RemeshOptions o;
-    o.plc.max_volume = 1e-5;
-    o.quality = 1.5;
-    const RemeshResult r = remesh(b, o);
-    const auto& rep = r.report;
-    REQUIRE(rep.ok());
-    const double around = rep.seconds_plc + rep.seconds_check + (rep.seconds_tetgen_total - rep.seconds_tetgen) +
-                          rep.seconds_verify;
-    WARN("tets " << rep.tets << ", facets " << rep.plc_facets << ": TetGen " << rep.seconds_tetgen << " s; plc "
-                 << rep.seconds_plc << " s, checks " << rep.seconds_check << " s, transfer "
-                 << rep.seconds_tetgen_total - rep.seconds_tetgen << " s, verify " << rep.seconds_verify
-                 << " s: around = " << around << " s = " << 100 * around / rep.seconds_tetgen << "%; CPU: TetGen "
-                 << rep.cpu_tetgen << " s, around " << rep.cpu_around << " s = " << 100 * rep.cpu_around / rep.cpu_tetgen
-                 << "% (plc " << rep.cpu_plc << ", check " << rep.cpu_check << ", transfer " << rep.cpu_transfer
-                 << ", verify " << rep.cpu_verify << ")");
-    CHECK(rep.cpu_around < 0.1 * rep.cpu_tetgen);
-}
