@@ -102,13 +102,13 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
     NodeMap nodes;
     std::vector<std::int64_t> node_refs;  // file node numbers of kept elements, resolved at the end
     std::vector<std::uint64_t> elem_line;
-    struct Elem {
-        ElementKind kind;
+    struct Elem {  // 16 bytes: a million-element file keeps its tables small
         std::int64_t id;
-        std::size_t first_ref;
-        std::int64_t elset;  // set of its *ELEMENT line, or -1
+        std::int32_t elset;  // set of its *ELEMENT line, or -1
+        std::uint32_t kind;  // index into kinds; its corners follow the previous element's in node_refs
     };
     std::vector<Elem> elems;
+    std::vector<ElementKind> kinds;  // one per *ELEMENT block
     std::vector<std::string> set_names;
     std::map<std::string, std::size_t> set_index;
     std::vector<ElsetDef> elsets;
@@ -146,7 +146,9 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
         if (pending.size() != static_cast<std::size_t>(kind.nodes) + 1)
             sc.fail_at(line, "element of type " + type_name + " has " + std::to_string(pending.size() - 1) + " nodes, expected " +
                                  std::to_string(kind.nodes));
-        Elem e{kind, sc.parse_integer(pending[0], "an element number"), node_refs.size(), cur_elset};
+        if (kinds.empty() || kinds.back().name != kind.name || kinds.back().nodes != kind.nodes) kinds.push_back(kind);
+        Elem e{sc.parse_integer(pending[0], "an element number"), static_cast<std::int32_t>(cur_elset),
+               static_cast<std::uint32_t>(kinds.size() - 1)};
         for (int j = 0; j < kind.corners; ++j) node_refs.push_back(sc.parse_integer(pending[1 + static_cast<std::size_t>(j)], "a node number"));
         for (std::size_t j = static_cast<std::size_t>(kind.corners) + 1; j < pending.size(); ++j) sc.parse_integer(pending[j], "a node number");
         elems.push_back(e);
@@ -271,7 +273,7 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
     if (!elem_index.finalize(dup)) sc.fail_at(0, "element " + std::to_string(dup) + " defined twice");
 
     // Region set of each element: its *ELEMENT ELSET, else the first *ELSET (in file order) holding it.
-    std::vector<std::int64_t> region(elems.size(), -1);
+    std::vector<std::int32_t> region(elems.size(), -1);
     for (std::size_t i = 0; i < elems.size(); ++i) region[i] = elems[i].elset;
     std::vector<std::vector<std::uint32_t>> members(set_names.size());  // explicit members per set
     for (std::size_t i = 0; i < elems.size(); ++i)
@@ -297,14 +299,14 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
             }
         }
         for (auto ix : m)
-            if (region[ix] < 0) region[ix] = static_cast<std::int64_t>(d.set);
+            if (region[ix] < 0) region[ix] = static_cast<std::int32_t>(d.set);
     }
     // Tags 1, 2, ... for the sets used as regions, in order of first appearance.
     std::vector<Tag> set_tag(set_names.size(), kNoTag);
     {
         std::vector<char> used(set_names.size(), 0);  // bit 1: by a cell, bit 2: by a facet
         for (std::size_t i = 0; i < elems.size(); ++i)
-            if (region[i] >= 0) used[static_cast<std::size_t>(region[i])] |= elems[i].kind.cls == ElementClass::cell ? 1 : 2;
+            if (region[i] >= 0) used[static_cast<std::size_t>(region[i])] |= kinds[elems[i].kind].cls == ElementClass::cell ? 1 : 2;
         Tag next = 1;
         for (std::size_t s = 0; s < set_names.size(); ++s)
             if (used[s]) {
@@ -316,21 +318,24 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
     {
         std::size_t cells = 0, corners = 0;
         for (const Elem& e : elems)
-            if (e.kind.cls == ElementClass::cell) ++cells, corners += static_cast<std::size_t>(e.kind.corners);
+            if (kinds[e.kind].cls == ElementClass::cell) ++cells, corners += static_cast<std::size_t>(kinds[e.kind].corners);
         b.reserve_cells(cells, cells ? static_cast<int>((corners + cells - 1) / cells) : 4);
     }
     std::uint32_t nv[27];
+    std::size_t first_ref = 0;
     for (std::size_t i = 0; i < elems.size(); ++i) {
         const Elem& e = elems[i];
-        for (int j = 0; j < e.kind.corners; ++j) {
-            auto ref = node_refs[e.first_ref + static_cast<std::size_t>(j)];
+        const ElementKind& kind_i = kinds[e.kind];
+        for (int j = 0; j < kind_i.corners; ++j) {
+            auto ref = node_refs[first_ref + static_cast<std::size_t>(j)];
             auto ix = nodes.find(ref);
             if (ix == NodeMap::kNone)
                 sc.fail_at(elem_line[i], "element " + std::to_string(e.id) + " references undefined node " + std::to_string(ref));
             nv[j] = ix;
         }
         Tag tag = region[i] >= 0 ? set_tag[static_cast<std::size_t>(region[i])] : kNoTag;
-        b.add(e.kind, nv, tag);
+        first_ref += static_cast<std::size_t>(kind_i.corners);
+        b.add(kind_i, nv, tag);
     }
     for (const auto& [kw, n] : ignored) notes.push_back("ignored *" + kw + " (" + std::to_string(n) + "x)");
     return b.finish("abaqus", std::move(notes));
