@@ -284,6 +284,7 @@ public:
         keys.push_back(k);
         return true;
     }
+    void release() { std::vector<std::uint32_t>().swap(slots_); }
 
 private:
     std::size_t cap_;
@@ -312,6 +313,7 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     SoupReport& rep = result.report;
     rep.input_points = np;
     rep.input_polygons = npoly;
+    for (std::uint32_t p = 0; p < npoly; ++p) rep.input_triangles += std::max<std::size_t>(soup.polygons.row_size(PolygonId(p)), 3) - 2;
 
     // 1. Weld.
     std::vector<std::uint32_t> map;  // input point -> welded id
@@ -334,8 +336,10 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     rep.welded_points = np - nw;
 
     // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
-    std::vector<std::array<std::uint32_t, 3>> tris, keys, pieces;
-    std::vector<std::uint32_t> tri_poly;
+    // The kept triangles go straight into the output (welded ids, renumbered in place below).
+    std::vector<std::array<std::uint32_t, 3>> keys, pieces;
+    auto& tris = result.mesh.triangles.raw();
+    auto& tri_poly = result.triangle_polygon.raw();
     io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
     io::reserve_huge(tri_poly, tris.capacity());
     TriangleSet seen(soup.polygons.items().size() / 3 + 1);
@@ -353,8 +357,8 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
             ++rep.duplicate_merged;
             return;
         }
-        tris.push_back(t);
-        tri_poly.push_back(pid);
+        tris.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
+        tri_poly.push_back(PolygonId(pid));
     };
     for (std::uint32_t p = 0; p < npoly; ++p) {
         auto corners = soup.polygons[PolygonId(p)];
@@ -376,6 +380,8 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
             rep.degenerate_dropped += corners.size() - 2;
             continue;
         }
+        // each corner merged into its neighbour removes one (zero-area) triangle of the n - 2
+        rep.degenerate_dropped += corners.size() - poly.size();
         if (poly.size() == 3) {
             emit({poly[0], poly[1], poly[2]}, p);
             continue;
@@ -390,11 +396,16 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         for (const auto& t : pieces) emit(t, p);
     }
     rep.nonsimple_polygons = rep.nonsimple_polygon_ids.size();
+    // Done with the duplicate keys and the corner map: free them before the output is built (the
+    // peak memory of a large STL is here, bench-memory).
+    seen.release();
+    std::vector<std::array<std::uint32_t, 3>>().swap(keys);
+    std::vector<std::uint32_t>().swap(map);
 
     // 3. Remove unused points; keep the welded (first-occurrence) order.
     std::vector<std::uint32_t> renum = big_vector(nw, kNone);
     for (const auto& t : tris)
-        for (auto v : t) renum[v] = 0;
+        for (auto v : t) renum[v.value] = 0;
     std::uint32_t nv = 0;
     for (std::uint32_t w = 0; w < nw; ++w)
         if (renum[w] == 0) renum[w] = nv++;
@@ -404,20 +415,13 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     mesh.points.resize(nv);
     for (std::uint32_t w = 0; w < nw; ++w)
         if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
-    io::reserve_huge(mesh.triangles.raw(), tris.size());
-    mesh.triangles.resize(tris.size());
-    for (std::size_t i = 0; i < tris.size(); ++i)
-        mesh.triangles[MeshFaceId(static_cast<std::uint32_t>(i))] = {
-            MeshVertexId(renum[tris[i][0]]), MeshVertexId(renum[tris[i][1]]), MeshVertexId(renum[tris[i][2]])};
+    for (auto& t : tris)
+        for (auto& v : t) v = MeshVertexId(renum[v.value]);
     rep.triangles = tris.size();
-    io::reserve_huge(result.triangle_polygon.raw(), tris.size());
-    result.triangle_polygon.resize(tris.size());
-    for (std::size_t i = 0; i < tris.size(); ++i)
-        result.triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i))] = PolygonId(tri_poly[i]);
     if (!soup.polygon_tag.empty()) {
         mesh.surface_tag.resize(tris.size());
         for (std::size_t i = 0; i < tris.size(); ++i)
-            mesh.surface_tag[MeshFaceId(static_cast<std::uint32_t>(i))] = soup.polygon_tag[PolygonId(tri_poly[i])];
+            mesh.surface_tag[MeshFaceId(static_cast<std::uint32_t>(i))] = soup.polygon_tag[tri_poly[i]];
     }
     mesh.tag_names = soup.tag_names;
     return result;

@@ -210,7 +210,10 @@ TEST_CASE("a polygon with a corner repeated after welding loses the repeat", "[s
     auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1, 0, 0}}, {{0, 1, 4, 2, 3}});
     auto r = surface_from_soup(s);
     CHECK(r.mesh.num_triangles() == 2);
-    CHECK(r.report.degenerate_dropped == 0);
+    // as a pentagon it is 3 triangles; the one between the two copies of corner 1 has zero area
+    // (counted, so that input = kept + dropped)
+    CHECK(r.report.degenerate_dropped == 1);
+    CHECK(r.report.input_triangles == 3);
     CHECK(r.report.nonsimple_polygons == 0);
 }
 

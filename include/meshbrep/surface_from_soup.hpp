@@ -16,6 +16,9 @@ struct WeldOptions {
 struct SoupReport {
     std::uint64_t input_points = 0, welded_points = 0;  // welded = merged away
     std::uint64_t input_polygons = 0, triangles = 0;
+    // The triangles the polygons amount to: n - 2 for an n-gon, 1 for one with fewer than 3 corners.
+    // Conservation: input_triangles = triangles + degenerate_dropped + duplicate_merged.
+    std::uint64_t input_triangles = 0;
     std::uint64_t degenerate_dropped = 0;   // zero-area or repeated-vertex triangles
     std::uint64_t duplicate_merged = 0;     // same three vertices (any orientation) as another
     std::uint64_t unused_points = 0;        // referenced by no triangle (removed)
