@@ -9,6 +9,7 @@
 #include <string>
 #include <tuple>
 
+#include "cell_faces.hpp"
 #include "meshbrep/errors.hpp"
 #include "union_find.hpp"
 
@@ -18,29 +19,6 @@ namespace {
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr std::uint32_t kFacetBit = 0x80000000u;  // owner of a face record that is a tagged facet
 constexpr std::size_t kMaxListed = 8;            // element ids listed in one note
-
-// Local faces of each cell kind, outward for a positively oriented cell (Gmsh/VTK corner order).
-struct LocalFace {
-    int n;
-    int c[4];
-};
-constexpr LocalFace kTetFaces[] = {{3, {0, 2, 1}}, {3, {0, 1, 3}}, {3, {0, 3, 2}}, {3, {1, 2, 3}}};
-constexpr LocalFace kHexFaces[] = {{4, {0, 3, 2, 1}}, {4, {4, 5, 6, 7}}, {4, {0, 1, 5, 4}},
-                                   {4, {1, 2, 6, 5}}, {4, {2, 3, 7, 6}}, {4, {3, 0, 4, 7}}};
-constexpr LocalFace kWedgeFaces[] = {{3, {0, 2, 1}}, {3, {3, 4, 5}}, {4, {0, 1, 4, 3}}, {4, {1, 2, 5, 4}},
-                                     {4, {2, 0, 3, 5}}};
-constexpr LocalFace kPyramidFaces[] = {{4, {0, 3, 2, 1}}, {3, {0, 1, 4}}, {3, {1, 2, 4}}, {3, {2, 3, 4}},
-                                       {3, {3, 0, 4}}};
-
-std::span<const LocalFace> local_faces(CellType t) {
-    switch (t) {
-        case CellType::tet: return kTetFaces;
-        case CellType::hex: return kHexFaces;
-        case CellType::wedge: return kWedgeFaces;
-        case CellType::pyramid: return kPyramidFaces;
-    }
-    return {};
-}
 
 // A cell face or a tagged facet: its sorted corner ids (a triangle has kNone as 4th) and its owner
 // (cell * 8 + local face, or kFacetBit | facet id).
@@ -280,7 +258,7 @@ private:
         faces_.clear();
         interior_.clear();
         auto& r = out_.report;
-        r.unmatched_facets = 0;
+        r.unmatched_facets = r.matched_facets = r.repeated_facets = r.interior_faces = 0;
         r.overshared_faces = 0;
         std::vector<std::uint32_t> unmatched;
         std::vector<std::string> overshared;
@@ -294,7 +272,11 @@ private:
             while (i + cells < j && !(records_[i + cells].owner & kFacetBit)) ++cells;
             const std::size_t facets = j - i - cells;
             const std::uint32_t facet = facets ? (records_[i + cells].owner & ~kFacetBit) : kNone;
-            if (facets > 1) repeated_facets.push_back(records_[i + cells + 1].owner & ~kFacetBit);
+            if (cells > 0 && facets > 1) {
+                r.repeated_facets += facets - 1;
+                for (std::size_t k = i + cells + 1; k < j; ++k) repeated_facets.push_back(records_[k].owner & ~kFacetBit);
+            }
+            if (cells > 0 && facets > 0) ++r.matched_facets;
             if (cells == 0) {
                 r.unmatched_facets += facets;
                 for (std::size_t k = i; k < j; ++k) unmatched.push_back(records_[k].owner & ~kFacetBit);
@@ -305,8 +287,10 @@ private:
                 if (duplicates(a, b)) saw_duplicates = true;
                 if (cell_tag(a) != cell_tag(b) || facet != kNone)
                     faces_.push_back({records_[i].owner, records_[i + 1].owner, facet, std::uint32_t(i)});
-                else
+                else {
                     interior_.push_back({a, b});
+                    r.interior_faces += records_[i].k[3] == kNone ? 1 : 2;
+                }
             } else {
                 for (std::size_t x = i; x < i + cells; ++x)
                     for (std::size_t y = i; y < x; ++y)
@@ -333,9 +317,11 @@ private:
         if (!unmatched.empty())
             r.notes.push_back(std::to_string(unmatched.size()) + " tagged facets match no cell face and were ignored: facets " +
                               id_list(unmatched, unmatched.size()));
-        if (!repeated_facets.empty())
+        if (!repeated_facets.empty()) {
+            std::sort(repeated_facets.begin(), repeated_facets.end());
             r.notes.push_back(std::to_string(repeated_facets.size()) + " tagged facets repeat another facet (the first "
-                              "one's tag is kept): facets " + id_list(repeated_facets, repeated_facets.size()));
+                              "one's tag is kept, the repeats dropped): facets " + id_list(repeated_facets, repeated_facets.size()));
+        }
         return false;
     }
 
@@ -379,6 +365,7 @@ private:
         }
         std::sort(copies.begin(), copies.end());
         out_.report.duplicate_cells = copies.size();
+        out_.report.dropped_cells.assign(copies.begin(), copies.end());
         out_.report.notes.push_back(std::to_string(copies.size()) + " duplicated cells (same nodes as an earlier cell) "
                                     "were dropped: cells " + id_list(copies, copies.size()));
     }
@@ -443,6 +430,9 @@ private:
                                                                   : r.sheet_faces;
             count += emit(owner, sides, tag, tagged, new_id);
         }
+        if (r.sheet_faces)
+            r.notes.push_back(std::to_string(r.sheet_faces) + " triangles of tagged facets lie between two cells of one "
+                              "region (not on its boundary nor an interface): kept as sheets inside the region");
     }
 
     // Appends the triangles of one cell face, facing out of the cell; returns how many.

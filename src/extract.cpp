@@ -117,10 +117,22 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     return result;
 }
 
+// Runs CHECK (one of the check_conservation overloads, into result.verify), times it and adds the
+// ledger to the notes.
+template <class Check>
+void conserve(ExtractResult& result, Check check) {
+    const auto start = std::chrono::steady_clock::now();
+    result.conservation = check();
+    result.timings.push_back({"balance", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    for (std::string& line : conservation_lines(result.conservation)) result.notes.push_back(std::move(line));
+}
+
 }  // namespace
 
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options) {
-    return run(mesh, options, nullptr, nullptr, {});
+    ExtractResult result = run(mesh, options, nullptr, nullptr, {});
+    conserve(result, [&] { return check_conservation(mesh, result.brep, result.verify); });
+    return result;
 }
 
 ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
@@ -139,7 +151,17 @@ ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& option
         result.notes.push_back("weld: " + std::to_string(r.duplicate_merged) + " duplicate triangles merged");
     if (r.unused_points)
         result.notes.push_back("weld: " + std::to_string(r.unused_points) + " points used by no triangle removed");
-    return run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
+    if (r.nonsimple_polygons) {
+        std::string ids;
+        for (std::size_t i = 0; i < r.nonsimple_polygon_ids.size() && i < 10; ++i)
+            ids += (i ? ", " : "") + std::to_string(r.nonsimple_polygon_ids[i].value);
+        result.notes.push_back("weld: " + std::to_string(r.nonsimple_polygons) + " polygons are not simple in their plane "
+                               "and were triangulated as a fan from their first corner: polygons " + ids +
+                               (r.nonsimple_polygons > 10 ? ", ..." : ""));
+    }
+    result = run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
+    conserve(result, [&] { return check_conservation(soup, r, welded.triangle_polygon, result.brep, result.verify); });
+    return result;
 }
 
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options) {
@@ -161,6 +183,7 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
                                    " from its cells but its shells enclose " + std::to_string(shells) +
                                    " (overlapping or tangled cells?)");
     }
+    conserve(result, [&] { return check_conservation(mesh, boundary.report, result.cell_region, result.brep, result.verify); });
     return result;
 }
 

@@ -15,15 +15,16 @@ TEST_CASE("extract: every stage is timed, in order", "[extract]") {
     auto r = extract_surface(test::cube());
     std::vector<std::string> names;
     for (const auto& t : r.timings) names.push_back(t.stage);
-    CHECK(names == std::vector<std::string>{"adjacency", "orient", "faces", "edges", "loops", "regions", "verify"});
+    CHECK(names == std::vector<std::string>{"adjacency", "orient", "faces", "edges", "loops", "regions", "verify", "balance"});
 }
 
 TEST_CASE("extract: flipped triangles and non-orientable pieces are noted", "[extract]") {
     SurfaceMesh m = test::cube();
     std::swap(m.triangles[MeshFaceId(4)][1], m.triangles[MeshFaceId(4)][2]);
     auto r = extract_surface(m);
-    REQUIRE(r.notes.size() == 1);
+    REQUIRE(r.notes.size() == 2);  // and the balance line
     CHECK(r.notes[0].find("1 of 12 triangles reversed") != std::string::npos);
+    CHECK(r.notes[1] == "balance: 12 input triangles = 12 on TFs");
     auto mo = extract_surface(test::moebius(24, 1));
     bool noted = false;
     for (const auto& n : mo.notes) noted = noted || n.find("not orientable") != std::string::npos;

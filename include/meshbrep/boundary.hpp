@@ -19,6 +19,11 @@ struct BoundaryReport {
     std::uint64_t inverted_cells = 0, degenerate_cells = 0, duplicate_cells = 0, unused_nodes = 0;
     std::uint64_t overshared_faces = 0;   // faces shared by 3+ cells
     std::uint64_t unmatched_facets = 0;   // tagged facets matching no cell face
+    // Conservation (every cell face triangle and tagged facet accounted for; see conservation.hpp):
+    std::uint64_t interior_faces = 0;     // shared by two cells of one region, no facet: not on the surface
+    std::uint64_t matched_facets = 0;     // tagged facets on a boundary, interface or sheet face
+    std::uint64_t repeated_facets = 0;    // tagged facets on the same nodes as another one (dropped)
+    std::vector<std::uint32_t> dropped_cells;  // duplicated cells left out (ids from 0, ascending)
     // non-conforming interfaces (a cell face matched by no face of its neighbour), where detectable:
     std::uint64_t hanging_nodes = 0;  // surface MVs inside a surface ME whose ends are both their neighbours
     std::vector<std::string> notes;       // human-readable, with element ids

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "meshbrep/brep.hpp"
+#include "meshbrep/conservation.hpp"
 #include "meshbrep/mesh.hpp"
 #include "meshbrep/surface_from_soup.hpp"
 #include "meshbrep/verify.hpp"
@@ -19,7 +20,7 @@ struct ExtractOptions {
 };
 
 struct StageTime {
-    std::string stage;  // read, weld, adjacency, orient, faces, edges, loops, shells, regions, verify, write
+    std::string stage;  // read, weld, adjacency, orient, faces, edges, loops, shells, regions, verify, balance, write
     double seconds = 0;
 };
 
@@ -29,6 +30,9 @@ struct ExtractResult {
     std::vector<StageTime> timings;
     std::vector<std::string> notes;  // what was dropped or repaired, and why (never silent)
     IdVector<CellId, RegionId> cell_region;  // volume path: the TR of every cell (empty otherwise)
+    // What came in, what is on the BRep and what was dropped (its lines are also in notes); a balance
+    // that does not hold is a problem in verify.
+    Conservation conservation;
 };
 
 // Surface path. When mesh.sides is filled (it came from a volume), shells and regions come from the
