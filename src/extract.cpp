@@ -135,11 +135,17 @@ ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& opt
     return result;
 }
 
-ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
+namespace {
+
+// The soup path; FREE_POINTS (the soup's own points, or null) is emptied once welded: the rest of the
+// pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded corners
+// are a third of the peak memory.
+ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* free_points, const ExtractOptions& options) {
     check_options(options);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
     SoupResult welded = surface_from_soup(soup, options.weld);
+    if (free_points) *free_points = {};
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;
     if (r.welded_points)
@@ -162,6 +168,16 @@ ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& option
     result = run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
     conserve(result, [&] { return check_conservation(soup, r, welded.triangle_polygon, result.brep, result.verify); });
     return result;
+}
+
+}  // namespace
+
+ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
+    return soup_path(soup, nullptr, options);
+}
+
+ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options) {
+    return soup_path(soup, &soup.points, options);
 }
 
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options) {

@@ -40,6 +40,8 @@ struct ExtractResult {
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options = {});
 // Polygon soup: weld, triangulate, drop degenerate/duplicate triangles, then the surface path.
 ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options = {});
+// The same, freeing the soup's points once they are welded (lower peak memory); its polygons stay.
+ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options = {});
 // Volume path: boundary and interface faces, regions from the cell tags (§2, §7.1).
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options = {});
 

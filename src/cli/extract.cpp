@@ -55,7 +55,7 @@ void add_extract_command(CLI::App& app) {
         ExtractResult result;
         try {
             result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)
-                                    : extract_soup(std::get<PolygonSoup>(in.mesh), o);
+                                    : extract_soup(std::move(std::get<PolygonSoup>(in.mesh)), o);  // frees its points
         } catch (const InvalidInput& e) {
             throw InvalidInput(args->input + ": " + e.what());  // name the file (DESIGN.md)
         }
