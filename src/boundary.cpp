@@ -431,8 +431,8 @@ private:
             count += emit(owner, sides, tag, tagged, new_id);
         }
         if (r.sheet_faces)
-            r.notes.push_back(std::to_string(r.sheet_faces) + " triangles of tagged facets lie between two cells of one "
-                              "region (not on its boundary nor an interface): kept as sheets inside the region");
+            r.notes.push_back(std::to_string(r.sheet_faces) + " triangles of tagged facets lie between two cells of the "
+                              "same tag (neither boundary nor interface): kept as sheets (cracks, screens)");
     }
 
     // Appends the triangles of one cell face, facing out of the cell; returns how many.

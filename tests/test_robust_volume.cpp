@@ -264,7 +264,7 @@ TEST_CASE("every dropped cell, node and facet is reported and balanced", "[robus
         CHECK(c.sheet == 1);  // facet 12, between two cells of one region
         CHECK(has_note(*r, "1 tagged facets match no cell face and were ignored: facets 3"));
         CHECK(has_note(*r, "tagged facets repeat another facet"));
-        CHECK(has_note(*r, "kept as sheets inside the region"));
+        CHECK(has_note(*r, "1 triangles of tagged facets lie between two cells of the same tag"));
         CHECK(has_note(*r, "balance: 5 tagged facets = "));
     }
 }

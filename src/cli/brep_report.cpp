@@ -64,7 +64,10 @@ void write_brep_report(std::ostream& out, const std::string& name, const Extract
             out << "Boundary cycles, b: " << c.boundary_loops << "\n";
             out << "Genus [= (2 - chi - b) / 2]: ";
             if (c.genus) out << *c.genus << "\n";
-            else out << "undefined (" << (c.components != 1 ? "not one component" : "not orientable") << ")\n";
+            else if (c.components != 1) out << "undefined (not one component)\n";
+            else if (!c.orientable) out << "undefined (not orientable)\n";
+            else out << "undefined (2 - chi - b = " << 2 - c.euler - c.boundary_loops
+                     << " is odd or negative: not a manifold, e.g. a pinched vertex)\n";
         }
         out << "TF: (";
         auto uses = b.shell_uses[sh];
