@@ -16,7 +16,8 @@ namespace meshbrep {
 namespace {
 
 // Unit normal of every MF. A degenerate MF (area ~ 0 relative to its longest side squared) has no
-// plane of its own: it borrows the normal of the MF across its longest side, so that a sliver on a
+// plane of its own: it borrows the normal of the MF across its longest side (of equally long ones,
+// the one whose plane its own tiny normal is closest to), so that a sliver on a
 // crease joins one side instead of gluing both sides together; if that fails its normal is zero
 // and its MEs are never creases.
 std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges) {
@@ -45,10 +46,33 @@ std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges)
     for (std::uint32_t i = 0; i < nf; ++i) {
         if (!degenerate[i]) continue;
         const MeshFaceId f(i);
-        const MeshEdgeId e = edges.face_edges[f][longest[i]];
-        if (edges.face_count(e) != 2) continue;
+        // Sides as long as the longest to rounding (a sliver's two long sides often are) are all
+        // candidates; of these the one whose neighbour's plane is closest to the sliver's own (tiny
+        // but often exact) normal wins, so that the choice follows the geometry, not the corner order.
+        const auto& t = mesh.triangles[f];
+        const Point own = detail::raw_normal(mesh, f);
+        const double own_len = detail::norm(own);
+        double l2[3], l2max = 0;
+        for (int k = 0; k < 3; ++k) {
+            const Point d = detail::sub(mesh.points[t[(k + 1) % 3]], mesh.points[t[k]]);
+            l2[k] = detail::dot(d, d);
+            l2max = std::max(l2max, l2[k]);
+        }
+        int best = -1;
+        double best_score = -1;
+        for (int k0 = 0; k0 < 3; ++k0) {
+            const int k = (longest[i] + k0) % 3;  // the first longest side first: it wins ties
+            if (l2[k] < l2max * (1 - 1e-12)) continue;
+            const MeshEdgeId e = edges.face_edges[f][k];
+            if (edges.face_count(e) != 2) continue;
+            const MeshFaceId o = detail::across(edges, e, f);
+            if (degenerate[o.value]) continue;
+            const double score = own_len > 0 ? std::abs(detail::dot(own, normal[o.value])) / own_len : 0.0;
+            if (score > best_score) best = k, best_score = score;
+        }
+        if (best < 0) continue;
+        const MeshEdgeId e = edges.face_edges[f][best];
         const MeshFaceId o = detail::across(edges, e, f);
-        if (degenerate[o.value]) continue;
         const double s = compatibly_oriented(mesh, edges, e, f, o) ? 1.0 : -1.0;
         normal[i] = {s * normal[o.value][0], s * normal[o.value][1], s * normal[o.value][2]};
     }

@@ -298,13 +298,11 @@ TEST_CASE("slivers: a cube with a crease point near a corner", "[robust][sliver]
         for (unsigned seed = 0; seed < 4; ++seed) {
             const ExtractResult r = must_extract(soup_of(seed ? scramble(sliver_cube(s), seed, true, true, false).mesh : sliver_cube(s)));
             // P is inside the crease edge, where two collinear TEs would meet: not a TV, so still the
-            // cube's 8 TV, 12 TE, 6 TF; one closed shell of volume 1. Below the degeneracy threshold
-            // (area < 1e-12 x longest side squared, faces.cpp) the sliver has no plane of its own and
-            // borrows one across its longest side; at s = 1e-14 two sides tie, and across the other
-            // one it joins the side face x = 0: then P is where 3 TEs meet (9 TV, 13 TE), still valid.
-            const Summary got = summary(r.brep);
-            if (s < 1e-12) CHECK((got == Summary{8, 12, 6, 6, 1, 1} || got == Summary{9, 13, 6, 6, 1, 1}));
-            else CHECK(got == Summary{8, 12, 6, 6, 1, 1});
+            // cube's 8 TV, 12 TE, 6 TF; one closed shell of volume 1. (Below the degeneracy threshold,
+            // area < 1e-12 x longest side squared, the sliver borrows a plane across its longest
+            // side; at s = 1e-14 two sides tie to rounding, and it used to depend on the corner order
+            // whether it joined the side face x = 0, making P a TV: 9 TV, 13 TE. Found by this test.)
+            CHECK(summary(r.brep) == Summary{8, 12, 6, 6, 1, 1});
             CHECK(total_volume(r.brep) == Approx(1).epsilon(1e-12));
         }
     }
@@ -402,5 +400,23 @@ TEST_CASE("invalid surface input is an InvalidInput that says why", "[robust][in
         SurfaceMesh m = box(1, 1, 1);
         m.triangles[MeshFaceId(5)][2] = m.triangles[MeshFaceId(5)][1];
         CHECK_THROWS_WITH(extract_surface(m), Catch::Contains("repeats"));
+    }
+}
+
+TEST_CASE("dense random soups: hundreds of triangles on a tiny lattice, far from the origin too", "[robust][soup]") {
+    for (unsigned seed = 0; seed < 40; ++seed) {
+        INFO("seed " << seed);
+        Rng rng(2000 + seed);
+        PolygonSoup soup;
+        const double offset = seed % 2 ? 1e6 : 0;
+        for (int i = 0; i < 27; ++i) soup.points.push_back({offset + i % 3, offset + (i / 3) % 3, offset + i / 9});
+        const std::uint32_t nt = 100 + rng.below(300);
+        for (std::uint32_t i = 0; i < nt; ++i) {
+            const std::uint32_t corners = 3 + (rng.below(5) == 0 ? rng.below(3) : 0);  // some quads, pentagons
+            for (std::uint32_t k = 0; k < corners; ++k) soup.polygons.push_item(MeshVertexId(rng.below(27)));
+            soup.polygons.close_row();
+        }
+        auto r = attempt([&] { return extract_soup(soup, options(seed % 3 ? 30 : 180)); });
+        REQUIRE(r);
     }
 }
