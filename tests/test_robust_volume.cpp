@@ -212,7 +212,9 @@ TEST_CASE("every dropped cell, node and facet is reported and balanced", "[robus
             CHECK(summary(r.brep) == summary(clean.brep));
             CHECK(regions_of(r.brep) == regions_of(clean.brep));
             CHECK(has_note(r, "duplicated cells (same nodes as an earlier cell) were dropped"));
-            CHECK(has_note(r, "(" + std::to_string(copies) + " dropped duplicates in the TR of their copy)"));
+            const std::string cells = std::to_string(18 + copies);  // 3 cubes of 6 tets, and the copies
+            CHECK(has_note(r, cells + " cells, " + cells + " in one TR each (" + std::to_string(copies) +
+                                  " dropped duplicates in the TR of their copy)"));
         }
     }
     SECTION("a copy with another tag is invalid: the region of its volume is undefined") {
@@ -293,4 +295,34 @@ TEST_CASE("invalid volume input is an InvalidInput that says why", "[robust][vol
         ::test::add_cell(m, CellType::tet, {f[0], f[2], f[1], apex + 1}, 3);
         CHECK_THROWS_WITH(extract_volume(m), Catch::Contains("shared by 3 or more cells"));
     }
+}
+
+TEST_CASE("random tet soups: overlapping, inverted, flat, shared by many; verified or refused", "[robust][volume][soup]") {
+    // Random tets on a few lattice or random points with random tags. Faces shared by 3+ cells and
+    // copies with other tags are truly invalid (the region there is undefined): InvalidInput.
+    // Everything else (overlaps, inversions, flat cells, duplicates) must give a verified BRep.
+    int refused = 0, built = 0;
+    for (unsigned seed = 0; seed < 150; ++seed) {
+        INFO("seed " << seed);
+        Rng rng(5000 + seed);
+        VolumeMesh m;
+        const bool lattice = seed % 2 == 0;
+        const std::uint32_t np = 4 + rng.below(lattice ? 20 : 12), nc = 1 + rng.below(12);
+        for (std::uint32_t i = 0; i < np; ++i) {
+            if (lattice) m.points.push_back({double(rng.below(3)), double(rng.below(3)), double(rng.below(3))});
+            else m.points.push_back({rng.unit(), rng.unit(), rng.unit()});
+        }
+        for (std::uint32_t c = 0; c < nc; ++c) {
+            std::vector<std::uint32_t> n;
+            while (n.size() < 4) {
+                const std::uint32_t v = rng.below(np);
+                if (std::find(n.begin(), n.end(), v) == n.end()) n.push_back(v);
+            }
+            ::test::add_cell(m, CellType::tet, n, Tag(1 + rng.below(2)));
+        }
+        auto r = attempt([&] { return extract_volume(m); });
+        (r ? built : refused) += 1;
+        if (r) CHECK(r->conservation.cells_in_regions == nc);
+    }
+    CHECK(built > 50);  // most are valid, if tangled
 }
