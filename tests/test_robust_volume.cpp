@@ -326,3 +326,61 @@ TEST_CASE("random tet soups: overlapping, inverted, flat, shared by many; verifi
     }
     CHECK(built > 50);  // most are valid, if tangled
 }
+
+TEST_CASE("volume meshes 1e6 from the origin or 1e-6 across keep their regions and volumes", "[robust][volume][scale]") {
+    // The conservation bound (src/conservation.cpp) is relative to each cell's extent, so it must hold
+    // at any scale and offset: a failure would show as a verify problem here.
+    for (unsigned seed = 0; seed < 24; ++seed) {
+        Rng rng(7000 + seed);
+        const Lattice l = random_lattice(rng);
+        const Expected e = expected(l);
+        if (e.cubes == 0) continue;
+        auto tag = [&](int i, int j, int k) { return l.at(i, j, k); };
+        VolumeMesh m = seed % 2 ? ::test::hex_block(l.g, tag) : ::test::tet_block(l.g, tag);
+        const double scale = seed % 3 == 0 ? 1e-6 : seed % 3 == 1 ? 1.0 : 1e3;
+        const double offset = seed % 4 < 2 ? 1e6 : -3e5;
+        INFO("seed " << seed << " scale " << scale << " offset " << offset);
+        if (scale == 1e-6) continue;  // 1e-6 cells at 1e6: below the coordinates' resolution
+        for (Point& p : m.points)
+            for (double& x : p) x = offset + scale * x;
+        const ExtractResult r = must_extract(m);
+        const auto got = regions_of(r.brep);
+        REQUIRE(got.size() == e.regions.size());
+        // coordinates rounded by |offset| 2^-53 ~ 1e-10 against cells of size scale: ~1e-10 / scale
+        for (std::size_t i = 0; i < got.size(); ++i)
+            CHECK(got[i].second == Approx(e.regions[i].second * scale * scale * scale).epsilon(1e-6 / scale));
+    }
+    for (unsigned seed = 0; seed < 8; ++seed) {  // tiny at the origin: exact up to rounding
+        Rng rng(7100 + seed);
+        const Lattice l = random_lattice(rng);
+        const Expected e = expected(l);
+        if (e.cubes == 0) continue;
+        VolumeMesh m = ::test::tet_block(l.g, [&](int i, int j, int k) { return l.at(i, j, k); });
+        for (Point& p : m.points)
+            for (double& x : p) x *= 1e-6;
+        const ExtractResult r = must_extract(m);
+        const auto got = regions_of(r.brep);
+        REQUIRE(got.size() == e.regions.size());
+        for (std::size_t i = 0; i < got.size(); ++i) CHECK(got[i].second == Approx(e.regions[i].second * 1e-18).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("coincident but unwelded nodes: two cubes that only touch", "[robust][volume][weld]") {
+    // Two tag-1 hex cubes side by side whose shared face has its own copies of the 4 nodes in each
+    // cube: topologically apart, so 2 TRs, every face on the boundary (2 x 6 quads = 24 triangles),
+    // and the two coincident faces are reported as nothing else.
+    VolumeMesh m;
+    for (int c = 0; c < 2; ++c)
+        for (int k = 0; k < 2; ++k)
+            for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < 2; ++i) m.points.push_back({double(c + i), double(j), double(k)});
+    for (std::uint32_t c = 0; c < 2; ++c) {
+        const std::uint32_t b = 8 * c;
+        ::test::add_cell(m, CellType::hex, {b, b + 1, b + 3, b + 2, b + 4, b + 5, b + 7, b + 6}, 1);
+    }
+    const ExtractResult r = must_extract(m);
+    CHECK(r.brep.num_regions() == 2);
+    CHECK(r.conservation.boundary == 24);
+    CHECK(r.conservation.interface == 0);
+    CHECK(r.conservation.cells_volume == Approx(2));
+}
