@@ -320,8 +320,14 @@ TEST_CASE("a Klein bottle is closed, not orientable and bounds no region", "[rob
             // no region (README: a closed non-orientable surface bounds none) and so no shell
             CHECK(r.brep.num_regions() == 0);
             // with no crease, TEs only where oriented neighbours disagree: the TFs are the pieces
-            // of the surface cut there, each orientable, and at least one
+            // of the surface cut there, each orientable (its loops keep it on their left), so at
+            // least one TF and, K not being orientable, at least one TE (the seam). (The flood's
+            // seam happens to be one closed curve here, K cut open into one TF, but that depends on
+            // the flood, not on K.)
             CHECK(r.brep.num_faces() >= 1);
+            CHECK(r.brep.num_edges() >= 1);
+            CHECK(r.brep.num_shells() == 0);
+            CHECK(has_note(r, "1 of 1 surface pieces are not orientable"));
             CHECK(has_note(r, "not orientable"));
         }
     }
