@@ -117,17 +117,35 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     return result;
 }
 
+// Runs CHECK (one of the check_conservation overloads, into result.verify), times it and adds the
+// ledger to the notes.
+template <class Check>
+void conserve(ExtractResult& result, Check check) {
+    const auto start = std::chrono::steady_clock::now();
+    result.conservation = check();
+    result.timings.push_back({"balance", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    for (std::string& line : conservation_lines(result.conservation)) result.notes.push_back(std::move(line));
+}
+
 }  // namespace
 
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options) {
-    return run(mesh, options, nullptr, nullptr, {});
+    ExtractResult result = run(mesh, options, nullptr, nullptr, {});
+    conserve(result, [&] { return check_conservation(mesh, result.brep, result.verify); });
+    return result;
 }
 
-ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
+namespace {
+
+// The soup path; FREE_POINTS (the soup's own points, or null) is emptied once welded: the rest of the
+// pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded corners
+// are a third of the peak memory.
+ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* free_points, const ExtractOptions& options) {
     check_options(options);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
     SoupResult welded = surface_from_soup(soup, options.weld);
+    if (free_points) *free_points = {};
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;
     if (r.welded_points)
@@ -139,7 +157,27 @@ ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& option
         result.notes.push_back("weld: " + std::to_string(r.duplicate_merged) + " duplicate triangles merged");
     if (r.unused_points)
         result.notes.push_back("weld: " + std::to_string(r.unused_points) + " points used by no triangle removed");
-    return run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
+    if (r.nonsimple_polygons) {
+        std::string ids;
+        for (std::size_t i = 0; i < r.nonsimple_polygon_ids.size() && i < 10; ++i)
+            ids += (i ? ", " : "") + std::to_string(r.nonsimple_polygon_ids[i].value);
+        result.notes.push_back("weld: " + std::to_string(r.nonsimple_polygons) + " polygons are not simple in their plane "
+                               "and were triangulated as a fan from their first corner: polygons " + ids +
+                               (r.nonsimple_polygons > 10 ? ", ..." : ""));
+    }
+    result = run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
+    conserve(result, [&] { return check_conservation(soup, r, welded.triangle_polygon, result.brep, result.verify); });
+    return result;
+}
+
+}  // namespace
+
+ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options) {
+    return soup_path(soup, nullptr, options);
+}
+
+ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options) {
+    return soup_path(soup, &soup.points, options);
 }
 
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options) {
@@ -161,6 +199,7 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
                                    " from its cells but its shells enclose " + std::to_string(shells) +
                                    " (overlapping or tangled cells?)");
     }
+    conserve(result, [&] { return check_conservation(mesh, boundary.report, result.cell_region, result.brep, result.verify); });
     return result;
 }
 
