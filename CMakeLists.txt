@@ -45,6 +45,7 @@ include(src/volume.cmake)
 include(src/shells.cmake)
 include(src/remesh.cmake)
 include(src/outputs.cmake)
+include(bench/bench.cmake)
 
 add_executable(meshbrep_cli src/cli/main.cpp src/cli/info.cpp src/cli/extract.cpp src/cli/remesh.cpp)
 set_target_properties(meshbrep_cli PROPERTIES OUTPUT_NAME meshbrep)

@@ -1,11 +1,13 @@
 // Speed of the volume front end against its floor (issue 4): read a volume mesh, then (a) the bare
 // floor: key every cell face by its sorted corners and sort the keys; (b) extract_boundary.
-// Usage: meshbrep_bench_volume MESH [repeats]. Prints seconds and the counts.
+// Usage: meshbrep_bench_volume MESH [repeats] [--floor-only]. Prints seconds and the counts;
+// --floor-only skips extract_boundary (scripts/bench: the floor's own time and peak memory).
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 #include <vector>
 
 #include "meshbrep/boundary.hpp"
@@ -53,10 +55,11 @@ static std::size_t sort_face_keys(const VolumeMesh& m) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: %s MESH [repeats]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s MESH [repeats] [--floor-only]\n", argv[0]);
         return 2;
     }
     int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+    const bool floor_only = argc > 3 && std::string_view(argv[3]) == "--floor-only";
     auto t0 = Clock::now();
     MeshInput in = read_mesh(argv[1]);
     double read = since(t0);
@@ -72,11 +75,17 @@ int main(int argc, char** argv) {
         t0 = Clock::now();
         single = sort_face_keys(m);
         floor = std::min(floor, since(t0));
+        if (floor_only) continue;
         t0 = Clock::now();
         vb = extract_boundary(m);
         extract = std::min(extract, since(t0));
     }
     std::printf("%s: %zu nodes, %zu cells, %zu facets\n", argv[1], m.points.size(), m.num_cells(), m.num_facets());
+    if (floor_only) {
+        std::printf("time read      %9.4f s\ntime sort      %9.4f s (%zu unshared tet faces)\ntime total     %9.4f s\n",
+                    read, floor, single, read + floor);
+        return 0;
+    }
     std::printf("read %.3f s; sort face keys %.3f s (%zu unshared tet faces); extract_boundary %.3f s\n", read, floor,
                 single, extract);
     std::printf("floor (read + sort) %.3f s, read + extract_boundary %.3f s: ratio %.2f\n", read + floor,

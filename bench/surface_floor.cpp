@@ -1,0 +1,105 @@
+// Floor of the surface front end (issue 8): the project's reader, a weld of exactly coincident
+// corners (open-addressing hash of the coordinate bits) and one sort of the (edge key, triangle)
+// pairs: the least any extractor does before it knows an edge's triangles. O(n) + O(n log n).
+// Usage: meshbrep_bench_surface MESH. Prints `time read|weld|adjacency|total S s` and the counts.
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "meshbrep/read.hpp"
+
+using namespace meshbrep;
+using Clock = std::chrono::steady_clock;
+
+static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Welded index of every soup point (first occurrence wins); returns the welded count.
+static std::uint32_t weld(const PolygonSoup& soup, std::vector<std::uint32_t>& index) {
+    constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
+    const std::size_t n = soup.points.size();
+    const std::size_t mask = std::bit_ceil(std::max<std::size_t>(2 * n, 16)) - 1;
+    std::vector<std::uint32_t> slot(mask + 1, empty);  // welded id, or empty
+    std::vector<std::uint32_t> first;                   // soup index of each welded vertex
+    first.reserve(n);
+    index.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Point& p = soup.points[MeshVertexId(i)];
+        std::uint64_t h = 0;
+        for (double c : p) h = (h ^ std::bit_cast<std::uint64_t>(c + 0.0)) * 0x100000001b3ULL + (h >> 29);
+        std::size_t s = (h ^ (h >> 31)) & mask;
+        while (slot[s] != empty && soup.points[MeshVertexId(first[slot[s]])] != p) s = (s + 1) & mask;
+        if (slot[s] == empty) {
+            slot[s] = static_cast<std::uint32_t>(first.size());
+            first.push_back(i);
+        }
+        index[i] = slot[s];
+    }
+    const auto welded = static_cast<std::uint32_t>(first.size());
+    return welded;
+}
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: %s SURFACE_MESH\n", argv[0]);
+        return 2;
+    }
+    try {
+        const auto start = Clock::now();
+        MeshInput in = read_mesh(argv[1]);
+        const double read = since(start);
+        if (in.is_volume()) {
+            std::fprintf(stderr, "%s: a volume mesh (use meshbrep_bench_volume)\n", argv[1]);
+            return 2;
+        }
+        const PolygonSoup& soup = std::get<PolygonSoup>(in.mesh);
+
+        auto t0 = Clock::now();
+        std::vector<std::uint32_t> index;
+        const std::uint32_t vertices = weld(soup, index);
+        const double weld_s = since(t0);
+
+        t0 = Clock::now();
+        struct EdgeUse {
+            std::uint64_t key;  // (low vertex << 32) | high vertex
+            std::uint32_t face;
+        };
+        std::vector<EdgeUse> uses;
+        uses.reserve(soup.polygons.items().size());
+        std::uint32_t triangles = 0;
+        for (std::uint32_t f = 0; f < soup.polygons.size(); ++f) {
+            auto corners = soup.polygons[PolygonId(f)];  // a polygon's outline: the edges of its fan
+            triangles += static_cast<std::uint32_t>(corners.size() - 2);
+            for (std::size_t k = 0; k < corners.size(); ++k) {
+                std::uint64_t a = index[corners[k].value], b = index[corners[(k + 1) % corners.size()].value];
+                if (a > b) std::swap(a, b);
+                uses.push_back({a << 32 | b, f});
+            }
+        }
+        std::sort(uses.begin(), uses.end(),
+                  [](const EdgeUse& x, const EdgeUse& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
+        std::size_t edges = 0, open = 0, nonmanifold = 0;
+        for (std::size_t i = 0; i < uses.size();) {
+            std::size_t j = i + 1;
+            while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+            ++edges;
+            open += j - i == 1;
+            nonmanifold += j - i > 2;
+            i = j;
+        }
+        const double adjacency = since(t0);
+
+        std::printf("%s: %zu points, %zu polygons (%u triangles); %u welded vertices, %zu edges (%zu open, %zu "
+                    "non-manifold)\n",
+                    argv[1], soup.points.size(), soup.polygons.size(), triangles, vertices, edges, open, nonmanifold);
+        std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
+                    read, weld_s, adjacency, read + weld_s + adjacency);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "meshbrep_bench_surface: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
