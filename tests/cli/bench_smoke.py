@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Smoke test of scripts/bench (issue 8): the tiny inputs, one run, no Gmsh (own generator); the JSON
+must hold every extract stage of each input, positive totals for extract, floor and remesh, peak
+memory, and a verified BRep. (A single stage may print 0.0000 s: the CLI rounds to 0.1 ms.)
+Usage: bench_smoke.py SCRIPTS_BENCH BUILD_DIR OUT_DIR"""
+import json
+import os
+import subprocess
+import sys
+
+bench, build, out = sys.argv[1:4]
+p = subprocess.run([sys.executable, bench, "--sizes", "tiny", "--runs", "1", "--no-gmsh", "--build", build, "--out", out],
+                   capture_output=True, text=True, timeout=120)
+if p.returncode != 0:
+    sys.exit(f"scripts/bench failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
+with open(os.path.join(out, "bench.json")) as f:
+    report = json.load(f)
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+results = report["results"]
+check(report["generator"] == "own" and not report["gmsh"], "--no-gmsh: own generator, no Gmsh")
+check(sorted(r["kind"] for r in results) == ["surface", "volume", "volume"], "one STL part and two MSH inputs")
+check({r.get("msh") for r in results if r["kind"] == "volume"} == {"2.2", "4.1"}, "MSH 2.2 and 4.1")
+for r in results:
+    name, e = r["name"], r["extract"]
+    check(r["elements"] > 1000, f"{name}: elements {r['elements']}")
+    stages = report["stages"][r["kind"]]
+    check(set(stages) <= set(e.get("stages", {})), f"{name}: stages {sorted(e.get('stages', {}))}")
+    check(all(e["stages"].get(s) is not None and e["stages"][s] >= 0 for s in stages), f"{name}: a stage without a time")
+    check(e.get("total", 0) > 0 and e.get("peak_mb", 0) > 0, f"{name}: extract total {e.get('total')}, peak {e.get('peak_mb')}")
+    check(e.get("verify") == "ok" and e["brep"].get("TR", 0) >= 1, f"{name}: verify {e.get('verify')}, brep {e.get('brep')}")
+    check(r["floor"]["total"] and r["floor"]["total"] > 0 and r["floor"]["peak_mb"] > 0, f"{name}: floor {r['floor']}")
+    check(r.get("ratio_to_floor", 0) > 0, f"{name}: ratio to the floor")
+    check("gmsh" not in r, f"{name}: Gmsh ran under --no-gmsh")
+remeshed = [r for r in results if "remesh" in r]
+check(len(remeshed) == 2, f"remesh on the STL and the MSH 4.1 input, got {[r['name'] for r in remeshed]}")
+for r in remeshed:
+    m = r["remesh"]
+    check(m.get("tets", 0) > 0 and m.get("wall_tetgen", 0) > 0 and m.get("wall_around", 0) > 0,
+          f"{r['name']}: remesh {m}")
+check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
+if failures:
+    sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
+print(f"bench smoke test: {len(results)} inputs, every stage timed")
