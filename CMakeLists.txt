@@ -3,6 +3,7 @@ project(meshbrep VERSION 0.1.0 DESCRIPTION "Boundary representation from meshes,
 
 option(MESHBREP_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(MESHBREP_TESTS "Build the test suite" ON)
+option(MESHBREP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; scripts/fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +26,14 @@ if(MESHBREP_SANITIZE)
   target_compile_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # GCC false positives under ASan instrumentation
+  target_link_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(MESHBREP_FUZZ)  # coverage for libFuzzer in every object; the harnesses add -fsanitize=fuzzer
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MESHBREP_FUZZ needs clang++ (CXX=clang++); scripts/fuzz sets it")
+  endif()
+  target_compile_options(meshbrep_build_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(meshbrep_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -54,6 +63,9 @@ target_link_libraries(meshbrep_cli PRIVATE meshbrep meshbrep_build_flags CLI11::
 if(MESHBREP_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MESHBREP_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- embedding: in-memory API, installable CMake package, example, Python bindings (issue 10) ----

@@ -87,7 +87,7 @@ MeshInput read_obj(const std::string& file, std::string_view data, const ReadOpt
                 std::int64_t i = corner_index(sc, t);
                 if (i == 0) sc.fail("vertex index 0 (OBJ indices start at 1)");
                 if (i < 0) {
-                    if (-i > count)
+                    if (i < -count)  // not -i > count: -INT64_MIN overflows
                         sc.fail("relative vertex index " + std::to_string(i) + " reaches before the first vertex (" +
                                 std::to_string(count) + " defined so far)");
                     i = count + i;
