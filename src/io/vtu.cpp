@@ -362,9 +362,14 @@ private:
         std::uint64_t last = uint_at(block.data() + 2 * hb, header_bytes_);
         if (nblocks > (block.size() - 3 * hb) / hb) fail(r.line, "DataArray '" + r.name + "': compression header counts more blocks than the data holds");
         std::size_t p = 3 * hb + static_cast<std::size_t>(nblocks) * hb;
-        std::uint64_t total_packed = 0;
-        for (std::uint64_t i = 0; i < nblocks; ++i) total_packed += uint_at(block.data() + 3 * hb + i * hb, header_bytes_);
-        if (total_packed > block.size() - p) fail(r.line, "DataArray '" + r.name + "': compressed blocks run past the data");
+        if (last > bsize) fail(r.line, "DataArray '" + r.name + "': last compressed block larger than the block size");
+        std::uint64_t total_packed = 0;  // summed with a bound per step: UInt64 sizes must not wrap
+        for (std::uint64_t i = 0; i < nblocks; ++i) {
+            std::uint64_t packed = uint_at(block.data() + 3 * hb + i * hb, header_bytes_);
+            if (packed > block.size() - p - total_packed)
+                fail(r.line, "DataArray '" + r.name + "': compressed blocks run past the data");
+            total_packed += packed;
+        }
         std::uint64_t total = nblocks == 0 ? 0 : (nblocks - 1) * bsize + (last ? last : bsize);
         if (bsize > (std::uint64_t(1) << 32) || total > 1100 * total_packed + 4096)
             fail(r.line, "DataArray '" + r.name + "': implausible uncompressed size " + std::to_string(total));

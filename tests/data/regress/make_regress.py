@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Writes the hand-made nasty inputs of tests/data/regress/ (see SOURCES.md). Run from anywhere."""
+import base64
 import os
 import struct
+import zlib
 
 here = os.path.dirname(os.path.abspath(__file__))
 
@@ -98,6 +100,16 @@ put("vtu", "hand_appended_offset_past_end.vtu",
     '<Points><DataArray type="Float32" NumberOfComponents="3" format="appended" offset="99999999"/></Points>\n'
     '</Piece></UnstructuredGrid>\n<AppendedData encoding="raw">_\x10\0\0\0\0\0\0\0</AppendedData></VTKFile>\n')
 put("vtu", "hand_unclosed_tag.vtu", '<VTKFile type="UnstructuredGrid"><UnstructuredGrid><Piece NumberOfPoints="4"')
+# UInt64 zlib header: 2 blocks of 4096, last = 2^64 - 4000, so (2-1)*4096 + last wrapped to 96 bytes
+# and the reader inflated 4096 bytes into a 96-byte buffer (heap overflow inside zlib: not seen by
+# ASan, "free(): invalid pointer" in the plain build). Fixed: last <= block size, bounded packed sum.
+z0, z1 = zlib.compress(bytes(4096)), zlib.compress(bytes(16))
+put("vtu", "hand_zlib_uint64_sizes_wrap.vtu",
+    '<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64" '
+    'compressor="vtkZLibDataCompressor">\n<UnstructuredGrid>\n<Piece NumberOfPoints="4" NumberOfCells="1">\n'
+    '<Points><DataArray type="Float64" Name="Points" NumberOfComponents="3" format="binary">\n' +
+    base64.b64encode(struct.pack("<5Q", 2, 4096, 2**64 - 4000, len(z0), len(z1))).decode() +
+    base64.b64encode(z0 + z1).decode() + '\n</DataArray></Points>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n')
 # Abaqus
 put("abaqus", "hand_generate_huge_range.inp",
     "*NODE\n1,0,0,0\n2,1,0,0\n3,0,1,0\n4,0,0,1\n*ELEMENT, TYPE=C3D4, ELSET=A\n1,1,2,3,4\n"
