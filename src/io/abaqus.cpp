@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <type_traits>
 #include <map>
 #include <string>
 #include <vector>
@@ -83,6 +86,37 @@ std::size_t lines_in_block(std::string_view data, std::size_t pos) {
     while ((end = data.find('*', end)) != std::string_view::npos && end > 0 && data[end - 1] != '\n') ++end;  // '*' is rare
     if (end == std::string_view::npos) end = data.size();
     return static_cast<std::size_t>(std::count(data.begin() + static_cast<std::ptrdiff_t>(pos), data.begin() + static_cast<std::ptrdiff_t>(end), '\n')) + 1;
+}
+
+// Fast path of a data line "id, v1, v2, ...": the id and up to max_rest values of type T
+// (spaces around the commas allowed); false for anything else (a continued line, an empty field,
+// a '+' sign, a bad number, too many fields), which the generic path then reads or reports.
+template <class T>
+bool fast_fields(std::string_view l, std::int64_t& id, T* rest, int max_rest, int& n_rest) {
+    const char* p = l.data();
+    const char* e = p + l.size();
+    auto blanks = [&] {
+        while (p < e && (*p == ' ' || *p == '\t')) ++p;
+    };
+    auto number = [&](auto& v) {
+        blanks();
+        auto [q, ec] = std::from_chars(p, e, v);
+        if (ec != std::errc() || q == p) return false;
+        p = q;
+        blanks();
+        return true;
+    };
+    if (!number(id)) return false;
+    n_rest = 0;
+    while (p < e) {
+        if (*p != ',' || n_rest == max_rest) return false;
+        ++p;
+        if (!number(rest[n_rest])) return false;
+        if constexpr (std::is_floating_point_v<T>)
+            if (!std::isfinite(rest[n_rest])) return false;
+        ++n_rest;
+    }
+    return true;
 }
 
 struct ElsetDef {
@@ -211,6 +245,26 @@ MeshInput read_abaqus(const std::string& file, std::string_view data, const Read
             continue;
         }
         if (!any_keyword) sc.fail_at(line, "not an Abaqus input file (data before the first *KEYWORD)");
+        if (mode == Mode::node) {
+            std::int64_t id;
+            double xyz[3];
+            int n = 0;
+            if (fast_fields(l, id, xyz, 3, n) && n >= 2 && npoints < kMaxTableSize) {
+                nodes.add(id, npoints++);
+                b.add_point(xyz[0], xyz[1], n == 3 ? xyz[2] : 0.0);
+                continue;
+            }
+        } else if (mode == Mode::element && pending.empty() && kind.nodes != 0 && kind.nodes <= 27) {
+            std::int64_t id, refs[27];
+            int n = 0;
+            if (fast_fields(l, id, refs, kind.nodes, n) && n == kind.nodes) {
+                if (kinds.empty() || kinds.back().name != kind.name || kinds.back().nodes != kind.nodes) kinds.push_back(kind);
+                elems.push_back(Elem{id, static_cast<std::int32_t>(cur_elset), static_cast<std::uint32_t>(kinds.size() - 1)});
+                node_refs.insert(node_refs.end(), refs, refs + kind.corners);
+                elem_line.push_back(line);
+                continue;
+            }
+        }
         split(l, f, continued);
         switch (mode) {
             case Mode::node: {
