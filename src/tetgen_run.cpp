@@ -96,18 +96,29 @@ std::string last_words(const std::string& log, int lines = 3) {
         in.pointlist = new REAL[used.size() * 3];
         for (std::size_t i = 0; i < used.size(); ++i)
             for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = plc.points[used[i]][k];
-        in.numberoffacets = int(plc.facets.size());
-        in.facetlist = new tetgenio::facet[plc.facets.size()];
-        in.facetmarkerlist = new int[plc.facets.size()];
-        for (std::size_t f = 0; f < plc.facets.size(); ++f) {
+        // One polygon per facet, all from two pooled arrays (one allocation each instead of two per
+        // facet: in this forked child, small allocations land on the parent's heap pages and copy
+        // them on write). TetGen's tetgenio would delete[] them one by one, so the guard below
+        // hides the facets from its destructor, which then frees only facetlist itself.
+        const std::size_t nf = plc.facets.size();
+        std::vector<tetgenio::polygon> polygons(nf);
+        std::vector<int> corners(3 * nf);
+        struct HideFacets {
+            tetgenio& io;
+            ~HideFacets() { io.numberoffacets = 0; }
+        } hide{in};
+        in.numberoffacets = int(nf);
+        in.facetlist = new tetgenio::facet[nf];
+        in.facetmarkerlist = new int[nf];
+        for (std::size_t f = 0; f < nf; ++f) {
             tetgenio::facet& fa = in.facetlist[f];
             tetgenio::init(&fa);
             fa.numberofpolygons = 1;
-            fa.polygonlist = new tetgenio::polygon[1];
-            tetgenio::init(&fa.polygonlist[0]);
-            fa.polygonlist[0].numberofvertices = 3;
-            fa.polygonlist[0].vertexlist = new int[3];
-            for (int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = int(local[plc.facets[f][k].value]);
+            fa.polygonlist = &polygons[f];
+            tetgenio::init(fa.polygonlist);
+            fa.polygonlist->numberofvertices = 3;
+            fa.polygonlist->vertexlist = &corners[3 * f];
+            for (int k = 0; k < 3; ++k) corners[3 * f + k] = int(local[plc.facets[f][k].value]);
             in.facetmarkerlist[f] = plc.facet_marker[f];
         }
         if (!plc.holes.empty()) {
