@@ -28,6 +28,7 @@ put("stl", "hand_ascii_1e309.stl",
 # OBJ
 put("obj", "hand_face_two_corners.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n")
 put("obj", "hand_vertex_two_coords.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+# -INT64_MIN overflowed the relative-index check and left node 3 of 3 points (fixed in obj.cpp)
 put("obj", "hand_index_int64_min.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9223372036854775808\n")
 put("obj", "hand_slashes_only.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf // / ///\n")
 put("obj", "hand_empty_f.obj", "v 0 0 0\nf\n")
