@@ -233,7 +233,31 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     }
     if (bad_marker) rep.problems.push_back(std::to_string(bad_marker) + " output triangles carry no TF marker");
     for (auto& r : plc.regions) r.attribute = region_attribute(brep, r.region);
-    verify_remesh(brep, plc, !options.refine_surface, result);
+    // The caller's use of the mesh (writing it) runs beside the verification, which only reads it.
+    std::exception_ptr with_mesh_error;
+    std::thread with_mesh_thread;
+    if (options.with_mesh)
+        with_mesh_thread = std::thread([&] {
+            const auto w0 = std::chrono::steady_clock::now();
+            timespec ts0{}, ts1{};
+            ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts0);
+            try {
+                options.with_mesh(result.mesh);
+            } catch (...) {
+                with_mesh_error = std::current_exception();
+            }
+            ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts1);
+            rep.seconds_with_mesh = seconds_since(w0);
+            rep.cpu_with_mesh = double(ts1.tv_sec - ts0.tv_sec) + 1e-9 * double(ts1.tv_nsec - ts0.tv_nsec);
+        });
+    try {
+        verify_remesh(brep, plc, !options.refine_surface, result);
+    } catch (...) {
+        if (with_mesh_thread.joinable()) with_mesh_thread.join();
+        throw;
+    }
+    if (with_mesh_thread.joinable()) with_mesh_thread.join();
+    if (with_mesh_error) std::rethrow_exception(with_mesh_error);
     rep.seconds_verify = seconds_since(t0);
     rep.cpu_verify = cpu_now() - c1;
     rep.cpu_tetgen = tm.tetgen_cpu_seconds;

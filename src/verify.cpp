@@ -43,20 +43,27 @@ void check(const Brep& b, Problems& bad) {
     const std::size_t ntf = b.num_faces(), nte = b.num_edges(), ntv = b.num_vertices(), ntl = b.num_loops();
 
     // Table sizes; without them nothing else can be checked safely.
+    bool sizes = true;  // every table is checked (and reported), not just up to the first wrong one
     auto size_is = [&](const char* what, std::size_t have, std::size_t want) {
-        if (have != want) bad.add("table", std::string(what) + " has " + std::to_string(have) + " rows, expected " + std::to_string(want));
-        return have == want;
+        if (have == want) return;
+        bad.add("table", std::string(what) + " has " + std::to_string(have) + " rows, expected " + std::to_string(want));
+        sizes = false;
     };
-    bool sizes = size_is("mesh_edges.face_edges", E.face_edges.size(), nf) & size_is("mesh_edges.faces", E.faces.size(), ne) &
-                 size_is("mesh_face_face", b.mesh_face_face.size(), nf) & size_is("mesh_edge_edge", b.mesh_edge_edge.size(), ne) &
-                 size_is("mesh_vertex_vertex", b.mesh_vertex_vertex.size(), nv) &
-                 size_is("face_mesh_faces", b.face_mesh_faces.size(), ntf) & size_is("face_loops", b.face_loops.size(), ntf) &
-                 size_is("face_bounding_edges", b.face_bounding_edges.size(), ntf) &
-                 size_is("face_surface_tag", b.face_surface_tag.size(), ntf) & size_is("edge_chain", b.edge_chain.size(), nte) &
-                 size_is("edge_mesh_edges", b.edge_mesh_edges.size(), nte) & size_is("loop_uses", b.loop_uses.size(), ntl) &
-                 size_is("shell_uses", b.shell_uses.size(), b.num_shells()) &
-                 size_is("region_shells", b.region_shells.size(), b.num_regions()) &
-                 size_is("region_volume", b.region_volume.size(), b.num_regions());
+    size_is("mesh_edges.face_edges", E.face_edges.size(), nf);
+    size_is("mesh_edges.faces", E.faces.size(), ne);
+    size_is("mesh_face_face", b.mesh_face_face.size(), nf);
+    size_is("mesh_edge_edge", b.mesh_edge_edge.size(), ne);
+    size_is("mesh_vertex_vertex", b.mesh_vertex_vertex.size(), nv);
+    size_is("face_mesh_faces", b.face_mesh_faces.size(), ntf);
+    size_is("face_loops", b.face_loops.size(), ntf);
+    size_is("face_bounding_edges", b.face_bounding_edges.size(), ntf);
+    size_is("face_surface_tag", b.face_surface_tag.size(), ntf);
+    size_is("edge_chain", b.edge_chain.size(), nte);
+    size_is("edge_mesh_edges", b.edge_mesh_edges.size(), nte);
+    size_is("loop_uses", b.loop_uses.size(), ntl);
+    size_is("shell_uses", b.shell_uses.size(), b.num_shells());
+    size_is("region_shells", b.region_shells.size(), b.num_regions());
+    size_is("region_volume", b.region_volume.size(), b.num_regions());
     if (!sizes) return;
 
     // Mesh edges against the triangles.

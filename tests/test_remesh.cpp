@@ -185,3 +185,20 @@ TEST_CASE("run_tetgen: the started callback sees the live child; when it throws,
     CHECK_THROWS_AS(run_tetgen(plc, "pzQa1e-5", [](int pid) { ::kill(pid, SIGKILL); }), TetgenError);
     CHECK_THROWS_AS(run_tetgen(plc, "pzQ", [](int) { throw std::runtime_error("stop"); }), std::runtime_error);
 }
+
+TEST_CASE("remesh: with_mesh gets the tagged mesh beside the verification; what it throws comes out", "[remesh]") {
+    RemeshOptions o;
+    std::size_t tets = 0;
+    bool tagged = false;
+    o.with_mesh = [&](VolumeMesh& m) {
+        tets = m.num_cells();
+        tagged = std::all_of(m.cell_tag.begin(), m.cell_tag.end(), [](Tag t) { return t == 7; });  // cube_brep's tag
+    };
+    const RemeshResult r = remesh(test::cube_brep(), o);
+    CHECK(r.report.ok());
+    CHECK(tets == r.mesh.num_cells());
+    CHECK(tets >= 5);
+    CHECK(tagged);
+    o.with_mesh = [](VolumeMesh&) { throw IoError("out.msh", 0, "write failed (disk full?)"); };
+    CHECK_THROWS_AS(remesh(test::cube_brep(), o), IoError);
+}

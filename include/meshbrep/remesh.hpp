@@ -45,6 +45,10 @@ struct RemeshOptions {
     double quality = 0;           // > 0: radius-edge ratio bound (TetGen -q)
     std::string tetgen;           // raw extra TetGen switches (validated charset)
     bool check = true;            // check_plc before TetGen
+    // When set, called with the new mesh (region tags and TF markers set) on a second thread while
+    // the mesh is verified, e.g. to write it (the CLI does). It may set the mesh's region_names and
+    // must change nothing else; an exception it throws comes out of remesh() after verification.
+    std::function<void(VolumeMesh&)> with_mesh;
 };
 
 struct RegionReport {
@@ -71,6 +75,8 @@ struct RemeshReport {
     // The self-intersection test runs beside TetGen: its wall time there, and what it added after
     // TetGen had finished (included in seconds_check).
     double seconds_check_beside = 0, seconds_check_after = 0;
+    // with_mesh's own wall and CPU time (it runs beside the verification, inside seconds_verify).
+    double seconds_with_mesh = 0, cpu_with_mesh = 0;
     // CPU time: TetGen's (in its child) and meshbrep's around it (this process during remesh();
     // TetGen runs in the child, so all of it is "around").
     double cpu_tetgen = 0, cpu_around = 0;

@@ -1,7 +1,6 @@
 // `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
 // prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails.
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -16,12 +15,6 @@
 namespace meshbrep::cli {
 namespace {
 
-// CPU seconds of this process (TetGen's child not included).
-double cpu_seconds() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 double since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -136,18 +129,19 @@ void add_remesh_command(CLI::App& app) {
                 std::printf("poly: %s\n", a.poly.c_str());
                 if (a.output.empty()) return;
             }
+            // The output is written while remesh verifies the mesh (on a second thread).
+            o.with_mesh = [&](VolumeMesh& m) {
+                m.region_names = region_names;
+                WriteOptions w;
+                w.msh_version = a.msh_version;
+                write_volume_mesh(a.output, m, w);
+            };
             r = remesh(b, o);
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
         }
         const RemeshReport& rep = r.report;
-        r.mesh.region_names = region_names;
-        t0 = std::chrono::steady_clock::now();
-        const double c0 = cpu_seconds();
-        WriteOptions w;
-        w.msh_version = a.msh_version;
-        write_volume_mesh(a.output, r.mesh, w);
-        const double t_write = since(t0), cpu_write = cpu_seconds() - c0;
+        const double t_write = rep.seconds_with_mesh, cpu_write = rep.cpu_with_mesh;
 
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",
@@ -162,18 +156,19 @@ void add_remesh_command(CLI::App& app) {
                     rep.min_radius_edge, rep.median_radius_edge, rep.max_radius_edge, rep.min_dihedral,
                     rep.max_dihedral);
         for (const auto& c : rep.checks) std::printf("check: %s: ok\n", c.c_str());
+        // The write runs beside the verification: "verify" is their joint wall time.
         const double around = rep.seconds_plc + rep.seconds_check + (rep.seconds_tetgen_total - rep.seconds_tetgen) +
-                              rep.seconds_verify + t_write;
+                              rep.seconds_verify;
         std::printf("time: plc %.3f s, checks %.3f s (and %.3f s beside TetGen), transfer %.3f s, verify %.3f s, "
-                    "write %.3f s: %.3f s around TetGen's %.3f s (%.1f%%); read %.3f s, extract %.3f s\n",
+                    "write %.3f s (beside verify): %.3f s around TetGen's %.3f s (%.1f%%); read %.3f s, extract %.3f s\n",
                     rep.seconds_plc, rep.seconds_check, rep.seconds_check_beside, rep.seconds_tetgen_total - rep.seconds_tetgen,
                     rep.seconds_verify, t_write, around, rep.seconds_tetgen,
                     rep.seconds_tetgen > 0 ? 100 * around / rep.seconds_tetgen : 0.0, t_read, t_extract);
-        const double cpu_around = rep.cpu_around + cpu_write;
+        const double cpu_around = rep.cpu_around;  // includes the write's thread
         std::printf("cpu: TetGen %.3f s; meshbrep around it %.3f s (%.1f%%: plc %.3f, checks %.3f, transfer %.3f, "
                     "verify %.3f, write %.3f)\n",
                     rep.cpu_tetgen, cpu_around, rep.cpu_tetgen > 0 ? 100 * cpu_around / rep.cpu_tetgen : 0.0,
-                    rep.cpu_plc, rep.cpu_check, rep.cpu_transfer, rep.cpu_verify, cpu_write);
+                    rep.cpu_plc, rep.cpu_check, rep.cpu_transfer, rep.cpu_verify - cpu_write, cpu_write);
         for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
         if (!rep.ok()) {
             std::string all;
