@@ -3,6 +3,7 @@
 // One pass over the tables into a memory buffer; O(size of the mesh).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 
@@ -57,10 +58,16 @@ struct Group {
 std::vector<Group> groups(const VolumeMesh& m) {
     std::map<std::pair<Tag, int>, std::size_t> idx;
     std::vector<Group> out;
+    std::pair<Tag, int> last_key{};
+    std::size_t last = SIZE_MAX;  // the group of the previous element: runs of one tag skip the map
     auto put = [&](int dim, Tag tag, int type, std::uint32_t i) {
-        auto [it, fresh] = idx.try_emplace({tag, dim * 100 + type}, out.size());
-        if (fresh) out.push_back({tag, type, dim, {}});
-        out[it->second].items.push_back(i);
+        const std::pair<Tag, int> key{tag, dim * 100 + type};
+        if (last == SIZE_MAX || key != last_key) {
+            auto [it, fresh] = idx.try_emplace(key, out.size());
+            if (fresh) out.push_back({tag, type, dim, {}});
+            last = it->second, last_key = key;
+        }
+        out[last].items.push_back(i);
     };
     for (std::uint32_t c = 0; c < m.num_cells(); ++c) put(3, m.cell_tag[CellId(c)], io::gmsh_cell_type(m.cell_type[CellId(c)]), c);
     for (std::uint32_t f = 0; f < m.num_facets(); ++f)
