@@ -39,6 +39,7 @@ private:
 void check_options(const ExtractOptions& o) {
     if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InvalidInput("crease angle must be in 0..180 degrees");
     if (!(o.corner_deg >= 0 && o.corner_deg <= 180)) throw InvalidInput("corner angle must be in 0..180 degrees");
+    if (o.threads > 1024) throw InvalidInput("thread count " + std::to_string(o.threads) + " is more than 1024");
 }
 
 void check_mesh(const SurfaceMesh& mesh) {

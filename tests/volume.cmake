@@ -23,3 +23,4 @@ add_test(NAME test_volume_bad_three_on_a_face
   COMMAND sh -c "! \"$1\" extract \"$2\" 2> \"$3\" && grep -q '^meshbrep: error: .*bad_three_tets_on_a_face.msh: 1 faces are shared by 3 or more cells' \"$3\""
     sh ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/volume-brep/bad_three_tets_on_a_face.msh
     ${CMAKE_CURRENT_BINARY_DIR}/volume-bad-three.err)
+meshbrep_add_test(test_parallel test_parallel.cpp)

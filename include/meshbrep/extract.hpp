@@ -17,6 +17,8 @@ struct ExtractOptions {
     double corner_deg = 45.0;
     WeldOptions weld;               // polygon soups only
     bool group_levels = false;      // surface path: one region id per level of the containment tree
+    // Threads the stages may use (0: every hardware thread). The BRep is the same for any count.
+    unsigned threads = 0;
 };
 
 struct StageTime {

@@ -38,6 +38,9 @@ void add_extract_command(CLI::App& app) {
     cmd->add_option("--corner", args->extract.corner_deg,
                     "where two feature edges meet, a corner (TV) when the turning angle exceeds this, degrees "
                     "0..180 (default 45)");
+    cmd->add_option("--threads", args->extract.threads,
+                    "threads for the BRep stages (default 0: every core); the result is the same for any count")
+        ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_option("--weld-tolerance", args->extract.weld.tolerance,
                     "polygon input: merge vertices closer than this fraction of the bounding-box diagonal (default 0: exact)");

@@ -82,6 +82,9 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--crease", args->extract.crease_deg, "crease angle in degrees (default 30)");
     cmd->add_option("--corner", args->extract.corner_deg, "corner angle in degrees (default 45)");
     cmd->add_option("--poly", args->poly, "also write the PLC handed to TetGen (.poly or .smesh)");
+    cmd->add_option("--threads", args->extract.threads,
+                    "threads for the BRep stages (default 0: every core); the result is the same for any count")
+        ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
