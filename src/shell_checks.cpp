@@ -1,106 +1,116 @@
 // Shell verification (paper §9, DESIGN.md formulas) on each TS's mesh subcomplex: components,
 // orientability, closedness, Euler characteristic, boundary cycles, genus; and the volume a shell
-// encloses (divergence theorem). O(n log n) in the size of the shell (its edge keys are sorted).
+// encloses (divergence theorem). O(size of the shell): the shell's edges are the mesh edges
+// (MeshEdges) its triangles use, counted in arrays stamped with the shell, so nothing is sorted.
 #include "meshbrep/shell_checks.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "meshbrep/mesh_edges.hpp"
 #include "union_find.hpp"
 
 namespace meshbrep {
 namespace {
 
-// One edge side of one shell triangle: the undirected key and whether the triangle runs lo -> hi.
-struct EdgeSide {
-    std::uint32_t lo, hi;
-    std::uint32_t triangle;  // local index in the shell's triangle list
-    bool forward;
+// One MF of a shell and whether the shell's use runs it reversed.
+struct ShellTriangle {
+    MeshFaceId mf;
+    bool reversed;
 };
 
 // The MFs of the shell, each once, with the orientation its use gives it (a reversed use flips it).
 // A TF used twice (a sheet) contributes its MFs once, in the orientation of its first use.
-std::vector<std::array<MeshVertexId, 3>> shell_triangles(const Brep& brep, ShellId shell, bool& closed) {
+std::vector<ShellTriangle> shell_triangles(const Brep& brep, ShellId shell, bool& closed) {
     auto uses = brep.shell_uses[shell];
     std::vector<FaceUse> sorted(uses.begin(), uses.end());
     std::stable_sort(sorted.begin(), sorted.end(),
                      [](const FaceUse& a, const FaceUse& b) { return a.face < b.face; });
     closed = true;
-    std::vector<std::array<MeshVertexId, 3>> tris;
+    std::vector<ShellTriangle> tris;
     for (std::size_t i = 0; i < sorted.size(); ++i) {
         if (i > 0 && sorted[i].face == sorted[i - 1].face) {
             closed = false;
             continue;
         }
-        for (MeshFaceId mf : brep.face_mesh_faces[sorted[i].face]) {
-            auto t = brep.mesh.triangles[mf];
-            if (sorted[i].reversed) std::swap(t[1], t[2]);
-            tris.push_back(t);
-        }
+        for (MeshFaceId mf : brep.face_mesh_faces[sorted[i].face]) tris.push_back({mf, sorted[i].reversed});
     }
     return tris;
 }
 
-}  // namespace
+// Per mesh edge and mesh vertex, what the shell being checked has seen of it; STAMP (shell + 1)
+// tells whether an entry belongs to the current shell, so the arrays are cleared once for all.
+struct Scratch {
+    std::vector<std::uint32_t> edge_stamp, edge_uses, edge_first;  // first: local triangle
+    std::vector<std::uint8_t> edge_forward;                        // bit u: use u runs lo -> hi (u < 2)
+    std::vector<std::uint32_t> vertex_stamp, vertex_local;
+    std::vector<MeshEdgeId> touched;                               // the shell's edges
+    Scratch(std::size_t edges, std::size_t vertices)
+        : edge_stamp(edges, 0), edge_uses(edges), edge_first(edges), edge_forward(edges),
+          vertex_stamp(vertices, 0), vertex_local(vertices) {}
+};
 
-ShellCheck check_shell(const Brep& brep, ShellId shell) {
+ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Scratch& s) {
     ShellCheck check;
-    auto tris = shell_triangles(brep, shell, check.closed);
+    const auto tris = shell_triangles(brep, shell, check.closed);
     const auto nt = static_cast<std::uint32_t>(tris.size());
     check.mesh_faces = nt;
     if (nt == 0) return check;
-
-    std::vector<EdgeSide> sides;
-    sides.reserve(3 * std::size_t(nt));
-    std::vector<std::uint32_t> verts;
-    verts.reserve(3 * std::size_t(nt));
-    for (std::uint32_t t = 0; t < nt; ++t) {
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = tris[t][k].value, b = tris[t][(k + 1) % 3].value;
-            sides.push_back({std::min(a, b), std::max(a, b), t, a < b});
-            verts.push_back(a);
-        }
-    }
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    check.mesh_vertices = static_cast<long long>(verts.size());
-    std::sort(sides.begin(), sides.end(), [](const EdgeSide& x, const EdgeSide& y) {
-        return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.triangle < y.triangle;
-    });
+    const std::uint32_t stamp = shell.value + 1;
 
     UnionFind triangles(nt);
+    std::uint32_t nverts = 0;
+    s.touched.clear();
+    for (std::uint32_t t = 0; t < nt; ++t) {
+        const auto& corners = brep.mesh.triangles[tris[t].mf];
+        const auto& sides = edges.face_edges[tris[t].mf];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = corners[k].value;
+            if (s.vertex_stamp[v] != stamp) {
+                s.vertex_stamp[v] = stamp;
+                s.vertex_local[v] = nverts++;
+            }
+            // side k runs corner k -> k+1; a reversed use runs it the other way
+            const bool forward = (corners[k] < corners[(k + 1) % 3]) != tris[t].reversed;
+            const std::uint32_t e = sides[k].value;
+            if (s.edge_stamp[e] != stamp) {
+                s.edge_stamp[e] = stamp;
+                s.edge_uses[e] = 1;
+                s.edge_first[e] = t;
+                s.edge_forward[e] = forward;
+                s.touched.push_back(sides[k]);
+            } else {
+                if (s.edge_uses[e]++ == 1) s.edge_forward[e] |= std::uint8_t(forward << 1);
+                triangles.unite(s.edge_first[e], t);
+            }
+        }
+    }
+    check.mesh_vertices = nverts;
+    check.mesh_edges = static_cast<long long>(s.touched.size());
+
     // Boundary edges (one incident triangle) join their end vertices; the boundary cycles are the
-    // connected groups of that graph. Vertices are indexed by their position in `verts`.
-    UnionFind boundary(verts.size());
-    std::vector<char> on_boundary(verts.size(), 0);
-    auto vertex_index = [&](std::uint32_t v) {
-        return static_cast<std::uint32_t>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
-    };
+    // connected groups of that graph, over the shell's local vertex indices.
+    UnionFind boundary(nverts);
+    std::vector<char> on_boundary(nverts, 0);
     bool orientable = true;
-    long long edges = 0;
-    for (std::size_t i = 0; i < sides.size();) {
-        std::size_t j = i + 1;
-        while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;
-        ++edges;
-        const std::size_t n = j - i;
-        for (std::size_t k = i + 1; k < j; ++k) triangles.unite(sides[i].triangle, sides[k].triangle);
-        if (n == 1) {
-            auto a = vertex_index(sides[i].lo), b = vertex_index(sides[i].hi);
+    for (MeshEdgeId e : s.touched) {
+        const std::uint32_t uses = s.edge_uses[e.value];
+        if (uses == 1) {
+            const auto& ends = edges.ends[e];
+            const std::uint32_t a = s.vertex_local[ends[0].value], b = s.vertex_local[ends[1].value];
             boundary.unite(a, b);
             on_boundary[a] = on_boundary[b] = 1;
-        } else if (n == 2 && sides[i].forward == sides[i + 1].forward) {
+        } else if (uses == 2 && (s.edge_forward[e.value] == 0 || s.edge_forward[e.value] == 3)) {
             orientable = false;  // both triangles run the edge the same way
         }
-        i = j;
     }
-    check.mesh_edges = edges;
     check.euler = check.mesh_vertices - check.mesh_edges + check.mesh_faces;
     int components = 0;
     for (std::uint32_t t = 0; t < nt; ++t) components += triangles.find(t) == t;
     check.components = components;
     int cycles = 0;
-    for (std::uint32_t v = 0; v < verts.size(); ++v) cycles += on_boundary[v] && boundary.find(v) == v;
+    for (std::uint32_t v = 0; v < nverts; ++v) cycles += on_boundary[v] && boundary.find(v) == v;
     check.boundary_loops = cycles;
     check.orientable = orientable;
     if (orientable && components == 1) {
@@ -110,10 +120,29 @@ ShellCheck check_shell(const Brep& brep, ShellId shell) {
     return check;
 }
 
+// The BRep's mesh edges, or (a BRep filled by hand, without them) EDGES built here.
+const MeshEdges& mesh_edges_of(const Brep& brep, MeshEdges& local) {
+    if (brep.mesh_edges.face_edges.size() == brep.mesh.num_triangles()) return brep.mesh_edges;
+    local = build_mesh_edges(brep.mesh);
+    return local;
+}
+
+}  // namespace
+
+ShellCheck check_shell(const Brep& brep, ShellId shell) {
+    MeshEdges local;
+    const MeshEdges& edges = mesh_edges_of(brep, local);
+    Scratch scratch(edges.size(), brep.mesh.num_vertices());
+    return check_one(brep, edges, shell, scratch);
+}
+
 void check_shells(Brep& brep) {
+    MeshEdges local;
+    const MeshEdges& edges = mesh_edges_of(brep, local);
+    Scratch scratch(edges.size(), brep.mesh.num_vertices());
     brep.shell_checks.clear();
     brep.shell_checks.reserve(brep.num_shells());
-    for (std::uint32_t s = 0; s < brep.num_shells(); ++s) brep.shell_checks.push_back(check_shell(brep, ShellId(s)));
+    for (std::uint32_t s = 0; s < brep.num_shells(); ++s) brep.shell_checks.push_back(check_one(brep, edges, ShellId(s), scratch));
 }
 
 double shell_volume(const Brep& brep, ShellId shell) {
@@ -130,18 +159,16 @@ double shell_volume(const Brep& brep, ShellId shell) {
         for (const auto& u : uses) {
             auto range = std::equal_range(faces.begin(), faces.end(), u.face);
             if (range.second - range.first > 1) continue;
-            for (MeshFaceId mf : brep.face_mesh_faces[u.face]) {
-                auto t = brep.mesh.triangles[mf];
-                if (u.reversed) std::swap(t[1], t[2]);
-                tris.push_back(t);
-            }
+            for (MeshFaceId mf : brep.face_mesh_faces[u.face]) tris.push_back({mf, u.reversed});
         }
         if (tris.empty()) return 0.0;
     }
     // Tets from a point of the shell (not the origin) keep the terms small: less cancellation.
-    const Point& o = brep.mesh.points[tris[0][0]];
+    const Point& o = brep.mesh.points[brep.mesh.triangles[tris[0].mf][0]];
     double six = 0.0;
-    for (const auto& t : tris) {
+    for (const ShellTriangle& st : tris) {
+        auto t = brep.mesh.triangles[st.mf];
+        if (st.reversed) std::swap(t[1], t[2]);
         const Point& a = brep.mesh.points[t[0]];
         const Point& b = brep.mesh.points[t[1]];
         const Point& c = brep.mesh.points[t[2]];

@@ -1,5 +1,6 @@
 // Shell verification (paper §9, DESIGN.md formulas) on each TS's mesh subcomplex: components,
-// orientability, closedness, Euler characteristic, boundary cycles and genus. O(size of the shell).
+// orientability, closedness, Euler characteristic, boundary cycles and genus. O(size of the shell)
+// with the BRep's mesh edges (built here when a hand-filled BRep has none).
 #pragma once
 
 #include "meshbrep/brep.hpp"
