@@ -1,5 +1,5 @@
 // Mesh edges (ME) of a surface triangulation with ALL their incident triangles (paper §1):
-// built once by sorting integer edge keys, so non-manifold edges keep every face. O(#MF log #MF).
+// built once by a counting sort of integer edge keys, so non-manifold edges keep every face. O(#MF).
 #pragma once
 
 #include <array>
