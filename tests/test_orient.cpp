@@ -120,3 +120,32 @@ TEST_CASE("orient: sheets crossing at non-manifold MEs are glued back for the or
     CHECK(r.non_orientable_through_crossings == 0);
     CHECK(r.orientable());
 }
+
+TEST_CASE("orient: the flip count is the MFs disagreeing with the smallest one, on both paths", "[orient]") {
+    // A torus grid (consistent), then MF 0 and every MF f = 1 mod 3 reversed: the MFs not reversed
+    // now disagree with MF 0, which stays as it is, so exactly those are flipped back.
+    SurfaceMesh m = test::torus(12, 8);
+    std::size_t reversed = 0;
+    for (std::uint32_t f = 0; f < m.num_triangles(); ++f)
+        if (f == 0 || f % 3 == 1) std::swap(m.triangles[MeshFaceId(f)][1], m.triangles[MeshFaceId(f)][2]), ++reversed;
+    const auto first = m.triangles[MeshFaceId(0)];
+    MeshEdges e = build_mesh_edges(m);
+    const OrientResult r = orient_triangulation(m, e);
+    CHECK(r.flipped == m.num_triangles() - reversed);
+    CHECK(m.triangles[MeshFaceId(0)] == first);
+    CHECK(all_manifold_edges_compatible(m, e));
+    // Beside a Moebius strip (the flood's path): the torus piece comes out the same.
+    SurfaceMesh both = test::torus(12, 8);
+    for (std::uint32_t f = 0; f < both.num_triangles(); ++f)
+        if (f == 0 || f % 3 == 1) std::swap(both.triangles[MeshFaceId(f)][1], both.triangles[MeshFaceId(f)][2]);
+    const SurfaceMesh strip = test::moebius(24, 2);
+    const auto base = static_cast<std::uint32_t>(both.num_vertices());
+    for (auto p : strip.points) both.points.push_back({p[0] + 10, p[1], p[2]});
+    for (auto t : strip.triangles)
+        both.triangles.push_back({MeshVertexId(t[0].value + base), MeshVertexId(t[1].value + base), MeshVertexId(t[2].value + base)});
+    MeshEdges e2 = build_mesh_edges(both);
+    const OrientResult r2 = orient_triangulation(both, e2);
+    CHECK(r2.pieces == 2);
+    CHECK(r2.non_orientable_pieces == 1);
+    for (std::uint32_t f = 0; f < m.num_triangles(); ++f) CHECK(both.triangles[MeshFaceId(f)] == m.triangles[MeshFaceId(f)]);
+}
