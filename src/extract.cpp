@@ -17,6 +17,7 @@
 #include "meshbrep/regions.hpp"
 #include "meshbrep/shell_checks.hpp"
 #include "meshbrep/surface_shells.hpp"
+#include "parallel.hpp"
 
 namespace meshbrep {
 
@@ -59,6 +60,7 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
                   const IdVector<RegionId, double>* region_volume, ExtractResult result) {
     check_options(options);
     check_mesh(mesh);
+    const unsigned threads = detail::thread_count(options.threads);
     Brep& brep = result.brep;
     brep.mesh = std::move(mesh);
     Stopwatch clock(result.timings);
@@ -84,7 +86,7 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
                                (sides ? " as given (neighbouring triangles disagree)"
                                       : "; TEs are forced where oriented neighbours disagree"));
 
-    make_faces(brep, {.crease_deg = options.crease_deg});
+    make_faces(brep, {.threads = threads, .crease_deg = options.crease_deg});
     clock.lap("faces");
     make_edges(brep, {.corner_deg = options.corner_deg});
     clock.lap("edges");
@@ -145,7 +147,9 @@ ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* 
     check_options(options);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
-    SoupResult welded = surface_from_soup(soup, options.weld);
+    WeldOptions weld = options.weld;
+    weld.threads = detail::thread_count(options.threads);
+    SoupResult welded = surface_from_soup(soup, weld);
     if (free_points) *free_points = {};
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;

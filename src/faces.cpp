@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "parallel.hpp"
 #include "surface_brep_util.hpp"
 #include "meshbrep/orient.hpp"
 
@@ -15,34 +16,38 @@ namespace meshbrep {
 
 namespace {
 
+constexpr std::size_t kMinChunk = 1 << 15;  // MFs or MEs per thread at least: below, one thread
+
 // Unit normal of every MF. A degenerate MF (area ~ 0 relative to its longest side squared) has no
 // plane of its own: it borrows the normal of the MF across its longest side (of equally long ones,
 // the one whose plane its own tiny normal is closest to), so that a sliver on a
 // crease joins one side instead of gluing both sides together; if that fails its normal is zero
 // and its MEs are never creases.
-std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges) {
+std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threads) {
     const std::size_t nf = mesh.num_triangles();
     std::vector<Point> normal(nf);
     std::vector<std::uint8_t> degenerate(nf, 0);
     std::vector<std::uint8_t> longest(nf, 0);
-    for (std::uint32_t i = 0; i < nf; ++i) {
-        const MeshFaceId f(i);
-        const auto& t = mesh.triangles[f];
-        double l2max = 0;
-        for (int k = 0; k < 3; ++k) {
-            const Point d = detail::sub(mesh.points[t[(k + 1) % 3]], mesh.points[t[k]]);
-            const double l2 = detail::dot(d, d);
-            if (l2 > l2max) l2max = l2, longest[i] = static_cast<std::uint8_t>(k);
+    detail::for_chunks(threads, nf, kMinChunk, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
+            const MeshFaceId f(i);
+            const auto& t = mesh.triangles[f];
+            double l2max = 0;
+            for (int k = 0; k < 3; ++k) {
+                const Point d = detail::sub(mesh.points[t[(k + 1) % 3]], mesh.points[t[k]]);
+                const double l2 = detail::dot(d, d);
+                if (l2 > l2max) l2max = l2, longest[i] = static_cast<std::uint8_t>(k);
+            }
+            const Point n = detail::raw_normal(mesh, f);
+            const double len = detail::norm(n);
+            if (!(len > 1e-12 * l2max) || !std::isfinite(len)) {
+                degenerate[i] = 1;
+                normal[i] = {0, 0, 0};
+            } else {
+                normal[i] = {n[0] / len, n[1] / len, n[2] / len};
+            }
         }
-        const Point n = detail::raw_normal(mesh, f);
-        const double len = detail::norm(n);
-        if (!(len > 1e-12 * l2max) || !std::isfinite(len)) {
-            degenerate[i] = 1;
-            normal[i] = {0, 0, 0};
-        } else {
-            normal[i] = {n[0] / len, n[1] / len, n[2] / len};
-        }
-    }
+    });
     for (std::uint32_t i = 0; i < nf; ++i) {
         if (!degenerate[i]) continue;
         const MeshFaceId f(i);
@@ -87,22 +92,24 @@ void make_faces(Brep& brep, const FaceOptions& options) {
     const std::size_t nf = mesh.num_triangles(), ne = edges.size();
 
     // Which MEs join their two MFs into one TF.
-    const std::vector<Point> normal = unit_normals(mesh, edges);
+    const std::vector<Point> normal = unit_normals(mesh, edges, options.threads);
     const double cos_crease = std::cos(options.crease_deg * std::numbers::pi / 180.0);
     std::vector<std::uint8_t> joins(ne, 0);
-    for (std::uint32_t i = 0; i < ne; ++i) {
-        const MeshEdgeId e(i);
-        if (edges.face_count(e) != 2) continue;
-        const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
-        if (!compatibly_oriented(mesh, edges, e, a, b)) continue;
-        if (mesh.has_sides() && !(mesh.sides[a] == mesh.sides[b])) continue;
-        if (mesh.has_surface_tags() && mesh.surface_tag[a] != mesh.surface_tag[b]) continue;
-        const Point& na = normal[a.value];
-        const Point& nb = normal[b.value];
-        const bool zero = detail::dot(na, na) == 0 || detail::dot(nb, nb) == 0;
-        if (!zero && detail::dot(na, nb) < cos_crease && options.crease_deg < 180.0) continue;  // crease
-        joins[i] = 1;
-    }
+    detail::for_chunks(options.threads, ne, kMinChunk, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
+            const MeshEdgeId e(i);
+            if (edges.face_count(e) != 2) continue;
+            const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
+            if (!compatibly_oriented(mesh, edges, e, a, b)) continue;
+            if (mesh.has_sides() && !(mesh.sides[a] == mesh.sides[b])) continue;
+            if (mesh.has_surface_tags() && mesh.surface_tag[a] != mesh.surface_tag[b]) continue;
+            const Point& na = normal[a.value];
+            const Point& nb = normal[b.value];
+            const bool zero = detail::dot(na, na) == 0 || detail::dot(nb, nb) == 0;
+            if (!zero && detail::dot(na, nb) < cos_crease && options.crease_deg < 180.0) continue;  // crease
+            joins[i] = 1;
+        }
+    });
 
     // Flood from the smallest unclassified MF: TF ids follow their smallest MF id.
     brep.mesh_face_face.clear();

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "io/huge_pages.hpp"
+#include "parallel.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep {
@@ -54,6 +55,8 @@ std::vector<T> big_vector(std::size_t n, const T& v = T()) {
     return out;
 }
 
+constexpr std::size_t kWeldChunk = 1 << 16;  // points per thread at least (same chunks in every pass)
+
 std::size_t table_size_for(std::size_t n) { return std::bit_ceil(std::max<std::size_t>(2 * n, 64)); }
 
 // Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i;
@@ -63,6 +66,9 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
         std::uint32_t id;   // welded index, kNone = empty
         std::uint32_t tag;  // high hash bits
     };
+    constexpr std::size_t kAhead = 16;
+    std::uint64_t ahead[kAhead];
+    for (std::size_t i = 0; i < kAhead && i < pts.size(); ++i) ahead[i] = hash_point(pts[i]);
     std::size_t cap = table_size_for(std::max<std::size_t>(pts.size() / 4, 1024));
     std::vector<Slot> table = big_vector(cap, Slot{kNone, 0});
     std::vector<std::uint64_t> rep_hash;
@@ -80,7 +86,14 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
                 table[s] = {r, static_cast<std::uint32_t>(rep_hash[r] >> 32)};
             }
         }
-        std::uint64_t h = hash_point(pts[i]);
+        // The lookups miss the cache (the table is larger than it): the slot of the point
+        // kAhead places on is prefetched, so that several misses are in flight at once.
+        const std::uint64_t h = ahead[i % kAhead];
+        if (i + kAhead < pts.size()) {
+            const std::uint64_t later = hash_point(pts[i + kAhead]);
+            ahead[i % kAhead] = later;
+            __builtin_prefetch(&table[later & (cap - 1)]);
+        }
         std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
         std::size_t s = h & (cap - 1);
         while (true) {
@@ -100,6 +113,89 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
         }
     }
     return static_cast<std::uint32_t>(rep.size());
+}
+
+// The exact weld on THREADS threads, with weld_exact's result: thread t owns the points whose hash
+// is t mod THREADS, and each scans all points, looking its own up in its own table, which
+// records the input index of each distinct point's first occurrence. The welded ids are then the
+// ranks of the first occurrences, in input order (prefix counts over chunks).
+std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned threads, std::vector<std::uint32_t>& map,
+                                  std::vector<Point>& rep) {
+    const std::size_t n = pts.size();
+    std::vector<std::uint64_t> hash;
+    io::reserve_huge(hash, n);
+    hash.resize(n);
+    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) hash[i] = hash_point(pts[i]);
+    });
+    std::vector<std::uint32_t> first;  // the input index of each point's first occurrence
+    io::reserve_huge(first, n);
+    first.resize(n);
+    detail::for_chunks(threads, threads, 1, [&](unsigned, std::size_t t0, std::size_t t1) {
+        for (std::size_t t = t0; t < t1; ++t) {
+            struct Slot {
+                std::uint32_t first;  // kNone = empty
+                std::uint32_t tag;
+            };
+            std::size_t cap = table_size_for(std::max<std::size_t>(n / 4 / threads, 1024));
+            std::vector<Slot> table = big_vector(cap, Slot{kNone, 0});
+            std::vector<std::uint32_t> owned;  // this thread's distinct points (for rehashing)
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::uint64_t h = hash[i];
+                if ((h >> 40) % threads != t) continue;
+                if (2 * owned.size() >= cap) {
+                    cap *= 2;
+                    table = big_vector(cap, Slot{kNone, 0});
+                    for (std::uint32_t f : owned) {
+                        std::size_t s = hash[f] & (cap - 1);
+                        while (table[s].first != kNone) s = (s + 1) & (cap - 1);
+                        table[s] = {f, static_cast<std::uint32_t>(hash[f] >> 32)};
+                    }
+                }
+                const auto tag = static_cast<std::uint32_t>(h >> 32);
+                std::size_t s = h & (cap - 1);
+                while (true) {
+                    Slot& slot = table[s];
+                    if (slot.first == kNone) {
+                        slot = {static_cast<std::uint32_t>(i), tag};
+                        owned.push_back(static_cast<std::uint32_t>(i));
+                        first[i] = static_cast<std::uint32_t>(i);
+                        break;
+                    }
+                    if (slot.tag == tag && same_point(pts[slot.first], pts[i])) {
+                        first[i] = slot.first;
+                        break;
+                    }
+                    s = (s + 1) & (cap - 1);
+                }
+            }
+        }
+    });
+    std::vector<std::uint64_t>().swap(hash);
+    // Ranks of the first occurrences in input order: counts per chunk, then each chunk numbers its
+    // own; then every other point takes its first occurrence's rank (written in the pass before).
+    std::vector<std::uint32_t> count(threads + 1, 0);
+    const unsigned chunks = detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        std::uint32_t k = 0;
+        for (std::size_t i = b; i < e; ++i) k += first[i] == i;
+        count[c + 1] = k;
+    });
+    for (unsigned c = 0; c < chunks; ++c) count[c + 1] += count[c];
+    const std::uint32_t nw = count[chunks];
+    io::reserve_huge(map, n);
+    map.resize(n);
+    io::reserve_huge(rep, nw);
+    rep.resize(nw);
+    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        std::uint32_t next = count[c];
+        for (std::size_t i = b; i < e; ++i)
+            if (first[i] == i) rep[next] = pts[i], map[i] = next++;
+    });
+    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i)
+            if (first[i] != i) map[i] = map[first[i]];
+    });
+    return nw;
 }
 
 // Tolerance weld: a point joins the earliest representative within eps (Euclidean), looked up in
@@ -267,6 +363,20 @@ private:
     int u_ = 0, v_ = 1;
 };
 
+// Exactly collinear? A float filter first: each component of (b - a) x (c - a) computed in doubles
+// is within 24 eps M^2 of the exact one (M the largest coordinate magnitude, eps = 2^-53), so one
+// above 1e-13 M^2 (about 37 times that bound) proves the cross product non-zero; only the rest
+// (degenerate or nearly so) go to CGAL's exact predicate.
+bool collinear(const Point& a, const Point& b, const Point& c) {
+    double m = 0;
+    for (int i = 0; i < 3; ++i) m = std::max({m, std::abs(a[i]), std::abs(b[i]), std::abs(c[i])});
+    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+    const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+    const double n = std::max({std::abs(uy * vz - uz * vy), std::abs(uz * vx - ux * vz), std::abs(ux * vy - uy * vx)});
+    if (n > 1e-13 * m * m) return false;
+    return CGAL::collinear(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
+}
+
 // Flat hash set of triangles keyed by their sorted corners; insert() returns false for a repeat.
 class TriangleSet {
 public:
@@ -332,7 +442,10 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         eps = options.tolerance * diag;
         if (!(diag / eps < 1e15)) eps = 0;  // finer than the coordinates' resolution: exact
     }
-    nw = eps > 0 ? weld_tolerance(pts, lo, eps, map, wpts) : weld_exact(pts, map, wpts);
+    const unsigned threads = std::max(1u, options.threads);
+    nw = eps > 0                             ? weld_tolerance(pts, lo, eps, map, wpts)
+         : threads > 1 && np >= 2 * kWeldChunk ? weld_exact_parallel(pts, threads, map, wpts)
+                                             : weld_exact(pts, map, wpts);
     rep.welded_points = np - nw;
 
     // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
@@ -348,8 +461,7 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
         const Point &a = wpts[t[0]], &b = wpts[t[1]], &c = wpts[t[2]];
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-            CGAL::collinear(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]))) {
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear(a, b, c)) {
             ++rep.degenerate_dropped;
             return;
         }

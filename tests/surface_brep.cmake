@@ -27,3 +27,8 @@ foreach(case IN LISTS cad_truth_cases)
     endif()
   endforeach()
 endforeach()
+# --threads 1, 2 and 3 write the same JSON, MSH and VTU bytes on a surface large enough that the
+# threaded stages (exact weld, normals, crease test) split.
+add_test(NAME test_threads_identical_surface
+  COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_identical.py ${MESHBREP_CLI_EXE}
+    ${CMAKE_CURRENT_BINARY_DIR}/threads_identical)

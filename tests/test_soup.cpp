@@ -248,3 +248,31 @@ TEST_CASE("exact weld of a large grid soup is fast and exact", "[soup][speed]") 
     CHECK(rt.mesh.num_vertices() == (n + 1) * (n + 1));
     CHECK(rt.mesh.triangles == r.mesh.triangles);
 }
+
+TEST_CASE("the exact weld on 2..4 threads gives the one-thread result", "[soup]") {
+    // 300,000 corners drawn from 40,000 grid points (so about 7 copies each, in random order),
+    // some with -0.0 for 0.0: big enough that the threaded weld runs (2 x 65,536 corners).
+    PolygonSoup soup;
+    std::uint64_t x = 88172645463325252ULL;
+    auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17, x; };
+    for (int i = 0; i < 300'000; ++i) {
+        const auto k = next() % 40'000;
+        double p[3] = {double(k % 40), double(k / 40 % 40), double(k / 1600)};
+        for (double& c : p)
+            if (c == 0 && next() % 2) c = -0.0;
+        soup.points.push_back({p[0], p[1], p[2]});
+    }
+    for (std::uint32_t i = 0; i + 2 < 300'000; i += 3)
+        soup.polygons.push_row(std::vector<MeshVertexId>{MeshVertexId(i), MeshVertexId(i + 1), MeshVertexId(i + 2)});
+    const SoupResult one = surface_from_soup(soup, {.tolerance = 0, .threads = 1});
+    CHECK(one.report.welded_points > 250'000);
+    for (unsigned threads : {2u, 3u, 4u}) {
+        const SoupResult many = surface_from_soup(soup, {.tolerance = 0, .threads = threads});
+        CHECK(many.mesh.points == one.mesh.points);
+        CHECK(many.mesh.triangles == one.mesh.triangles);
+        CHECK(many.triangle_polygon == one.triangle_polygon);
+        CHECK(many.report.welded_points == one.report.welded_points);
+        CHECK(many.report.degenerate_dropped == one.report.degenerate_dropped);
+        CHECK(many.report.duplicate_merged == one.report.duplicate_merged);
+    }
+}

@@ -9,6 +9,7 @@
 namespace meshbrep {
 
 struct FaceOptions {
+    unsigned threads = 1;      // threads for the normals and the crease test (same TFs for any count)
     double crease_deg = 30.0;  // DESIGN.md: a manifold ME is a crease when the normals differ by more
 };
 

@@ -11,6 +11,7 @@ namespace meshbrep {
 
 struct WeldOptions {
     double tolerance = 0.0;  // relative to the bounding-box diagonal; 0 = exact coordinates
+    unsigned threads = 1;    // threads for the exact weld (the result is the same for any count)
 };
 
 struct SoupReport {
