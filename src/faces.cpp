@@ -10,6 +10,7 @@
 
 #include "parallel.hpp"
 #include "surface_brep_util.hpp"
+#include "union_find.hpp"
 #include "meshbrep/orient.hpp"
 
 namespace meshbrep {
@@ -111,27 +112,20 @@ void make_faces(Brep& brep, const FaceOptions& options) {
         }
     });
 
-    // Flood from the smallest unclassified MF: TF ids follow their smallest MF id.
+    // TFs: the classes of MFs joined by joining MEs, found by a union-find over the MEs in edge order
+    // (streaming access, unlike a flood's walk); its roots are the smallest members, so numbering
+    // the roots in MF order gives TF ids that follow their smallest MF id, as a flood from the
+    // smallest unclassified MF would.
     brep.mesh_face_face.clear();
     brep.mesh_face_face.resize(nf);
-    std::vector<MeshFaceId> stack;
     std::uint32_t num_faces = 0;
-    for (std::uint32_t seed = 0; seed < nf; ++seed) {
-        if (brep.mesh_face_face[MeshFaceId(seed)].valid()) continue;
-        const FaceId tf(num_faces++);
-        brep.mesh_face_face[MeshFaceId(seed)] = tf;
-        stack.push_back(MeshFaceId(seed));
-        while (!stack.empty()) {
-            const MeshFaceId f = stack.back();
-            stack.pop_back();
-            for (int k = 0; k < 3; ++k) {
-                const MeshEdgeId e = edges.face_edges[f][k];
-                if (!joins[e.value]) continue;
-                const MeshFaceId o = detail::across(edges, e, f);
-                if (brep.mesh_face_face[o].valid()) continue;
-                brep.mesh_face_face[o] = tf;
-                stack.push_back(o);
-            }
+    {
+        UnionFind classes(nf);
+        for (std::uint32_t i = 0; i < ne; ++i)
+            if (joins[i]) classes.unite(edges.faces[MeshEdgeId(i)][0].value, edges.faces[MeshEdgeId(i)][1].value);
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const std::uint32_t r = classes.find(f);
+            brep.mesh_face_face[MeshFaceId(f)] = r == f ? FaceId(num_faces++) : brep.mesh_face_face[MeshFaceId(r)];
         }
     }
 

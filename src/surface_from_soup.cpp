@@ -378,27 +378,42 @@ bool collinear(const Point& a, const Point& b, const Point& c) {
 }
 
 // Flat hash set of triangles keyed by their sorted corners; insert() returns false for a repeat.
+// A slot keeps the key's high hash bits, so that a probe reads the key itself only on a likely hit.
 class TriangleSet {
 public:
-    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(big_vector(cap_, kNone)) {}
-    bool insert(const std::array<std::uint32_t, 3>& t, std::vector<std::array<std::uint32_t, 3>>& keys) {
+    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(big_vector(cap_, Slot{kNone, 0})) {}
+    static std::array<std::uint32_t, 3> key(const std::array<std::uint32_t, 3>& t) {
         std::array<std::uint32_t, 3> k = t;
         std::sort(k.begin(), k.end());
-        std::uint64_t h = mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
+        return k;
+    }
+    static std::uint64_t hash(const std::array<std::uint32_t, 3>& k) {
+        return mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
+    }
+    // A hint that the triangle T will be inserted soon (its slot is fetched meanwhile).
+    void prefetch(const std::array<std::uint32_t, 3>& t) const { __builtin_prefetch(&slots_[hash(key(t)) & (cap_ - 1)]); }
+    bool insert(const std::array<std::uint32_t, 3>& t, std::vector<std::array<std::uint32_t, 3>>& keys) {
+        const std::array<std::uint32_t, 3> k = key(t);
+        const std::uint64_t h = hash(k);
+        const auto tag = static_cast<std::uint32_t>(h >> 32);
         std::size_t s = h & (cap_ - 1);
-        while (slots_[s] != kNone) {
-            if (keys[slots_[s]] == k) return false;
+        while (slots_[s].id != kNone) {
+            if (slots_[s].tag == tag && keys[slots_[s].id] == k) return false;
             s = (s + 1) & (cap_ - 1);
         }
-        slots_[s] = static_cast<std::uint32_t>(keys.size());
+        slots_[s] = {static_cast<std::uint32_t>(keys.size()), tag};
         keys.push_back(k);
         return true;
     }
-    void release() { std::vector<std::uint32_t>().swap(slots_); }
+    void release() { std::vector<Slot>().swap(slots_); }
 
 private:
+    struct Slot {
+        std::uint32_t id;  // index in keys, kNone = empty
+        std::uint32_t tag;
+    };
     std::size_t cap_;
-    std::vector<std::uint32_t> slots_;
+    std::vector<Slot> slots_;
 };
 
 }  // namespace
@@ -472,7 +487,12 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         tris.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
         tri_poly.push_back(PolygonId(pid));
     };
+    constexpr std::uint32_t kAhead = 8;  // triangles whose set slot is prefetched ahead
     for (std::uint32_t p = 0; p < npoly; ++p) {
+        if (p + kAhead < npoly) {
+            auto later = soup.polygons[PolygonId(p + kAhead)];
+            if (later.size() == 3) seen.prefetch({map[later[0].value], map[later[1].value], map[later[2].value]});
+        }
         auto corners = soup.polygons[PolygonId(p)];
         if (corners.size() == 3) {
             emit({map[corners[0].value], map[corners[1].value], map[corners[2].value]}, p);
