@@ -93,29 +93,41 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     make_loops(brep);
     clock.lap("loops");
 
-    if (sides) {
-        IdVector<RegionId, Tag> tags;
-        IdVector<RegionId, double> volumes;
-        if (region_tag && region_volume) {
-            tags = *region_tag;
-            volumes = *region_volume;
-        } else {
-            std::uint32_t n = 0;
-            for (const RegionPair& p : brep.mesh.sides) {
-                if (p.front.valid()) n = std::max(n, p.front.value + 1);
-                if (p.back.valid()) n = std::max(n, p.back.value + 1);
+    // Shells and regions write only their own tables (and face_regions): the first half of the
+    // verification, which reads none of them, runs beside them on a second thread. The same split
+    // verifier on one thread, so the report is the same for any thread count.
+    auto regions = [&] {
+        if (sides) {
+            IdVector<RegionId, Tag> tags;
+            IdVector<RegionId, double> volumes;
+            if (region_tag && region_volume) {
+                tags = *region_tag;
+                volumes = *region_volume;
+            } else {
+                std::uint32_t n = 0;
+                for (const RegionPair& p : brep.mesh.sides) {
+                    if (p.front.valid()) n = std::max(n, p.front.value + 1);
+                    if (p.back.valid()) n = std::max(n, p.back.value + 1);
+                }
+                tags.resize(n, kNoTag);
+                volumes.resize(n, 0.0);
             }
-            tags.resize(n, kNoTag);
-            volumes.resize(n, 0.0);
+            make_regions_known(brep, tags, volumes);
+        } else {
+            SurfaceRegionsReport shells = make_regions_from_surface_reported(brep, {.group_levels = options.group_levels});
+            for (const std::string& n : shells.notes) result.notes.push_back("shells: " + n);
         }
-        make_regions_known(brep, tags, volumes);
+    };
+    SplitVerifier verifier;
+    if (threads > 1) {
+        detail::run_both(threads, regions, [&] { verifier.complex(brep); });
+        clock.lap("regions");  // with the first half of verify beside it
     } else {
-        SurfaceRegionsReport shells = make_regions_from_surface_reported(brep, {.group_levels = options.group_levels});
-        for (const std::string& n : shells.notes) result.notes.push_back("shells: " + n);
+        regions();
+        clock.lap("regions");
+        verifier.complex(brep);
     }
-    clock.lap("regions");
-
-    result.verify = verify(brep);
+    result.verify = verifier.finish(brep);
     clock.lap("verify");
     return result;
 }

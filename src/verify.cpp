@@ -4,6 +4,7 @@
 #include "meshbrep/verify.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,19 +37,41 @@ private:
 
 std::string s(std::uint64_t v) { return std::to_string(v); }
 
-void check(const Brep& b, Problems& bad) {
+// Reports a table whose row count is not the expected one; false if any is not.
+class Sizes {
+public:
+    explicit Sizes(Problems& bad) : bad_(bad) {}
+    void operator()(const char* what, std::size_t have, std::size_t want) {
+        if (have == want) return;
+        bad_.add("table", std::string(what) + " has " + std::to_string(have) + " rows, expected " + std::to_string(want));
+        ok_ = false;
+    }
+    bool ok() const { return ok_; }
+
+private:
+    Problems& bad_;
+    bool ok_ = true;  // every table is checked (and reported), not just up to the first wrong one
+};
+
+// The shell and region tables (filled by the last stage).
+bool shell_table_sizes(const Brep& b, Problems& bad) {
+    Sizes size_is(bad);
+    size_is("shell_uses", b.shell_uses.size(), b.num_shells());
+    size_is("region_shells", b.region_shells.size(), b.num_regions());
+    size_is("region_volume", b.region_volume.size(), b.num_regions());
+    return size_is.ok();
+}
+
+// Everything up to the loops; reads no shell or region table (nor face_regions), so that it can
+// run beside the stage that fills them. False when the rest cannot be checked safely.
+bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
     const SurfaceMesh& mesh = b.mesh;
     const MeshEdges& E = b.mesh_edges;
     const std::size_t nf = mesh.num_triangles(), ne = E.size(), nv = mesh.num_vertices();
     const std::size_t ntf = b.num_faces(), nte = b.num_edges(), ntv = b.num_vertices(), ntl = b.num_loops();
 
     // Table sizes; without them nothing else can be checked safely.
-    bool sizes = true;  // every table is checked (and reported), not just up to the first wrong one
-    auto size_is = [&](const char* what, std::size_t have, std::size_t want) {
-        if (have == want) return;
-        bad.add("table", std::string(what) + " has " + std::to_string(have) + " rows, expected " + std::to_string(want));
-        sizes = false;
-    };
+    Sizes size_is(bad);
     size_is("mesh_edges.face_edges", E.face_edges.size(), nf);
     size_is("mesh_edges.faces", E.faces.size(), ne);
     size_is("mesh_face_face", b.mesh_face_face.size(), nf);
@@ -61,10 +84,8 @@ void check(const Brep& b, Problems& bad) {
     size_is("edge_chain", b.edge_chain.size(), nte);
     size_is("edge_mesh_edges", b.edge_mesh_edges.size(), nte);
     size_is("loop_uses", b.loop_uses.size(), ntl);
-    size_is("shell_uses", b.shell_uses.size(), b.num_shells());
-    size_is("region_shells", b.region_shells.size(), b.num_regions());
-    size_is("region_volume", b.region_volume.size(), b.num_regions());
-    if (!sizes) return;
+    const bool shell_sizes = !with_shell_sizes || shell_table_sizes(b, bad);
+    if (!size_is.ok() || !shell_sizes) return false;
 
     // Mesh edges against the triangles.
     for (std::uint32_t f = 0; f < nf; ++f) {
@@ -101,7 +122,7 @@ void check(const Brep& b, Problems& bad) {
             classified = false;
         }
     }
-    if (!classified) return;
+    if (!classified) return false;
 
     // Bounding MEs: exactly the MEs that do not join two compatible MFs of one TF; the TF has an MF on it.
     std::vector<std::uint8_t> bounding(ne, 0);
@@ -237,7 +258,12 @@ void check(const Brep& b, Problems& bad) {
         for (auto k : missing) bad.add("loops", "TF " + s(k >> 33) + ": a side of ME " + s((k >> 1) & 0xffffffffu) + " is used by no TEU");
     }
 
-    // Shells and regions, when filled.
+    return true;
+}
+
+// Shells and regions, when filled.
+void check_shells_regions(const Brep& b, Problems& bad) {
+    const std::size_t ntf = b.num_faces();
     const std::size_t nts = b.num_shells(), ntr = b.num_regions();
     if (nts || ntr) {
         std::vector<std::uint32_t> side_use(2 * ntf, 0);
@@ -276,9 +302,26 @@ void check(const Brep& b, Problems& bad) {
 VerifyReport verify(const Brep& brep) {
     VerifyReport report;
     Problems bad(report);
-    check(brep, bad);
+    if (check_complex(brep, bad, true)) check_shells_regions(brep, bad);
     bad.finish();
     return report;
+}
+
+struct SplitVerifier::State {
+    VerifyReport report;
+    Problems bad{report};
+    bool complex_ok = false;
+};
+
+SplitVerifier::SplitVerifier() : state_(std::make_unique<State>()) {}
+SplitVerifier::~SplitVerifier() = default;
+
+void SplitVerifier::complex(const Brep& brep) { state_->complex_ok = check_complex(brep, state_->bad, false); }
+
+VerifyReport SplitVerifier::finish(const Brep& brep) {
+    if (state_->complex_ok && shell_table_sizes(brep, state_->bad)) check_shells_regions(brep, state_->bad);
+    state_->bad.finish();
+    return std::move(state_->report);
 }
 
 }  // namespace meshbrep

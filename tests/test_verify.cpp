@@ -122,3 +122,28 @@ TEST_CASE("verify: tables of the wrong size are reported, not crashed on", "[ver
     CHECK_FALSE(verify(b).ok());
     CHECK(verify(Brep{}).ok());  // the empty BRep of an empty mesh is valid
 }
+
+TEST_CASE("verify in two halves (SplitVerifier) reports what verify() does", "[verify]") {
+    auto split = [](const Brep& b) {
+        SplitVerifier v;
+        v.complex(b);
+        return v.finish(b);
+    };
+    const Brep good = good_cube();
+    CHECK(split(good).ok());
+    // a problem in each half: an MF's TF wrong (first half), a shell using a TF that does not exist
+    // (second half); both halves report, first half first, as verify() does
+    Brep both = good;
+    both.shell_uses.items()[0].face = FaceId(99);
+    CHECK_FALSE(split(both).ok());
+    CHECK(split(both).problems == verify(both).problems);
+    both.edge_chain.items()[1] = both.edge_chain.items()[0];
+    const VerifyReport r = split(both);
+    CHECK(r.problems == verify(both).problems);
+    CHECK(mentions(r, "TE"));
+    // a region table of the wrong size stops the second half in both
+    Brep sizes = good;
+    sizes.region_volume.push_back(2.0);
+    CHECK(mentions(split(sizes), "region_volume"));
+    CHECK(split(sizes).problems == verify(sizes).problems);
+}
