@@ -457,10 +457,11 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         eps = options.tolerance * diag;
         if (!(diag / eps < 1e15)) eps = 0;  // finer than the coordinates' resolution: exact
     }
-    const unsigned threads = std::max(1u, options.threads);
-    nw = eps > 0                             ? weld_tolerance(pts, lo, eps, map, wpts)
-         : threads > 1 && np >= 2 * kWeldChunk ? weld_exact_parallel(pts, threads, map, wpts)
-                                             : weld_exact(pts, map, wpts);
+    // each thread scans every point: more threads than chunks of points would only add scans
+    const auto threads = static_cast<unsigned>(std::clamp<std::size_t>(np / kWeldChunk, 1, std::max(1u, options.threads)));
+    nw = eps > 0         ? weld_tolerance(pts, lo, eps, map, wpts)
+         : threads > 1 ? weld_exact_parallel(pts, threads, map, wpts)
+                       : weld_exact(pts, map, wpts);
     rep.welded_points = np - nw;
 
     // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
