@@ -41,14 +41,23 @@ std::vector<ShellTriangle> shell_triangles(const Brep& brep, ShellId shell, bool
 
 // Per mesh edge and mesh vertex, what the shell being checked has seen of it; STAMP (shell + 1)
 // tells whether an entry belongs to the current shell, so the arrays are cleared once for all.
+// One record per edge and per vertex: each visit is one cache line (the arrays are large and
+// visited in MF order, not edge order).
 struct Scratch {
-    std::vector<std::uint32_t> edge_stamp, edge_uses, edge_first;  // first: local triangle
-    std::vector<std::uint8_t> edge_forward;                        // bit u: use u runs lo -> hi (u < 2)
-    std::vector<std::uint32_t> vertex_stamp, vertex_local;
-    std::vector<MeshEdgeId> touched;                               // the shell's edges
-    Scratch(std::size_t edges, std::size_t vertices)
-        : edge_stamp(edges, 0), edge_uses(edges), edge_first(edges), edge_forward(edges),
-          vertex_stamp(vertices, 0), vertex_local(vertices) {}
+    struct Edge {
+        std::uint32_t stamp = 0;
+        std::uint32_t uses;
+        std::uint32_t first;    // local triangle of the first use
+        std::uint32_t forward;  // bit u: use u runs lo -> hi (u < 2)
+    };
+    struct Vertex {
+        std::uint32_t stamp = 0;
+        std::uint32_t local;
+    };
+    std::vector<Edge> edge;
+    std::vector<Vertex> vertex;
+    std::vector<MeshEdgeId> touched;  // the shell's edges
+    Scratch(std::size_t edges, std::size_t vertices) : edge(edges), vertex(vertices) {}
 };
 
 ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Scratch& s) {
@@ -66,23 +75,17 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
         const auto& corners = brep.mesh.triangles[tris[t].mf];
         const auto& sides = edges.face_edges[tris[t].mf];
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t v = corners[k].value;
-            if (s.vertex_stamp[v] != stamp) {
-                s.vertex_stamp[v] = stamp;
-                s.vertex_local[v] = nverts++;
-            }
+            Scratch::Vertex& v = s.vertex[corners[k].value];
+            if (v.stamp != stamp) v = {stamp, nverts++};
             // side k runs corner k -> k+1; a reversed use runs it the other way
             const bool forward = (corners[k] < corners[(k + 1) % 3]) != tris[t].reversed;
-            const std::uint32_t e = sides[k].value;
-            if (s.edge_stamp[e] != stamp) {
-                s.edge_stamp[e] = stamp;
-                s.edge_uses[e] = 1;
-                s.edge_first[e] = t;
-                s.edge_forward[e] = forward;
+            Scratch::Edge& e = s.edge[sides[k].value];
+            if (e.stamp != stamp) {
+                e = {stamp, 1, t, forward};
                 s.touched.push_back(sides[k]);
             } else {
-                if (s.edge_uses[e]++ == 1) s.edge_forward[e] |= std::uint8_t(forward << 1);
-                triangles.unite(s.edge_first[e], t);
+                if (e.uses++ == 1) e.forward |= std::uint32_t(forward) << 1;
+                triangles.unite(e.first, t);
             }
         }
     }
@@ -94,14 +97,14 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
     UnionFind boundary(nverts);
     std::vector<char> on_boundary(nverts, 0);
     bool orientable = true;
-    for (MeshEdgeId e : s.touched) {
-        const std::uint32_t uses = s.edge_uses[e.value];
-        if (uses == 1) {
-            const auto& ends = edges.ends[e];
-            const std::uint32_t a = s.vertex_local[ends[0].value], b = s.vertex_local[ends[1].value];
+    for (MeshEdgeId id : s.touched) {
+        const Scratch::Edge& e = s.edge[id.value];
+        if (e.uses == 1) {
+            const auto& ends = edges.ends[id];
+            const std::uint32_t a = s.vertex[ends[0].value].local, b = s.vertex[ends[1].value].local;
             boundary.unite(a, b);
             on_boundary[a] = on_boundary[b] = 1;
-        } else if (uses == 2 && (s.edge_forward[e.value] == 0 || s.edge_forward[e.value] == 3)) {
+        } else if (e.uses == 2 && (e.forward == 0 || e.forward == 3)) {
             orientable = false;  // both triangles run the edge the same way
         }
     }
