@@ -56,19 +56,21 @@ private:
 // The shell and region tables (filled by the last stage).
 bool shell_table_sizes(const Brep& b, Problems& bad) {
     Sizes size_is(bad);
+    size_is("face_regions", b.face_regions.size(), b.face_mesh_faces.size());
     size_is("shell_uses", b.shell_uses.size(), b.num_shells());
     size_is("region_shells", b.region_shells.size(), b.num_regions());
     size_is("region_volume", b.region_volume.size(), b.num_regions());
     return size_is.ok();
 }
 
-// Everything up to the loops; reads no shell or region table (nor face_regions), so that it can
-// run beside the stage that fills them. False when the rest cannot be checked safely.
+// Everything up to the loops; reads no shell or region table, nor face_regions (not even its size,
+// which is num_faces(): the TF count here is face_mesh_faces'), so that it can run beside the
+// stage that fills them. False when the rest cannot be checked safely.
 bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
     const SurfaceMesh& mesh = b.mesh;
     const MeshEdges& E = b.mesh_edges;
     const std::size_t nf = mesh.num_triangles(), ne = E.size(), nv = mesh.num_vertices();
-    const std::size_t ntf = b.num_faces(), nte = b.num_edges(), ntv = b.num_vertices(), ntl = b.num_loops();
+    const std::size_t ntf = b.face_mesh_faces.size(), nte = b.num_edges(), ntv = b.num_vertices(), ntl = b.num_loops();
 
     // Table sizes; without them nothing else can be checked safely.
     Sizes size_is(bad);
@@ -77,7 +79,6 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
     size_is("mesh_face_face", b.mesh_face_face.size(), nf);
     size_is("mesh_edge_edge", b.mesh_edge_edge.size(), ne);
     size_is("mesh_vertex_vertex", b.mesh_vertex_vertex.size(), nv);
-    size_is("face_mesh_faces", b.face_mesh_faces.size(), ntf);
     size_is("face_loops", b.face_loops.size(), ntf);
     size_is("face_bounding_edges", b.face_bounding_edges.size(), ntf);
     size_is("face_surface_tag", b.face_surface_tag.size(), ntf);
