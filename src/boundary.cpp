@@ -1,16 +1,22 @@
 // Boundary and interface faces of a tagged volume mesh (paper §2) and its regions (TRs, DESIGN.md):
-// every cell face and tagged facet is keyed by its sorted corner ids and the keys are sorted once;
-// a union-find over the interior faces gives the TRs. O(N log N) in the number of cell faces.
+// every cell face and tagged facet is keyed by its sorted corner ids, bucketed by its smallest corner
+// (a counting sort over node ids) and matched inside its bucket; a union-find over the interior
+// faces gives the TRs. O(N) in the number of cell faces (buckets hold a few dozen keys), on
+// ExtractOptions::threads threads with the same result for any count (parallel.hpp).
 #include "meshbrep/boundary.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "cell_faces.hpp"
+#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
+#include "parallel.hpp"
 #include "union_find.hpp"
 
 namespace meshbrep {
@@ -20,23 +26,39 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr std::uint32_t kFacetBit = 0x80000000u;  // owner of a face record that is a tagged facet
 constexpr std::size_t kMaxListed = 8;            // element ids listed in one note
 
-// A cell face or a tagged facet: its sorted corner ids (a triangle has kNone as 4th) and its owner
-// (cell * 8 + local face, or kFacetBit | facet id).
-struct FaceRecord {
-    std::uint32_t k[4];
-    std::uint32_t owner;
+// Smallest chunks worth a thread (parallel.hpp): cells validated, measured and keyed; face keys
+// matched.
+constexpr std::size_t kMinCells = 1 << 14;
+constexpr std::size_t kMinKeys = 1 << 16;
+
+// A cell face or a tagged facet in the bucket of its smallest corner id k0: its other corner ids,
+// ascending (a triangle has kNone as k3), and its owner (cell * 8 + local face, or kFacetBit | facet
+// id). Buckets in node order, each sorted by (k1, k2, k3, owner), give the order of a sort of the
+// whole keys.
+struct Entry {
+    std::uint32_t k1, k2, k3, owner;
 };
 
-bool same_key(const FaceRecord& a, const FaceRecord& b) {
-    return a.k[0] == b.k[0] && a.k[1] == b.k[1] && a.k[2] == b.k[2] && a.k[3] == b.k[3];
+bool same_key(const Entry& a, const Entry& b) { return a.k1 == b.k1 && a.k2 == b.k2 && a.k3 == b.k3; }
+
+bool entry_less(const Entry& a, const Entry& b) {
+    const std::uint64_t x = std::uint64_t(a.k1) << 32 | a.k2, y = std::uint64_t(b.k1) << 32 | b.k2;
+    if (x != y) return x < y;
+    return (std::uint64_t(a.k3) << 32 | a.owner) < (std::uint64_t(b.k3) << 32 | b.owner);
 }
 
-bool record_less(const FaceRecord& a, const FaceRecord& b) {
-    if (a.k[0] != b.k[0]) return a.k[0] < b.k[0];
-    if (a.k[1] != b.k[1]) return a.k[1] < b.k[1];
-    if (a.k[2] != b.k[2]) return a.k[2] < b.k[2];
-    if (a.k[3] != b.k[3]) return a.k[3] < b.k[3];
-    return a.owner < b.owner;
+// Sorts one bucket (owners are distinct: the order is unique). Buckets hold a few dozen keys.
+void sort_bucket(Entry* begin, Entry* end) {
+    if (end - begin > 32) {
+        std::sort(begin, end, entry_less);
+        return;
+    }
+    for (Entry* i = begin + 1; i < end; ++i) {
+        const Entry x = *i;
+        Entry* j = i;
+        for (; j > begin && entry_less(x, j[-1]); --j) *j = j[-1];
+        *j = x;
+    }
 }
 
 void sort4(std::uint32_t* k, int n) {
@@ -71,7 +93,7 @@ std::string id_list(const std::vector<T>& ids, std::uint64_t total) {
 
 class Extractor {
 public:
-    explicit Extractor(const VolumeMesh& mesh) : mesh_(mesh) {}
+    Extractor(const VolumeMesh& mesh, unsigned threads) : mesh_(mesh), threads_(detail::thread_count(threads)) {}
 
     VolumeBoundary run() {
         validate();
@@ -92,16 +114,24 @@ public:
 
 private:
     const VolumeMesh& mesh_;
+    const unsigned threads_;
     VolumeBoundary out_;
-    std::vector<FaceRecord> records_;
-    std::vector<double> cell_volume_;  // signed
+    std::vector<std::uint32_t> bucket_;  // CSR over node ids: the entries whose smallest corner is v
+    std::unique_ptr<Entry[], io::FreeDeleter> entries_;
+    std::unique_ptr<double[], io::FreeDeleter> cell_volume_;  // signed
+    // Per cell, for matching: its tag, and a hash of its kind and node set (equal for duplicates).
+    struct CellInfo {
+        std::uint32_t hash;
+        Tag tag;
+    };
+    std::unique_ptr<CellInfo[], io::FreeDeleter> cell_info_;
     // Surface faces from the scan: the two cell owners (second kNone on the boundary) and the facet.
     struct SurfaceFace {
         std::uint32_t first, second, facet;
-        std::uint32_t key_index;  // into records_
+        std::uint32_t k0, index;  // its smallest corner, its entry
     };
     std::vector<SurfaceFace> faces_;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> interior_;  // cell pairs to unite
+    UnionFind regions_{0};  // cells united through interior faces
     std::vector<std::uint32_t> surface_node_;  // input node of each surface MV
 
     Tag cell_tag(std::uint32_t c) const { return mesh_.cell_tag.empty() ? kNoTag : mesh_.cell_tag[CellId(c)]; }
@@ -117,22 +147,30 @@ private:
         if (mesh_.num_facets() >= (1u << 31) || mesh_.facet_nodes.size() != mesh_.num_facets())
             throw InvalidInput("volume mesh: facet node lists do not match the facet count");
         const auto np = mesh_.points.size();
-        for (std::uint32_t c = 0; c < nc; ++c) {
-            auto t = mesh_.cell_type[CellId(c)];
-            auto ns = nodes(c);
-            if (ns.size() != std::size_t(corner_count(t)))
-                throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") has " +
-                                   std::to_string(ns.size()) + " nodes, expected " + std::to_string(corner_count(t)));
-            for (std::size_t i = 0; i < ns.size(); ++i) {
-                if (ns[i].value >= np)
-                    throw InvalidInput("cell " + std::to_string(c) + " references node " + std::to_string(ns[i].value) +
-                                       " of " + std::to_string(np));
-                for (std::size_t j = 0; j < i; ++j)
-                    if (ns[i] == ns[j])
-                        throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") references node " +
-                                           std::to_string(ns[i].value) + " twice: its faces are undefined");
-            }
+        detail::for_chunks(threads_, nc, kMinCells, [&](unsigned, std::size_t begin, std::size_t end) {
+            for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) validate_cell(c, np);
+        });
+        validate_facets(np);
+    }
+
+    void validate_cell(std::uint32_t c, std::size_t np) const {
+        auto t = mesh_.cell_type[CellId(c)];
+        auto ns = nodes(c);
+        if (ns.size() != std::size_t(corner_count(t)))
+            throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") has " +
+                               std::to_string(ns.size()) + " nodes, expected " + std::to_string(corner_count(t)));
+        for (std::size_t i = 0; i < ns.size(); ++i) {
+            if (ns[i].value >= np)
+                throw InvalidInput("cell " + std::to_string(c) + " references node " + std::to_string(ns[i].value) +
+                                   " of " + std::to_string(np));
+            for (std::size_t j = 0; j < i; ++j)
+                if (ns[i] == ns[j])
+                    throw InvalidInput("cell " + std::to_string(c) + " (" + cell_type_name(t) + ") references node " +
+                                       std::to_string(ns[i].value) + " twice: its faces are undefined");
         }
+    }
+
+    void validate_facets(std::size_t np) const {
         for (std::uint32_t f = 0; f < mesh_.num_facets(); ++f) {
             auto ns = mesh_.facet_nodes[FacetId(f)];
             if (ns.size() != 3 && ns.size() != 4)
@@ -185,18 +223,33 @@ private:
 
     void measure_cells() {
         const auto nc = mesh_.num_cells();
-        cell_volume_.resize(nc);
-        std::vector<std::uint32_t> inverted, degenerate;
-        for (std::uint32_t c = 0; c < nc; ++c) {
-            double v = signed_volume(c);
-            cell_volume_[c] = v;
-            // degenerate: volume negligible against the cube of the cell's extent
-            Point lo = point(nodes(c)[0]), hi = lo;
-            for (auto n : nodes(c))
-                for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], point(n)[d]), hi[d] = std::max(hi[d], point(n)[d]);
-            double ext = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-            if (!(std::abs(v) > 1e-12 * ext * ext * ext)) degenerate.push_back(c);
-            else if (v < 0) inverted.push_back(c);
+        cell_volume_ = io::uninitialized_huge<double>(nc);
+        cell_info_ = io::uninitialized_huge<CellInfo>(nc);
+        // inverted and degenerate cells per chunk, in cell order
+        std::vector<std::vector<std::uint32_t>> bad(2 * threads_);
+        const unsigned chunks = detail::for_chunks(threads_, nc, kMinCells, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            auto& inverted = bad[2 * chunk];
+            auto& degenerate = bad[2 * chunk + 1];
+            for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+                double v = signed_volume(c);
+                cell_volume_[c] = v;
+                // degenerate: volume negligible against the cube of the cell's extent
+                Point lo = point(nodes(c)[0]), hi = lo;
+                std::uint32_t hash = static_cast<std::uint32_t>(mesh_.cell_type[CellId(c)]) * 0x9e3779b9u;
+                for (auto n : nodes(c)) {
+                    hash += n.value;
+                    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], point(n)[d]), hi[d] = std::max(hi[d], point(n)[d]);
+                }
+                cell_info_[c] = {hash, cell_tag(c)};
+                double ext = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+                if (!(std::abs(v) > 1e-12 * ext * ext * ext)) degenerate.push_back(c);
+                else if (v < 0) inverted.push_back(c);
+            }
+        });
+        std::vector<std::uint32_t> inverted = std::move(bad[0]), degenerate = std::move(bad[1]);
+        for (unsigned k = 1; k < chunks; ++k) {
+            inverted.insert(inverted.end(), bad[2 * k].begin(), bad[2 * k].end());
+            degenerate.insert(degenerate.end(), bad[2 * k + 1].begin(), bad[2 * k + 1].end());
         }
         auto& r = out_.report;
         r.inverted_cells = inverted.size();
@@ -209,35 +262,78 @@ private:
                               id_list(degenerate, degenerate.size()));
     }
 
-    void build_records(const std::vector<char>& dropped) {
-        records_.clear();
-        std::size_t n = mesh_.num_facets();
-        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c) n += local_faces(mesh_.cell_type[CellId(c)]).size();
-        records_.reserve(n);
-        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c) {
-            if (dropped[c]) continue;
-            auto ns = nodes(c);
-            auto lf = local_faces(mesh_.cell_type[CellId(c)]);
-            for (std::uint32_t f = 0; f < lf.size(); ++f) {
-                FaceRecord r;
-                for (int i = 0; i < lf[f].n; ++i) r.k[i] = ns[lf[f].c[i]].value;
-                sort4(r.k, lf[f].n);
-                r.owner = c * 8 + f;
-                records_.push_back(r);
+    // Calls FN(k, local face) for each face of cell C, K its corner ids ascending (kNone 4th for a
+    // triangle).
+    template <class Fn>
+    void cell_face_keys(std::uint32_t c, Fn&& fn) const {
+        const auto ns = nodes(c);
+        const auto t = mesh_.cell_type[CellId(c)];
+        std::uint32_t k[4];
+        if (t == CellType::tet) {
+            // corners sorted once; local face f is the one without corner 3 - f
+            std::uint32_t s[4] = {ns[0].value, ns[1].value, ns[2].value, ns[3].value};
+            std::uint32_t local[4] = {0, 1, 2, 3};
+            for (int i = 1; i < 4; ++i)
+                for (int j = i; j > 0 && s[j] < s[j - 1]; --j) std::swap(s[j], s[j - 1]), std::swap(local[j], local[j - 1]);
+            k[3] = kNone;
+            for (int p = 0; p < 4; ++p) {  // p: position of the left-out corner
+                for (int i = 0, o = 0; i < 4; ++i)
+                    if (i != p) k[o++] = s[i];
+                fn(k, 3 - local[p]);
             }
+            return;
         }
-        for (std::uint32_t f = 0; f < mesh_.num_facets(); ++f) {
-            auto ns = mesh_.facet_nodes[FacetId(f)];
-            FaceRecord r;
-            for (std::size_t i = 0; i < ns.size(); ++i) r.k[i] = ns[i].value;
-            sort4(r.k, int(ns.size()));
-            r.owner = kFacetBit | f;
-            records_.push_back(r);
+        const auto lf = local_faces(t);
+        for (std::uint32_t f = 0; f < lf.size(); ++f) {
+            for (int i = 0; i < lf[f].n; ++i) k[i] = ns[lf[f].c[i]].value;
+            sort4(k, lf[f].n);
+            fn(k, f);
         }
-        std::sort(records_.begin(), records_.end(), record_less);
+    }
+
+    // Buckets every face key of the kept cells and the facets by its smallest corner: a count per
+    // node, then a scatter, both in chunks of cells (the last one also takes the facets); each
+    // bucket then holds its keys in owner order, whatever the chunks.
+    void build_records(const std::vector<char>& dropped) {
+        const std::size_t np = mesh_.points.size(), nc = mesh_.num_cells();
+        auto each_key = [&](std::size_t begin, std::size_t end, auto&& fn) {
+            for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c)
+                if (!dropped[c]) cell_face_keys(c, [&](const std::uint32_t* k, std::uint32_t f) { fn(k, c * 8 + f); });
+            if (end != nc) return;
+            for (std::uint32_t f = 0; f < mesh_.num_facets(); ++f) {
+                auto ns = mesh_.facet_nodes[FacetId(f)];
+                std::uint32_t k[4];
+                for (std::size_t i = 0; i < ns.size(); ++i) k[i] = ns[i].value;
+                sort4(k, int(ns.size()));
+                fn(k, kFacetBit | f);
+            }
+        };
+        std::vector<std::vector<std::uint32_t>> next(threads_);  // per chunk and node: count, then next slot
+        const unsigned chunks = detail::for_chunks(threads_, nc, kMinCells, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            auto& count = next[chunk];
+            count.assign(np, 0);
+            each_key(begin, end, [&](const std::uint32_t* k, std::uint32_t) { ++count[k[0]]; });
+        });
+        bucket_.resize(np + 1);
+        std::uint32_t at = 0;  // under 2^32: validate() bounds the cells and facets
+        for (std::size_t v = 0; v < np; ++v) {
+            bucket_[v] = at;
+            for (unsigned chunk = 0; chunk < chunks; ++chunk) at += std::exchange(next[chunk][v], at);
+        }
+        bucket_[np] = at;
+        entries_.reset();
+        entries_ = io::uninitialized_huge<Entry>(at);
+        detail::for_chunks(threads_, nc, kMinCells, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            auto& slot = next[chunk];
+            Entry* entries = entries_.get();
+            each_key(begin, end, [&](const std::uint32_t* k, std::uint32_t owner) {
+                entries[slot[k[0]]++] = {k[1], k[2], k[3], owner};
+            });
+        });
     }
 
     bool duplicates(std::uint32_t a, std::uint32_t b) const {
+        if (cell_info_[a].hash != cell_info_[b].hash) return false;
         if (mesh_.cell_type[CellId(a)] != mesh_.cell_type[CellId(b)]) return false;
         auto na = nodes(a), nb = nodes(b);
         std::uint64_t sa = 0, sb = 0;
@@ -252,61 +348,116 @@ private:
         return x == y;
     }
 
-    // Classifies every group of equal keys. Returns true when duplicated cells were seen (the
-    // caller drops them and scans again); throws on faces shared by 3+ cells.
-    bool scan_groups() {
-        faces_.clear();
-        interior_.clear();
-        auto& r = out_.report;
-        r.unmatched_facets = r.matched_facets = r.repeated_facets = r.interior_faces = 0;
-        r.overshared_faces = 0;
-        std::vector<std::uint32_t> unmatched;
-        std::vector<std::string> overshared;
-        std::vector<std::uint32_t> repeated_facets;
+    // What the scan of one range of buckets finds, in key order.
+    struct Scan {
+        std::vector<SurfaceFace> faces;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> interior;
+        std::vector<std::uint32_t> unmatched, repeated_facets;
+        std::vector<std::string> overshared;  // the first kMaxListed
+        std::uint64_t matched = 0, interior_faces = 0, overshared_faces = 0;
         bool saw_duplicates = false;
-        const std::size_t n = records_.size();
-        for (std::size_t i = 0; i < n;) {
-            std::size_t j = i + 1;
-            while (j < n && same_key(records_[j], records_[i])) ++j;
-            std::size_t cells = 0;
-            while (i + cells < j && !(records_[i + cells].owner & kFacetBit)) ++cells;
-            const std::size_t facets = j - i - cells;
-            const std::uint32_t facet = facets ? (records_[i + cells].owner & ~kFacetBit) : kNone;
-            if (cells > 0 && facets > 1) {
-                r.repeated_facets += facets - 1;
-                for (std::size_t k = i + cells + 1; k < j; ++k) repeated_facets.push_back(records_[k].owner & ~kFacetBit);
-            }
-            if (cells > 0 && facets > 0) ++r.matched_facets;
-            if (cells == 0) {
-                r.unmatched_facets += facets;
-                for (std::size_t k = i; k < j; ++k) unmatched.push_back(records_[k].owner & ~kFacetBit);
-            } else if (cells == 1) {
-                faces_.push_back({records_[i].owner, kNone, facet, std::uint32_t(i)});
-            } else if (cells == 2) {
-                std::uint32_t a = records_[i].owner / 8, b = records_[i + 1].owner / 8;
-                if (duplicates(a, b)) saw_duplicates = true;
-                if (cell_tag(a) != cell_tag(b) || facet != kNone)
-                    faces_.push_back({records_[i].owner, records_[i + 1].owner, facet, std::uint32_t(i)});
-                else {
-                    interior_.push_back({a, b});
-                    r.interior_faces += records_[i].k[3] == kNone ? 1 : 2;
+    };
+
+    // Sorts the buckets of nodes [V0, V1) and classifies their groups of equal keys; the cells across
+    // interior faces are united in UF when given (else listed in OUT.interior: the roots of a union-
+    // find do not depend on the order of the unions).
+    void scan_buckets(std::size_t v0, std::size_t v1, Scan& out, UnionFind* uf) const {
+        Entry* const entries = entries_.get();
+        const CellInfo* const info = cell_info_.get();
+        if (!uf) io::reserve_huge(out.interior, (bucket_[v1] - bucket_[v0]) / 2);
+        for (std::size_t v = v0; v < v1; ++v) {
+            const std::size_t n = bucket_[v + 1];
+            // the next bucket's cells, to the cache (they are read in random order)
+            if (v + 1 < v1)
+                for (std::size_t x = n, e = bucket_[v + 2]; x < e; ++x)
+                    if (!(entries[x].owner & kFacetBit)) {
+                        __builtin_prefetch(info + entries[x].owner / 8);
+                        if (uf) __builtin_prefetch(uf->parent.data() + entries[x].owner / 8);
+                    }
+            sort_bucket(entries + bucket_[v], entries + n);
+            for (std::size_t i = bucket_[v]; i < n;) {
+                std::size_t j = i + 1;
+                while (j < n && same_key(entries[j], entries[i])) ++j;
+                std::size_t cells = 0;
+                while (i + cells < j && !(entries[i + cells].owner & kFacetBit)) ++cells;
+                const std::size_t facets = j - i - cells;
+                const std::uint32_t facet = facets ? (entries[i + cells].owner & ~kFacetBit) : kNone;
+                if (cells > 0 && facets > 1)
+                    for (std::size_t k = i + cells + 1; k < j; ++k) out.repeated_facets.push_back(entries[k].owner & ~kFacetBit);
+                if (cells > 0 && facets > 0) ++out.matched;
+                const auto k0 = static_cast<std::uint32_t>(v);
+                if (cells == 0) {
+                    for (std::size_t k = i; k < j; ++k) out.unmatched.push_back(entries[k].owner & ~kFacetBit);
+                } else if (cells == 1) {
+                    out.faces.push_back({entries[i].owner, kNone, facet, k0, std::uint32_t(i)});
+                } else if (cells == 2) {
+                    std::uint32_t a = entries[i].owner / 8, b = entries[i + 1].owner / 8;
+                    if (duplicates(a, b)) out.saw_duplicates = true;
+                    if (info[a].tag != info[b].tag || facet != kNone)
+                        out.faces.push_back({entries[i].owner, entries[i + 1].owner, facet, k0, std::uint32_t(i)});
+                    else {
+                        if (uf) uf->unite(a, b);
+                        else out.interior.push_back({a, b});
+                        out.interior_faces += entries[i].k3 == kNone ? 1 : 2;
+                    }
+                } else {
+                    for (std::size_t x = i; x < i + cells; ++x)
+                        for (std::size_t y = i; y < x; ++y)
+                            if (duplicates(entries[x].owner / 8, entries[y].owner / 8)) out.saw_duplicates = true;
+                    ++out.overshared_faces;
+                    if (out.overshared.size() < kMaxListed) {
+                        std::string s = "cells";
+                        for (std::size_t x = i; x < i + cells; ++x) (s += ' ') += std::to_string(entries[x].owner / 8);
+                        s += " (nodes " + std::to_string(k0);
+                        for (std::uint32_t k : {entries[i].k1, entries[i].k2, entries[i].k3})
+                            if (k != kNone) (s += ' ') += std::to_string(k);
+                        out.overshared.push_back(s + ")");
+                    }
                 }
-            } else {
-                for (std::size_t x = i; x < i + cells; ++x)
-                    for (std::size_t y = i; y < x; ++y)
-                        if (duplicates(records_[x].owner / 8, records_[y].owner / 8)) saw_duplicates = true;
-                ++r.overshared_faces;
-                if (overshared.size() < kMaxListed) {
-                    std::string s = "cells";
-                    for (std::size_t x = i; x < i + cells; ++x) (s += ' ') += std::to_string(records_[x].owner / 8);
-                    s += " (nodes";
-                    for (int k = 0; k < 4 && records_[i].k[k] != kNone; ++k) (s += ' ') += std::to_string(records_[i].k[k]);
-                    overshared.push_back(s + ")");
-                }
+                i = j;
             }
-            i = j;
         }
-        if (saw_duplicates) return true;
+    }
+
+    // Classifies every group of equal keys, the buckets in chunks of about equal key counts whose
+    // findings are joined in order. Returns true when duplicated cells were seen (the caller drops
+    // them and scans again); throws on faces shared by 3+ cells.
+    bool scan_groups() {
+        const std::size_t np = mesh_.points.size(), total = bucket_[np];
+        auto node_at = [&](std::size_t key) {  // first node whose bucket starts at or after KEY
+            return key == total ? np : std::size_t(std::lower_bound(bucket_.begin(), bucket_.end(), key) - bucket_.begin());
+        };
+        std::vector<Scan> parts(threads_);
+        regions_ = UnionFind(mesh_.num_cells());
+        const unsigned chunks = detail::for_chunks(threads_, total, kMinKeys, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            scan_buckets(node_at(begin), node_at(end), parts[chunk], chunk == 0 ? &regions_ : nullptr);
+        });
+        Scan all = std::move(parts[0]);
+        for (unsigned k = 1; k < chunks; ++k) {
+            Scan& p = parts[k];
+            all.faces.insert(all.faces.end(), p.faces.begin(), p.faces.end());
+            for (auto [a, b] : p.interior) regions_.unite(a, b);
+            all.unmatched.insert(all.unmatched.end(), p.unmatched.begin(), p.unmatched.end());
+            all.repeated_facets.insert(all.repeated_facets.end(), p.repeated_facets.begin(), p.repeated_facets.end());
+            for (auto& s : p.overshared)
+                if (all.overshared.size() < kMaxListed) all.overshared.push_back(std::move(s));
+            all.matched += p.matched;
+            all.interior_faces += p.interior_faces;
+            all.overshared_faces += p.overshared_faces;
+            all.saw_duplicates = all.saw_duplicates || p.saw_duplicates;
+            p = Scan();
+        }
+        faces_ = std::move(all.faces);
+        auto& r = out_.report;
+        r.unmatched_facets = all.unmatched.size();
+        r.matched_facets = all.matched;
+        r.repeated_facets = all.repeated_facets.size();
+        r.interior_faces = all.interior_faces;
+        r.overshared_faces = all.overshared_faces;
+        const auto& unmatched = all.unmatched;
+        const auto& overshared = all.overshared;
+        auto& repeated_facets = all.repeated_facets;
+        if (all.saw_duplicates) return true;
         if (r.overshared_faces) {
             std::string s = std::to_string(r.overshared_faces) + " faces are shared by 3 or more cells, so the regions "
                             "around them are undefined (ids from 0, in input order): ";
@@ -372,8 +523,7 @@ private:
 
     void make_regions(const std::vector<char>& dropped) {
         const auto nc = static_cast<std::uint32_t>(mesh_.num_cells());
-        UnionFind uf(nc);
-        for (auto [a, b] : interior_) uf.unite(a, b);
+        UnionFind& uf = regions_;
         std::vector<std::uint32_t> root_region(nc, kNone);
         out_.cell_region.resize(nc);
         for (std::uint32_t c = 0; c < nc; ++c) {
@@ -403,8 +553,9 @@ private:
         const auto np = mesh_.points.size();
         std::vector<std::uint32_t> new_id(np, kNone);
         for (const auto& f : faces_) {
-            const auto& k = records_[f.key_index].k;
-            for (int i = 0; i < 4 && k[i] != kNone; ++i) new_id[k[i]] = 0;
+            const Entry& e = entries_[f.index];
+            new_id[f.k0] = new_id[e.k1] = new_id[e.k2] = 0;
+            if (e.k3 != kNone) new_id[e.k3] = 0;
         }
         auto& s = out_.surface;
         for (std::uint32_t v = 0; v < np; ++v)
@@ -545,6 +696,8 @@ private:
 
 }  // namespace
 
-VolumeBoundary extract_boundary(const VolumeMesh& mesh) { return Extractor(mesh).run(); }
+VolumeBoundary extract_boundary(const VolumeMesh& mesh) { return Extractor(mesh, 1).run(); }
+
+VolumeBoundary extract_boundary(const VolumeMesh& mesh, unsigned threads) { return Extractor(mesh, threads).run(); }
 
 }  // namespace meshbrep

@@ -56,6 +56,13 @@ double cell_volume(const VolumeMesh& m, std::uint32_t c, double& extent) {
         const double w[3] = {pd[0] - o[0], pd[1] - o[1], pd[2] - o[2]};
         six += u[0] * (v[1] * w[2] - v[2] * w[1]) + u[1] * (v[2] * w[0] - v[0] * w[2]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
     };
+    if (m.cell_type[CellId(c)] == CellType::tet) {
+        // the three faces through the first node add exact zeros (their first vector is 0): the
+        // same sum from the opposite face alone, unless a coordinate is not finite
+        tet(ns[1], ns[2], ns[3]);
+        if (std::isfinite(six)) return six / 6.0;
+        six = 0;
+    }
     for (const LocalFace& f : local_faces(m.cell_type[CellId(c)])) {
         if (f.n == 3) {
             tet(ns[f.c[0]], ns[f.c[1]], ns[f.c[2]]);

@@ -37,6 +37,8 @@ struct VolumeBoundary {
     BoundaryReport report;
 };
 
-VolumeBoundary extract_boundary(const VolumeMesh& mesh);
+VolumeBoundary extract_boundary(const VolumeMesh& mesh);  // on one thread
+// On THREADS threads (0: every core, as ExtractOptions::threads); the result is the same for any count.
+VolumeBoundary extract_boundary(const VolumeMesh& mesh, unsigned threads);
 
 }  // namespace meshbrep
