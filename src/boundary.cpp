@@ -41,7 +41,7 @@ struct Entry {
 
 bool same_key(const Entry& a, const Entry& b) { return a.k1 == b.k1 && a.k2 == b.k2 && a.k3 == b.k3; }
 
-bool entry_less(const Entry& a, const Entry& b) {
+inline bool entry_less(const Entry& a, const Entry& b) {
     const std::uint64_t x = std::uint64_t(a.k1) << 32 | a.k2, y = std::uint64_t(b.k1) << 32 | b.k2;
     if (x != y) return x < y;
     return (std::uint64_t(a.k3) << 32 | a.owner) < (std::uint64_t(b.k3) << 32 | b.owner);
@@ -50,7 +50,7 @@ bool entry_less(const Entry& a, const Entry& b) {
 // Sorts one bucket (owners are distinct: the order is unique). Buckets hold a few dozen keys.
 void sort_bucket(Entry* begin, Entry* end) {
     if (end - begin > 32) {
-        std::sort(begin, end, entry_less);
+        std::sort(begin, end, [](const Entry& a, const Entry& b) { return entry_less(a, b); });
         return;
     }
     for (Entry* i = begin + 1; i < end; ++i) {
@@ -566,6 +566,9 @@ private:
             }
         const bool tagged = mesh_.num_facets() > 0;
         s.tag_names = mesh_.surface_names;
+        s.triangles.reserve(faces_.size());  // one each, two for a quad
+        s.sides.reserve(faces_.size());
+        if (tagged) s.surface_tag.reserve(faces_.size());
         auto& r = out_.report;
         for (const auto& f : faces_) {
             std::uint32_t c1 = f.first / 8, c2 = f.second == kNone ? kNone : f.second / 8;
@@ -651,20 +654,35 @@ private:
     // them: the boundary of any set of cells is closed.) O(sum of squared surface MV degrees).
     void check_conformity() {
         const auto& s = out_.surface;
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // both directions, for adjacency
-        edges.reserve(6 * s.num_triangles());
+        // both directions, for adjacency, sorted and unique: bucketed by their first vertex (a
+        // counting sort), then each row sorted
+        const std::size_t nv = s.num_vertices();
+        std::vector<std::uint32_t> first(nv + 1, 0);
         for (const auto& tri : s.triangles)
-            for (int k = 0; k < 3; ++k) {
-                auto a = tri[k].value, b = tri[(k + 1) % 3].value;
-                edges.push_back({a, b});
-                edges.push_back({b, a});
-            }
-        std::sort(edges.begin(), edges.end());
-        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+            for (int k = 0; k < 3; ++k) ++first[tri[k].value + 1], ++first[tri[(k + 1) % 3].value + 1];
+        for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> edges(first[nv]);
+        {
+            std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+            for (const auto& tri : s.triangles)
+                for (int k = 0; k < 3; ++k) {
+                    auto a = tri[k].value, b = tri[(k + 1) % 3].value;
+                    edges[next[a]++] = {a, b};
+                    edges[next[b]++] = {b, a};
+                }
+        }
+        std::size_t kept = 0;
+        for (std::size_t v = 0; v < nv; ++v) {
+            const auto lo = edges.begin() + first[v], hi = edges.begin() + first[v + 1];
+            std::sort(lo, hi);
+            const std::size_t row = kept;
+            first[v] = static_cast<std::uint32_t>(row);
+            for (auto e = lo; e != hi; ++e)
+                if (kept == row || *e != edges[kept - 1]) edges[kept++] = *e;
+        }
+        first[nv] = static_cast<std::uint32_t>(kept);
+        edges.resize(kept);
         std::vector<std::uint32_t> hanging;
-        std::vector<std::uint32_t> first(s.num_vertices() + 1, 0);
-        for (const auto& e : edges) ++first[e.first + 1];
-        for (std::size_t v = 0; v < s.num_vertices(); ++v) first[v + 1] += first[v];
         auto is_neighbour = [&](std::uint32_t a, std::uint32_t b) {
             auto lo = edges.begin() + first[a], hi = edges.begin() + first[a + 1];
             return std::binary_search(lo, hi, std::pair{a, b});

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "meshbrep/boundary.hpp"
 #include "meshbrep/errors.hpp"
@@ -351,4 +353,76 @@ TEST_CASE("a cell whose node count does not fit its kind is refused", "[boundary
     VolumeMesh m = one_tet();
     m.cell_type[CellId(0)] = CellType::hex;
     CHECK_THROWS_AS(extract_boundary(m), InvalidInput);
+}
+
+namespace {
+
+void check_same(const VolumeBoundary& a, const VolumeBoundary& b) {
+    CHECK(a.surface.points == b.surface.points);
+    CHECK(a.surface.triangles == b.surface.triangles);
+    CHECK(a.surface.sides == b.surface.sides);
+    CHECK(a.surface.surface_tag == b.surface.surface_tag);
+    CHECK(a.cell_region == b.cell_region);
+    CHECK(a.region_tag == b.region_tag);
+    CHECK(a.region_volume == b.region_volume);  // the same sums in the same order: exactly equal
+    const auto &x = a.report, &y = b.report;
+    CHECK(std::vector<std::uint64_t>{x.cells, x.boundary_faces, x.interface_faces, x.sheet_faces, x.inverted_cells,
+                                     x.degenerate_cells, x.duplicate_cells, x.unused_nodes, x.overshared_faces,
+                                     x.unmatched_facets, x.interior_faces, x.matched_facets, x.repeated_facets,
+                                     x.hanging_nodes} ==
+          std::vector<std::uint64_t>{y.cells, y.boundary_faces, y.interface_faces, y.sheet_faces, y.inverted_cells,
+                                     y.degenerate_cells, y.duplicate_cells, y.unused_nodes, y.overshared_faces,
+                                     y.unmatched_facets, y.interior_faces, y.matched_facets, y.repeated_facets,
+                                     y.hanging_nodes});
+    CHECK(x.dropped_cells == y.dropped_cells);
+    CHECK(x.notes == y.notes);
+}
+
+}  // namespace
+
+// 24 x 24 x 12 cubes, 6 tets each (41472 cells, 165888 cell faces: more than two chunks of cells
+// and of face keys, so 2 and 3 threads really split every threaded step), half of them inverted, an
+// inclusion of tag 2, tagged facets on the interface, inside a region (sheets), matching no face
+// and repeated, duplicated cells in the first and the last chunk, an unused node: the same result,
+// notes included, for 1, 2 and 3 threads.
+TEST_CASE("extract_boundary gives the same result for any thread count", "[boundary][threads]") {
+    const Grid g{24, 24, 12};
+    auto m = test::tet_block(g, [](int i, int j, int k) { return i >= 4 && i < 20 && j >= 4 && j < 20 && k >= 3 && k < 9 ? 2 : 1; }, true);
+    REQUIRE(m.num_cells() == 41472);
+    auto face = [&](std::uint32_t c) {  // face {1, 2, 3} of tet c
+        auto ns = m.cell_nodes[CellId(c)];
+        return std::vector<std::uint32_t>{ns[1].value, ns[2].value, ns[3].value};
+    };
+    for (std::uint32_t c = 0; c < m.num_cells(); c += 997) add_facet(m, face(c), 10 + Tag(c % 3));
+    add_facet(m, face(997 * 20), 4);  // repeats one of the above
+    add_facet(m, {g.node(0, 0, 0), g.node(24, 0, 0), g.node(0, 24, 12)}, 5);  // no cell face
+    for (std::uint32_t c : {3u, 40000u}) {
+        auto ns = m.cell_nodes[CellId(c)];
+        add_cell(m, CellType::tet, {ns[0].value, ns[1].value, ns[2].value, ns[3].value}, m.cell_tag[CellId(c)]);
+    }
+    m.points.push_back({-5, -5, -5});
+    const auto one = extract_boundary(m, 1);
+    CHECK(one.report.duplicate_cells == 2);
+    CHECK(one.report.unused_nodes == 1);
+    CHECK(one.report.unmatched_facets == 1);
+    CHECK(one.report.repeated_facets >= 1);
+    CHECK(one.report.sheet_faces > 0);
+    CHECK(one.report.interface_faces > 0);
+    CHECK(one.report.inverted_cells > 0);
+    CHECK(one.region_tag.size() == 2);
+    check_same(one, extract_boundary(m));
+    check_same(one, extract_boundary(m, 2));
+    check_same(one, extract_boundary(m, 3));
+    // an interior face given a third cell, in the last chunk: the same message
+    add_cell(m, CellType::tet, {face(30000)[0], face(30000)[1], face(30000)[2], std::uint32_t(m.points.size() - 1)}, 1);
+    std::string message[2];
+    for (unsigned t : {1u, 2u}) {
+        try {
+            extract_boundary(m, t);
+        } catch (const InvalidInput& e) {
+            message[t - 1] = e.what();
+        }
+    }
+    CHECK(message[0].find("shared by 3 or more cells") != std::string::npos);
+    CHECK(message[0] == message[1]);
 }

@@ -24,3 +24,7 @@ add_test(NAME test_volume_bad_three_on_a_face
     sh ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/volume-brep/bad_three_tets_on_a_face.msh
     ${CMAKE_CURRENT_BINARY_DIR}/volume-bad-three.err)
 meshbrep_add_test(test_parallel test_parallel.cpp)
+# The same bytes out for 1 and 2 threads (issue 8), on meshes that the threaded stages really split.
+add_test(NAME test_volume_threads_identical
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/volume_threads.sh ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data
+    ${CMAKE_CURRENT_BINARY_DIR}/volume_threads)
