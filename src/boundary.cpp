@@ -6,6 +6,7 @@
 #include "meshbrep/boundary.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -45,6 +46,31 @@ inline bool entry_less(const Entry& a, const Entry& b) {
     const std::uint64_t x = std::uint64_t(a.k1) << 32 | a.k2, y = std::uint64_t(b.k1) << 32 | b.k2;
     if (x != y) return x < y;
     return (std::uint64_t(a.k3) << 32 | a.owner) < (std::uint64_t(b.k3) << 32 | b.owner);
+}
+
+// Unites the sets of A and B in the union-find PARENT (union_find.hpp) while other threads do the
+// same: a root is linked under a smaller root by compare-and-swap, paths are halved the same way.
+// A parent is never larger than its child, so the sets end as the connected components, each
+// rooted at its smallest member, whatever the interleaving.
+void unite_concurrently(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+    auto at = [&](std::uint32_t x) { return std::atomic_ref<std::uint32_t>(parent[x]); };
+    auto find = [&](std::uint32_t x) {
+        for (;;) {
+            std::uint32_t p = at(x).load(std::memory_order_relaxed);
+            if (p == x) return x;
+            const std::uint32_t g = at(p).load(std::memory_order_relaxed);
+            if (g != p) at(x).compare_exchange_weak(p, g, std::memory_order_relaxed);
+            x = g;
+        }
+    };
+    for (;;) {
+        a = find(a);
+        b = find(b);
+        if (a == b) return;
+        if (a < b) std::swap(a, b);
+        std::uint32_t root = a;
+        if (at(a).compare_exchange_strong(root, b, std::memory_order_relaxed)) return;
+    }
 }
 
 // Sorts one bucket (owners are distinct: the order is unique). Buckets hold a few dozen keys.
@@ -182,6 +208,12 @@ private:
         }
     }
 
+    // The corner points of cell C to the cache: cells are visited in order, their corners at random.
+    static constexpr std::uint32_t kAhead = 16;
+    void prefetch_points(std::uint32_t c) const {
+        for (auto v : nodes(c)) __builtin_prefetch(&point(v));
+    }
+
     Point centroid(std::uint32_t c) const {
         Point p{0, 0, 0};
         auto ns = nodes(c);
@@ -231,6 +263,7 @@ private:
             auto& inverted = bad[2 * chunk];
             auto& degenerate = bad[2 * chunk + 1];
             for (auto c = static_cast<std::uint32_t>(begin); c < end; ++c) {
+                if (c + kAhead < end) prefetch_points(c + kAhead);
                 double v = signed_volume(c);
                 cell_volume_[c] = v;
                 // degenerate: volume negligible against the cube of the cell's extent
@@ -351,7 +384,6 @@ private:
     // What the scan of one range of buckets finds, in key order.
     struct Scan {
         std::vector<SurfaceFace> faces;
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> interior;
         std::vector<std::uint32_t> unmatched, repeated_facets;
         std::vector<std::string> overshared;  // the first kMaxListed
         std::uint64_t matched = 0, interior_faces = 0, overshared_faces = 0;
@@ -359,12 +391,11 @@ private:
     };
 
     // Sorts the buckets of nodes [V0, V1) and classifies their groups of equal keys; the cells across
-    // interior faces are united in UF when given (else listed in OUT.interior: the roots of a union-
-    // find do not depend on the order of the unions).
-    void scan_buckets(std::size_t v0, std::size_t v1, Scan& out, UnionFind* uf) const {
+    // interior faces are united in UF, CONCURRENT when other chunks unite at the same time (the sets
+    // end as the same components, rooted at their smallest cells, in any order of the unions).
+    void scan_buckets(std::size_t v0, std::size_t v1, Scan& out, UnionFind* uf, bool concurrent) const {
         Entry* const entries = entries_.get();
         const CellInfo* const info = cell_info_.get();
-        if (!uf) io::reserve_huge(out.interior, (bucket_[v1] - bucket_[v0]) / 2);
         for (std::size_t v = v0; v < v1; ++v) {
             const std::size_t n = bucket_[v + 1];
             // the next bucket's cells, to the cache (they are read in random order)
@@ -372,7 +403,7 @@ private:
                 for (std::size_t x = n, e = bucket_[v + 2]; x < e; ++x)
                     if (!(entries[x].owner & kFacetBit)) {
                         __builtin_prefetch(info + entries[x].owner / 8);
-                        if (uf) __builtin_prefetch(uf->parent.data() + entries[x].owner / 8);
+                        __builtin_prefetch(uf->parent.data() + entries[x].owner / 8);
                     }
             sort_bucket(entries + bucket_[v], entries + n);
             for (std::size_t i = bucket_[v]; i < n;) {
@@ -396,8 +427,8 @@ private:
                     if (info[a].tag != info[b].tag || facet != kNone)
                         out.faces.push_back({entries[i].owner, entries[i + 1].owner, facet, k0, std::uint32_t(i)});
                     else {
-                        if (uf) uf->unite(a, b);
-                        else out.interior.push_back({a, b});
+                        if (concurrent) unite_concurrently(uf->parent, a, b);
+                        else uf->unite(a, b);
                         out.interior_faces += entries[i].k3 == kNone ? 1 : 2;
                     }
                 } else {
@@ -430,13 +461,12 @@ private:
         std::vector<Scan> parts(threads_);
         regions_ = UnionFind(mesh_.num_cells());
         const unsigned chunks = detail::for_chunks(threads_, total, kMinKeys, [&](unsigned chunk, std::size_t begin, std::size_t end) {
-            scan_buckets(node_at(begin), node_at(end), parts[chunk], chunk == 0 ? &regions_ : nullptr);
+            scan_buckets(node_at(begin), node_at(end), parts[chunk], &regions_, threads_ > 1);
         });
         Scan all = std::move(parts[0]);
         for (unsigned k = 1; k < chunks; ++k) {
             Scan& p = parts[k];
             all.faces.insert(all.faces.end(), p.faces.begin(), p.faces.end());
-            for (auto [a, b] : p.interior) regions_.unite(a, b);
             all.unmatched.insert(all.unmatched.end(), p.unmatched.begin(), p.unmatched.end());
             all.repeated_facets.insert(all.repeated_facets.end(), p.repeated_facets.begin(), p.repeated_facets.end());
             for (auto& s : p.overshared)

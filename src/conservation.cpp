@@ -183,7 +183,10 @@ Conservation check_conservation(const VolumeMesh& mesh, const BoundaryReport& b,
     std::vector<std::uint64_t> count(ntr, 0);
     std::uint64_t bad_tag = 0, no_region = 0;
     double extents = 0;
+    constexpr std::uint32_t ahead = 16;  // cells visited in order, their corners at random: prefetch
     for (std::uint32_t i = 0; i < nc; ++i) {
+        if (i + ahead < nc)
+            for (auto v : mesh.cell_nodes[CellId(i + ahead)]) __builtin_prefetch(&mesh.points[v]);
         const RegionId r = cell_region[CellId(i)];
         if (!r.valid() || r.value >= ntr) {
             if (no_region++ < 3) problem(report, "cell " + s(i) + " is in no TR");
