@@ -1,7 +1,8 @@
 // Speed of the volume front end against its floor (issue 4): read a volume mesh, then (a) the bare
 // floor: key every cell face by its sorted corners and sort the keys; (b) extract_boundary.
-// Usage: meshbrep_bench_volume MESH [repeats] [--floor-only]. Prints seconds and the counts;
-// --floor-only skips extract_boundary (scripts/bench: the floor's own time and peak memory).
+// Usage: meshbrep_bench_volume MESH [repeats] [--floor-only | --threads N]. Prints seconds and the
+// counts; --floor-only skips extract_boundary (scripts/bench: the floor's own time and peak memory);
+// --threads N runs extract_boundary on N threads (default 1; the floor is always one thread).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -55,11 +56,12 @@ static std::size_t sort_face_keys(const VolumeMesh& m) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: %s MESH [repeats] [--floor-only]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s MESH [repeats] [--floor-only | --threads N]\n", argv[0]);
         return 2;
     }
     int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
     const bool floor_only = argc > 3 && std::string_view(argv[3]) == "--floor-only";
+    const unsigned threads = argc > 4 && std::string_view(argv[3]) == "--threads" ? unsigned(std::atoi(argv[4])) : 1;
     auto t0 = Clock::now();
     MeshInput in = read_mesh(argv[1]);
     double read = since(t0);
@@ -77,7 +79,7 @@ int main(int argc, char** argv) {
         floor = std::min(floor, since(t0));
         if (floor_only) continue;
         t0 = Clock::now();
-        vb = extract_boundary(m);
+        vb = extract_boundary(m, threads);
         extract = std::min(extract, since(t0));
     }
     std::printf("%s: %zu nodes, %zu cells, %zu facets\n", argv[1], m.points.size(), m.num_cells(), m.num_facets());
@@ -86,8 +88,8 @@ int main(int argc, char** argv) {
                     read, floor, single, read + floor);
         return 0;
     }
-    std::printf("read %.3f s; sort face keys %.3f s (%zu unshared tet faces); extract_boundary %.3f s\n", read, floor,
-                single, extract);
+    std::printf("read %.3f s; sort face keys %.3f s (%zu unshared tet faces); extract_boundary %.3f s (%u threads)\n",
+                read, floor, single, extract, threads);
     std::printf("floor (read + sort) %.3f s, read + extract_boundary %.3f s: ratio %.2f\n", read + floor,
                 read + extract, (read + extract) / (read + floor));
     const auto& rep = vb.report;

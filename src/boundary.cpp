@@ -459,7 +459,10 @@ private:
             return key == total ? np : std::size_t(std::lower_bound(bucket_.begin(), bucket_.end(), key) - bucket_.begin());
         };
         std::vector<Scan> parts(threads_);
-        regions_ = UnionFind(mesh_.num_cells());
+        regions_.parent.clear();  // UnionFind(nc), on huge pages (it is read at random)
+        io::reserve_huge(regions_.parent, mesh_.num_cells());
+        regions_.parent.resize(mesh_.num_cells());
+        std::iota(regions_.parent.begin(), regions_.parent.end(), 0u);
         const unsigned chunks = detail::for_chunks(threads_, total, kMinKeys, [&](unsigned chunk, std::size_t begin, std::size_t end) {
             scan_buckets(node_at(begin), node_at(end), parts[chunk], &regions_, threads_ > 1);
         });
@@ -553,20 +556,21 @@ private:
 
     void make_regions(const std::vector<char>& dropped) {
         const auto nc = static_cast<std::uint32_t>(mesh_.num_cells());
-        UnionFind& uf = regions_;
-        std::vector<std::uint32_t> root_region(nc, kNone);
+        // A parent is never larger than its cell, and a set's root is its smallest cell: in cell order
+        // each cell's parent has its root already, and the first cell of each TR is its root.
+        std::uint32_t* const parent = regions_.parent.data();
         out_.cell_region.resize(nc);
         for (std::uint32_t c = 0; c < nc; ++c) {
+            const std::uint32_t root = parent[c] = parent[parent[c]];
             if (dropped[c]) continue;
-            std::uint32_t root = uf.find(c);
-            if (root_region[root] == kNone) {
-                root_region[root] = static_cast<std::uint32_t>(out_.region_tag.size());
+            if (root == c) {
+                out_.cell_region[CellId(c)] = out_.region_tag.next_id();
                 out_.region_tag.push_back(cell_tag(c));
                 out_.region_volume.push_back(0.0);
+            } else {
+                out_.cell_region[CellId(c)] = out_.cell_region[CellId(root)];
             }
-            RegionId r(root_region[root]);
-            out_.cell_region[CellId(c)] = r;
-            out_.region_volume[r] += std::abs(cell_volume_[c]);
+            out_.region_volume[out_.cell_region[CellId(c)]] += std::abs(cell_volume_[c]);
         }
         if (!out_.report.duplicate_cells) return;
         // a dropped copy gets the region of the kept cell with its nodes
