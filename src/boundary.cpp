@@ -6,6 +6,7 @@
 #include "meshbrep/boundary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -31,6 +32,7 @@ constexpr std::size_t kMaxListed = 8;            // element ids listed in one no
 // matched.
 constexpr std::size_t kMinCells = 1 << 14;
 constexpr std::size_t kMinKeys = 1 << 16;
+constexpr std::size_t kMinFaces = 1 << 11;  // surface faces oriented and written (~1 ms)
 
 // A cell face or a tagged facet in the bucket of its smallest corner id k0: its other corner ids,
 // ascending (a triangle has kNone as k3), and its owner (cell * 8 + local face, or kFacetBit | facet
@@ -600,32 +602,43 @@ private:
             }
         const bool tagged = mesh_.num_facets() > 0;
         s.tag_names = mesh_.surface_names;
-        s.triangles.reserve(faces_.size());  // one each, two for a quad
-        s.sides.reserve(faces_.size());
-        if (tagged) s.surface_tag.reserve(faces_.size());
+        // the first MF of each face (a triangle gives one, a quad two), then the faces in chunks
+        const std::size_t nf = faces_.size();
+        std::vector<std::uint32_t> first(nf + 1, 0);
+        for (std::size_t i = 0; i < nf; ++i) first[i + 1] = first[i] + (entries_[faces_[i].index].k3 == kNone ? 1 : 2);
+        s.triangles.resize(first[nf]);
+        s.sides.resize(first[nf]);
+        if (tagged) s.surface_tag.resize(first[nf]);
+        std::vector<std::array<std::uint64_t, 3>> counts(threads_, {0, 0, 0});  // boundary, interface, sheet
+        const unsigned chunks = detail::for_chunks(threads_, nf, kMinFaces, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                const SurfaceFace& f = faces_[i];
+                std::uint32_t c1 = f.first / 8, c2 = f.second == kNone ? kNone : f.second / 8;
+                RegionId r1 = out_.cell_region[CellId(c1)];
+                RegionId r2 = c2 == kNone ? RegionId() : out_.cell_region[CellId(c2)];
+                // the normal points out of the region of smaller id (out of the first cell on a tie)
+                bool second_owns = c2 != kNone && r2 < r1;
+                std::uint32_t owner = second_owns ? f.second : f.first;
+                RegionPair sides = second_owns ? RegionPair{r1, r2} : RegionPair{r2, r1};
+                Tag tag = f.facet == kNone ? kNoTag : mesh_.facet_tag[FacetId(f.facet)];
+                counts[chunk][c2 == kNone ? 0 : cell_tag(c1) != cell_tag(c2) ? 1 : 2] +=
+                    emit(owner, sides, tag, tagged, new_id, first[i]);
+            }
+        });
         auto& r = out_.report;
-        for (const auto& f : faces_) {
-            std::uint32_t c1 = f.first / 8, c2 = f.second == kNone ? kNone : f.second / 8;
-            RegionId r1 = out_.cell_region[CellId(c1)];
-            RegionId r2 = c2 == kNone ? RegionId() : out_.cell_region[CellId(c2)];
-            // the normal points out of the region of smaller id (out of the first cell on a tie)
-            bool second_owns = c2 != kNone && r2 < r1;
-            std::uint32_t owner = second_owns ? f.second : f.first;
-            RegionPair sides = second_owns ? RegionPair{r1, r2} : RegionPair{r2, r1};
-            Tag tag = f.facet == kNone ? kNoTag : mesh_.facet_tag[FacetId(f.facet)];
-            std::uint64_t& count = c2 == kNone ? r.boundary_faces
-                                   : cell_tag(c1) != cell_tag(c2) ? r.interface_faces
-                                                                  : r.sheet_faces;
-            count += emit(owner, sides, tag, tagged, new_id);
+        for (unsigned chunk = 0; chunk < chunks; ++chunk) {
+            r.boundary_faces += counts[chunk][0];
+            r.interface_faces += counts[chunk][1];
+            r.sheet_faces += counts[chunk][2];
         }
         if (r.sheet_faces)
             r.notes.push_back(std::to_string(r.sheet_faces) + " triangles of tagged facets lie between two cells of the "
                               "same tag (neither boundary nor interface): kept as sheets (cracks, screens)");
     }
 
-    // Appends the triangles of one cell face, facing out of the cell; returns how many.
+    // Writes the triangles of one cell face, facing out of the cell, as MFs AT...; returns how many.
     std::uint64_t emit(std::uint32_t owner, RegionPair sides, Tag tag, bool tagged,
-                       const std::vector<std::uint32_t>& new_id) {
+                       const std::vector<std::uint32_t>& new_id, std::uint32_t at) {
         const std::uint32_t c = owner / 8;
         const auto ns = nodes(c);
         const auto t = mesh_.cell_type[CellId(c)];
@@ -654,9 +667,10 @@ private:
             // smallest corner first (same rotation whatever the cell's corner order)
             if (b < a && b < d) std::tie(a, b, d) = std::tuple(b, d, a);
             else if (d < a && d < b) std::tie(a, b, d) = std::tuple(d, a, b);
-            out_.surface.triangles.push_back({MeshVertexId(new_id[a]), MeshVertexId(new_id[b]), MeshVertexId(new_id[d])});
-            out_.surface.sides.push_back(sides);
-            if (tagged) out_.surface.surface_tag.push_back(tag);
+            const MeshFaceId t(at++);
+            out_.surface.triangles[t] = {MeshVertexId(new_id[a]), MeshVertexId(new_id[b]), MeshVertexId(new_id[d])};
+            out_.surface.sides[t] = sides;
+            if (tagged) out_.surface.surface_tag[t] = tag;
         };
         if (lf.n == 3) {
             push(v[0], v[1], v[2]);

@@ -380,8 +380,8 @@ void check_same(const VolumeBoundary& a, const VolumeBoundary& b) {
 
 }  // namespace
 
-// 24 x 24 x 12 cubes, 6 tets each (41472 cells, 165888 cell faces: more than two chunks of cells
-// and of face keys, so 2 and 3 threads really split every threaded step), half of them inverted, an
+// 24 x 24 x 12 cubes, 6 tets each (41472 cells, 165888 cell faces, some 7000 surface faces: more
+// than two chunks of each, so 2 and 3 threads really split every threaded step), half of them inverted, an
 // inclusion of tag 2, tagged facets on the interface, inside a region (sheets), matching no face
 // and repeated, duplicated cells in the first and the last chunk, an unused node: the same result,
 // notes included, for 1, 2 and 3 threads.
@@ -410,6 +410,7 @@ TEST_CASE("extract_boundary gives the same result for any thread count", "[bound
     CHECK(one.report.interface_faces > 0);
     CHECK(one.report.inverted_cells > 0);
     CHECK(one.region_tag.size() == 2);
+    CHECK(one.surface.num_triangles() > 3 * 2048);
     check_same(one, extract_boundary(m));
     check_same(one, extract_boundary(m, 2));
     check_same(one, extract_boundary(m, 3));
