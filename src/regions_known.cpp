@@ -13,36 +13,47 @@
 namespace meshbrep {
 namespace {
 
-// TF pairs that share an ME (each pair once, smaller TF first), as CSR adjacency.
+// TF pairs that share an ME (each pair once, smaller TF first), as CSR adjacency. The MF sides are
+// bucketed by their smaller vertex (a counting sort), each bucket sorted by the other vertex.
 CsrList<FaceId, FaceId> face_neighbours(const Brep& brep) {
     const auto& mesh = brep.mesh;
     struct Side {
-        std::uint32_t lo, hi, face;
+        std::uint32_t hi, face;
     };
-    std::vector<Side> sides;
-    sides.reserve(3 * mesh.num_triangles());
+    const std::size_t nv = mesh.num_vertices();
+    std::vector<std::uint32_t> first(nv + 1, 0);
     for (std::uint32_t t = 0; t < mesh.num_triangles(); ++t) {
         const auto& tri = mesh.triangles[MeshFaceId(t)];
-        std::uint32_t f = brep.mesh_face_face[MeshFaceId(t)].value;
-        for (int k = 0; k < 3; ++k) {
-            auto a = tri[k].value, b = tri[(k + 1) % 3].value;
-            sides.push_back({std::min(a, b), std::max(a, b), f});
+        for (int k = 0; k < 3; ++k) ++first[std::min(tri[k].value, tri[(k + 1) % 3].value) + 1];
+    }
+    for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+    std::vector<Side> sides(first[nv]);
+    {
+        std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+        for (std::uint32_t t = 0; t < mesh.num_triangles(); ++t) {
+            const auto& tri = mesh.triangles[MeshFaceId(t)];
+            const std::uint32_t f = brep.mesh_face_face[MeshFaceId(t)].value;
+            for (int k = 0; k < 3; ++k) {
+                auto a = tri[k].value, b = tri[(k + 1) % 3].value;
+                sides[next[std::min(a, b)]++] = {std::max(a, b), f};
+            }
         }
     }
-    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-        return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
-    });
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-    for (std::size_t i = 0; i < sides.size();) {
-        std::size_t j = i + 1;
-        while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;
-        for (std::size_t a = i; a < j; ++a)
-            for (std::size_t b = a + 1; b < j; ++b)
-                if (sides[a].face != sides[b].face) {
-                    pairs.push_back({sides[a].face, sides[b].face});
-                    pairs.push_back({sides[b].face, sides[a].face});
-                }
-        i = j;
+    for (std::size_t v = 0; v < nv; ++v) {
+        const auto lo = sides.begin() + first[v], hi = sides.begin() + first[v + 1];
+        std::sort(lo, hi, [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; });
+        for (auto i = lo; i != hi;) {
+            auto j = i + 1;
+            while (j != hi && j->hi == i->hi) ++j;
+            for (auto a = i; a != j; ++a)
+                for (auto b = a + 1; b != j; ++b)
+                    if (a->face != b->face) {
+                        pairs.push_back({a->face, b->face});
+                        pairs.push_back({b->face, a->face});
+                    }
+            i = j;
+        }
     }
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
