@@ -51,9 +51,10 @@ inline bool entry_less(const Entry& a, const Entry& b) {
 }
 
 // Unites the sets of A and B in the union-find PARENT (union_find.hpp) while other threads do the
-// same: a root is linked under a smaller root by compare-and-swap, paths are halved the same way.
-// A parent is never larger than its child, so the sets end as the connected components, each
-// rooted at its smallest member, whatever the interleaving.
+// same: a root is linked under a smaller root by compare-and-swap; paths are halved by plain
+// (atomic) stores, as a non-root's parent only ever moves to one of its ancestors. A parent is never
+// larger than its child, so the sets end as the connected components, each rooted at its smallest
+// member, whatever the interleaving.
 void unite_concurrently(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
     auto at = [&](std::uint32_t x) { return std::atomic_ref<std::uint32_t>(parent[x]); };
     auto find = [&](std::uint32_t x) {
@@ -61,7 +62,7 @@ void unite_concurrently(std::vector<std::uint32_t>& parent, std::uint32_t a, std
             std::uint32_t p = at(x).load(std::memory_order_relaxed);
             if (p == x) return x;
             const std::uint32_t g = at(p).load(std::memory_order_relaxed);
-            if (g != p) at(x).compare_exchange_weak(p, g, std::memory_order_relaxed);
+            if (g != p) at(x).store(g, std::memory_order_relaxed);  // still an ancestor, whatever raced
             x = g;
         }
     };
