@@ -201,7 +201,7 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& optio
     check_options(options);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
-    VolumeBoundary boundary = extract_boundary(mesh);
+    VolumeBoundary boundary = extract_boundary(mesh, detail::thread_count(options.threads));
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
     IdVector<CellId, RegionId> cell_region = std::move(boundary.cell_region);
