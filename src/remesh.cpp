@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <ctime>
 #include <exception>
 #include <span>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include "cpu_clock.hpp"
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
@@ -30,10 +30,12 @@ V3 cross(const V3& a, const V3& b) {
 }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
 
-double cpu_now() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+// The corners of a triangle in increasing order: the key of a face whatever its orientation.
+std::array<std::uint32_t, 3> sorted3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    return {a, b, c};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -140,16 +142,14 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     double crossing_cpu = 0;
     auto test_crossings = [&] {
         const auto c0 = std::chrono::steady_clock::now();
-        timespec ts0{}, ts1{};
-        ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts0);
+        const double cpu_start = thread_cpu_now();
         try {
             crossing = check_plc(brep, plc, PlcChecks::intersections_only);
         } catch (...) {
             crossing_error = std::current_exception();
         }
         crossing_seconds = seconds_since(c0);
-        ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts1);
-        crossing_cpu = double(ts1.tv_sec - ts0.tv_sec) + 1e-9 * double(ts1.tv_nsec - ts0.tv_nsec);
+        crossing_cpu = thread_cpu_now() - cpu_start;
         if ((!crossing.ok() || crossing_error) && child >= 0) ::syscall(SYS_pidfd_send_signal, child, SIGKILL, nullptr, 0);
     };
     auto finish_crossings = [&] {
@@ -190,8 +190,7 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     m.points.raw() = std::move(tm.points);
     const std::size_t nt = tm.tets.size();
     // Filled by push_back into tables reserved once: no zero fill, no regrowth.
-    io::reserve_huge(m.cell_type.raw(), nt);
-    m.cell_type.raw().assign(nt, CellType::tet);
+    m.cell_type.raw() = io::big_vector(nt, CellType::tet);
     io::reserve_huge(m.cell_tag.raw(), nt);
     io::reserve_huge(result.cell_region.raw(), nt);
     auto& offs = m.cell_nodes.offsets();
@@ -239,16 +238,14 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     if (options.with_mesh)
         with_mesh_thread = std::thread([&] {
             const auto w0 = std::chrono::steady_clock::now();
-            timespec ts0{}, ts1{};
-            ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts0);
+            const double cpu_start = thread_cpu_now();
             try {
                 options.with_mesh(result.mesh);
             } catch (...) {
                 with_mesh_error = std::current_exception();
             }
-            ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts1);
             rep.seconds_with_mesh = seconds_since(w0);
-            rep.cpu_with_mesh = double(ts1.tv_sec - ts0.tv_sec) + 1e-9 * double(ts1.tv_nsec - ts0.tv_nsec);
+            rep.cpu_with_mesh = thread_cpu_now() - cpu_start;
         });
     try {
         verify_remesh(brep, plc, !options.refine_surface, result);
@@ -286,12 +283,6 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
     std::vector<std::uint32_t> start(np + 1, 0);
     static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
     const auto& cn = m.cell_nodes.items();
-    auto sorted3 = [](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        if (a > b) std::swap(a, b);
-        if (b > c) std::swap(b, c);
-        if (a > b) std::swap(a, b);
-        return std::array<std::uint32_t, 3>{a, b, c};
-    };
     for (std::size_t t = 0; t < nt; ++t) {
         const MeshVertexId* c = cn.data() + 4 * t;
         for (const auto& fc : kFace) ++start[std::min({c[fc[0]].value, c[fc[1]].value, c[fc[2]].value}) + 1];
@@ -487,12 +478,6 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
     }
 
     // 4. Conformity, computed beside steps 1-3 on a second core (see check_conformity).
-    auto key3 = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        if (a > b) std::swap(a, b);
-        if (b > c) std::swap(b, c);
-        if (a > b) std::swap(a, b);
-        return std::array<std::uint32_t, 3>{a, b, c};
-    };
     if (conf_thread.joinable()) conf_thread.join();
     if (conf_error) std::rethrow_exception(conf_error);
     const auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = conf;
@@ -525,11 +510,11 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
             if (local[v] != UINT32_MAX && P.raw()[local[v]] != plc.points.raw()[v]) same_points = false;
         for (std::size_t i = 0; i < plc.facets.size(); ++i) {
             const auto& f = plc.facets[i];
-            a.push_back(key3(local[f[0].value], local[f[1].value], local[f[2].value]));
+            a.push_back(sorted3(local[f[0].value], local[f[1].value], local[f[2].value]));
         }
         for (std::size_t f = 0; f < nf; ++f) {
             const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
-            b.push_back(key3(c[0].value, c[1].value, c[2].value));
+            b.push_back(sorted3(c[0].value, c[1].value, c[2].value));
         }
         std::sort(a.begin(), a.end());
         std::sort(b.begin(), b.end());

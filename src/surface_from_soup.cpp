@@ -45,14 +45,7 @@ inline bool same_point(const Point& a, const Point& b) {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];  // == treats -0.0 and 0.0 alike
 }
 
-// A vector of N copies of V on huge pages where they help (see io/huge_pages.hpp).
-template <class T>
-std::vector<T> big_vector(std::size_t n, const T& v = T()) {
-    std::vector<T> out;
-    io::reserve_huge(out, n);
-    out.assign(n, v);
-    return out;
-}
+using io::big_vector;  // a vector of N copies on huge pages where they help
 
 std::size_t table_size_for(std::size_t n) { return std::bit_ceil(std::max<std::size_t>(2 * n, 64)); }
 

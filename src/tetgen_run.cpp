@@ -14,12 +14,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "cpu_clock.hpp"
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
@@ -34,12 +35,6 @@ struct Header {
     double seconds = 0;
     double cpu_seconds = 0;
 };
-
-double cpu_now() {
-    timespec ts{};
-    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 bool write_all(int fd, const void* data, std::size_t n) {
     const char* p = static_cast<const char*>(data);
@@ -203,8 +198,12 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         std::fclose(log_file);
         throw TetgenError(-1, std::string("cannot create a pipe: ") + std::strerror(errno));
     }
-    // The result's arrays come back through a memory file (-1 if unavailable: then the pipe).
-    const int data_fd = ::memfd_create("meshbrep-tetgen", MFD_CLOEXEC);
+    // The result's arrays come back through a memory file (-1 if unavailable: then the pipe; the
+    // environment variable MESHBREP_TETGEN_PIPE=1 forces the pipe, for its test).
+    const char* force_pipe = std::getenv("MESHBREP_TETGEN_PIPE");
+    const int data_fd = force_pipe && *force_pipe && std::string(force_pipe) != "0"
+                            ? -1
+                            : ::memfd_create("meshbrep-tetgen", MFD_CLOEXEC);
     std::fflush(stdout);
     std::fflush(stderr);
     const pid_t pid = ::fork();
@@ -261,13 +260,11 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
     const bool have_header = read_exact(&h, sizeof h);
     constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
     if (have_header && h.status == 0 && h.points < kMax && h.tets < kMax && h.triangles < kMax && h.attributes < 64) {
-        auto sized = [](auto& v, std::uint64_t n) { io::reserve_huge(v, std::size_t(n)), v.resize(std::size_t(n)); };
-        sized(out.points, h.points);
-        sized(out.tets, h.tets);
-        sized(out.triangles, h.triangles);
-        sized(out.triangle_marker, h.triangles);
-        std::vector<double> attr;
-        sized(attr, h.attributes * h.tets);
+        out.points = io::big_vector<Point>(h.points);
+        out.tets = io::big_vector<std::array<std::uint32_t, 4>>(h.tets);
+        out.triangles = io::big_vector<std::array<std::uint32_t, 3>>(h.triangles);
+        out.triangle_marker = io::big_vector<int>(h.triangles);
+        std::vector<double> attr = io::big_vector<double>(h.attributes * h.tets);
         complete = read_exact(out.points.data(), sizeof(double) * 3 * h.points) &&
                    read_exact(out.tets.data(), sizeof(std::uint32_t) * 4 * h.tets) &&
                    read_exact(attr.data(), sizeof(double) * attr.size()) &&

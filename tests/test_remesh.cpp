@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <set>
 
@@ -201,4 +202,34 @@ TEST_CASE("remesh: with_mesh gets the tagged mesh beside the verification; what 
     CHECK(tagged);
     o.with_mesh = [](VolumeMesh&) { throw IoError("out.msh", 0, "write failed (disk full?)"); };
     CHECK_THROWS_AS(remesh(test::cube_brep(), o), IoError);
+}
+
+TEST_CASE("TetGen's arrays through the pipe (no memory file) give the same mesh", "[tetgen]") {
+    // Two unit cubes in tets of at most 2e-5: some 65k tets, a result (> 1.5 MB) bigger than the
+    // pipe's buffer, so that the child writes while this process reads.
+    const Brep b = test::two_cubes_brep(4);
+    RemeshOptions o;
+    o.quality = 1.4;
+    o.plc.max_volume = 2e-5;
+    const Plc plc = build_plc(b, o.plc);
+    const std::string sw = remesh_switches(plc, o);
+    const TetgenMesh by_file = run_tetgen(plc, sw);
+    const RemeshResult r_file = remesh(b, o);
+    ::setenv("MESHBREP_TETGEN_PIPE", "1", 1);
+    const TetgenMesh by_pipe = run_tetgen(plc, sw);
+    const RemeshResult r_pipe = remesh(b, o);
+    ::unsetenv("MESHBREP_TETGEN_PIPE");
+    REQUIRE(by_file.tets.size() > 50000);
+    CHECK(by_pipe.points == by_file.points);
+    CHECK(by_pipe.tets == by_file.tets);
+    CHECK(by_pipe.tet_attribute == by_file.tet_attribute);
+    CHECK(by_pipe.triangles == by_file.triangles);
+    CHECK(by_pipe.triangle_marker == by_file.triangle_marker);
+    INFO(problems(r_pipe.report));
+    REQUIRE(r_pipe.report.ok());
+    CHECK(r_pipe.mesh.points.raw() == r_file.mesh.points.raw());
+    CHECK(r_pipe.mesh.cell_nodes.items() == r_file.mesh.cell_nodes.items());
+    CHECK(r_pipe.mesh.cell_tag.raw() == r_file.mesh.cell_tag.raw());
+    CHECK(r_pipe.mesh.facet_nodes.items() == r_file.mesh.facet_nodes.items());
+    CHECK(r_pipe.mesh.facet_tag.raw() == r_file.mesh.facet_tag.raw());
 }

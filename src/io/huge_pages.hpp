@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 #include <type_traits>
+#include <vector>
 
 namespace meshbrep::io {
 
@@ -26,6 +27,15 @@ void reserve_huge(V& v, std::size_t n) {
 #ifdef MADV_HUGEPAGE
     if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 #endif
+}
+
+// A vector of N copies of X on huge pages where they help (for tables filled once, then used).
+template <class T>
+std::vector<T> big_vector(std::size_t n, const T& x = T()) {
+    std::vector<T> out;
+    reserve_huge(out, n);
+    out.assign(n, x);
+    return out;
 }
 
 // An uninitialised array of N trivial T on huge pages (when big): for tables that are filled
