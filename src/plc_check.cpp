@@ -7,9 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <sstream>
+#include <type_traits>
 
 #include "meshbrep/plc.hpp"
+#include "io/huge_pages.hpp"
 #include "self_intersections.hpp"
 
 namespace meshbrep {
@@ -46,21 +50,22 @@ bool separated(const Plc& plc, const std::array<MeshVertexId, 3>& fa, const std:
         return V{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
     };
     auto dot = [](const V& x, const V& y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-    auto len = [&](const V& x) { return std::sqrt(dot(x, x)); };
+    // x > 1e-12 |w| |d| without square roots (x = w . d); squares that overflow or underflow make
+    // it false, which only sends the pair to the exact tests.
+    auto clearly_positive = [](double x, double w2, double d2) { return x > 0 && x * x > 1e-24 * w2 * d2; };
     // Is every corner of `far` not in `near` strictly on the side of the plane (origin o, normal w)
     // opposite to `sign`, with every corner of `far` that is in `near` on one of `on` (the plane's
     // own corners of `near`)?
     auto beyond = [&](const std::array<MeshVertexId, 3>& near, const std::array<MeshVertexId, 3>& far, const Point& o,
                       const V& w, double sign, MeshVertexId on0, MeshVertexId on1) {
-        const double wl = len(w);
+        const double w2 = dot(w, w);
         for (MeshVertexId v : far) {
             if (v == near[0] || v == near[1] || v == near[2]) {
                 if (v != on0 && v != on1) return false;
                 continue;
             }
             const V d = sub(plc.points[v], o);
-            const double x = dot(w, d) * sign;
-            if (!(x > 1e-12 * wl * len(d))) return false;
+            if (!clearly_positive(dot(w, d) * sign, w2, dot(d, d))) return false;
         }
         return true;
     };
@@ -73,13 +78,13 @@ bool separated(const Plc& plc, const std::array<MeshVertexId, 3>& fa, const std:
         {
             // (A corner shared with a lies on a's plane whichever it is.)
             bool pos = true, neg = true;
-            const double nl = len(n);
+            const double n2 = dot(n, n);
             for (MeshVertexId v : b) {
                 if (v == a[0] || v == a[1] || v == a[2]) continue;
                 const V d = sub(plc.points[v], a0);
-                const double x = dot(n, d), m = 1e-12 * nl * len(d);
-                pos = pos && x > m;
-                neg = neg && x < -m;
+                const double x = dot(n, d), d2 = dot(d, d);
+                pos = pos && clearly_positive(x, n2, d2);
+                neg = neg && clearly_positive(-x, n2, d2);
             }
             if (pos || neg) return true;
         }
@@ -102,18 +107,25 @@ namespace detail {
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Plc& plc, std::size_t max_pairs, bool filter) {
     using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
-    std::vector<Box> boxes;
-    boxes.reserve(plc.facets.size());
-    std::vector<std::array<P3, 3>> tri(plc.facets.size());
-    for (std::size_t i = 0; i < plc.facets.size(); ++i) {
-        CGAL::Bbox_3 bb;
-        for (int k = 0; k < 3; ++k) {
-            const Point& p = plc.points[plc.facets[i][k]];
-            tri[i][k] = P3(p[0], p[1], p[2]);
-            bb += tri[i][k].bbox();
-        }
-        boxes.emplace_back(bb, i);
+    // The boxes and the copy box_self_intersection_d would make, on fresh pages: this runs beside
+    // TetGen's forked child, where recycled heap pages would be copied on their first write.
+    const std::size_t n = plc.facets.size();
+    static_assert(std::is_trivially_copyable_v<Box> && std::is_trivially_destructible_v<Box>);
+    io::MappedArray<std::byte> box_bytes(2 * n * sizeof(Box));
+    Box* boxes = reinterpret_cast<Box*>(box_bytes.data());
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& f = plc.facets[i];
+        const Point &a = plc.points[f[0]], &b = plc.points[f[1]], &c = plc.points[f[2]];
+        const CGAL::Bbox_3 bb(std::min({a[0], b[0], c[0]}), std::min({a[1], b[1], c[1]}), std::min({a[2], b[2], c[2]}),
+                              std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]}));
+        new (boxes + i) Box(bb, i);
     }
+    std::copy(boxes, boxes + n, boxes + n);
+    auto corners = [&](const std::array<MeshVertexId, 3>& f) {
+        std::array<P3, 3> t;
+        for (int k = 0; k < 3; ++k) t[k] = P3(plc.points[f[k]][0], plc.points[f[k]][1], plc.points[f[k]][2]);
+        return t;
+    };
     std::vector<std::pair<std::uint32_t, std::uint32_t>> found;
     auto test = [&](const Box& ba, const Box& bb) {
         if (found.size() >= max_pairs) return;
@@ -124,9 +136,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
                 if (fi[a] == fj[b]) si[shared] = a, sj[shared] = b, ++shared;
-        const auto& ti = tri[i];
-        const auto& tj = tri[j];
         if (filter && shared < 3 && separated(plc, fi, fj)) return;
+        const auto ti = corners(fi), tj = corners(fj);
         bool hit = false;
         if (shared == 3) {
             hit = true;  // duplicate: reported separately too
@@ -151,7 +162,11 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
         }
         if (hit) found.emplace_back(std::uint32_t(std::min(i, j)), std::uint32_t(std::max(i, j)));
     };
-    CGAL::box_self_intersection_d<CGAL::Parallel_if_available_tag>(boxes.begin(), boxes.end(), test);
+    // = CGAL::box_self_intersection_d (same cutoff and topology), on the copy made above.
+    CGAL::box_intersection_d<CGAL::Parallel_if_available_tag>(boxes, boxes + n, boxes + n, boxes + 2 * n, test,
+                                                              CGAL::Box_intersection_d::Box_traits_d<Box>(), 10,
+                                                              CGAL::Box_intersection_d::CLOSED,
+                                                              CGAL::Box_intersection_d::COMPLETE);
     std::sort(found.begin(), found.end());
     return found;
 }

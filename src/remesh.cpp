@@ -1,6 +1,7 @@
 // remesh: BRep -> PLC -> checks -> TetGen -> tet mesh with region tags and TF markers, then the
 // verification of DESIGN.md (positive tets, region volumes, TF coverage, interface sides,
-// conformity) and quality figures. Around TetGen: O(#tets log #tets) for the face sort.
+// conformity) and quality figures. Around TetGen: O(#tets) (faces bucketed by their smallest corner,
+// grouped by a small hash table per bucket), plus O(#MF log #MF) for the boundary-kept comparison.
 #include "meshbrep/remesh.hpp"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include "cpu_clock.hpp"
+#include "tetgen_run.hpp"
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
@@ -55,36 +57,41 @@ bool valid_switch_chars(const std::string& s) {
     return true;
 }
 
-// Radius-edge ratio of a tet and the min / max cosine of its dihedral angles.
+// Signed volume (x 6), radius-edge ratio (circumradius / shortest edge) and the extreme dihedral
+// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet).
 struct TetQuality {
-    double radius_edge, min_cos, max_cos;
+    double det, radius_edge, min_scos, max_scos;
 };
 
 TetQuality tet_quality(const V3& a, const V3& b, const V3& c, const V3& d) {
     const V3 ab = sub(b, a), ac = sub(c, a), ad = sub(d, a);
-    const double det = dot(ab, cross(ac, ad));
-    // Circumcentre offset from a: (|ab|^2 (ac x ad) + |ac|^2 (ad x ab) + |ad|^2 (ab x ac)) / (2 det)
     const V3 x1 = cross(ac, ad), x2 = cross(ad, ab), x3 = cross(ab, ac);
+    const double det = dot(ab, x1);
+    // Circumcentre offset from a: (|ab|^2 (ac x ad) + |ac|^2 (ad x ab) + |ad|^2 (ab x ac)) / (2 det)
     const double l1 = dot(ab, ab), l2 = dot(ac, ac), l3 = dot(ad, ad);
     V3 o{};
-    for (int k = 0; k < 3; ++k) o[k] = (l1 * x1[k] + l2 * x2[k] + l3 * x3[k]) / (2 * det);
-    const double R = norm(o);
+    for (int k = 0; k < 3; ++k) o[k] = l1 * x1[k] + l2 * x2[k] + l3 * x3[k];
     const V3 bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
-    const double emin = std::sqrt(std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)}));
-    // Face normals, all outward (or all inward): the dihedral angle at an edge is pi minus the
-    // angle between the normals of its two faces.
-    const V3 n[4] = {cross(bc, bd), cross(ad, ac), cross(ab, ad), cross(ac, ab)};  // opposite a, b, c, d
+    const double e2 = std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)});
+    // Face normals opposite a, b, c, d, all outward (or all inward): bc x bd, -x1, -x2, -x3. The
+    // dihedral angle at an edge is pi minus the angle between the normals of its two faces.
+    const V3 n0 = cross(bc, bd);
+    const V3* n[4] = {&n0, &x1, &x2, &x3};
+    const double sign[4] = {1, -1, -1, -1};
     double inv[4];
-    for (int i = 0; i < 4; ++i) inv[i] = 1.0 / norm(n[i]);
-    double cmin = 1, cmax = -1;
+    for (int i = 0; i < 4; ++i) inv[i] = 1.0 / dot(*n[i], *n[i]);
+    double smin = 1, smax = -1;
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
-            const double cosv = -dot(n[i], n[j]) * inv[i] * inv[j];
-            cmin = std::min(cmin, cosv);
-            cmax = std::max(cmax, cosv);
+            const double dp = -sign[i] * sign[j] * dot(*n[i], *n[j]);
+            const double sc = dp * std::abs(dp) * inv[i] * inv[j];
+            smin = std::min(smin, sc);
+            smax = std::max(smax, sc);
         }
-    return {R / emin, cmin, cmax};
+    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax};
 }
+
+double cos_of(double scos) { return std::copysign(std::sqrt(std::abs(scos)), scos); }
 
 double degrees_of(double cosv) { return std::acos(std::clamp(cosv, -1.0, 1.0)) * 180.0 / M_PI; }
 
@@ -165,13 +172,31 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
         if (!crossing.ok()) throw InvalidInput("cannot remesh: " + crossing.summary());
     };
     double c1 = cpu_now();
-    TetgenMesh tm;
+    // TetGen's arrays are read straight into the output mesh's tables (tets and triangles as they
+    // come: 0-based, positively oriented); only the attributes need a table of their own.
+    VolumeMesh& m = result.mesh;
+    auto& items = m.cell_nodes.items();
+    auto& fitems = m.facet_nodes.items();
+    io::MappedArray<double> attr;
+    detail::TetgenRun tm;
     try {
-        tm = run_tetgen(plc, rep.switches, [&](int pid) {
-            if (!options.check) return;
-            child = int(::syscall(SYS_pidfd_open, pid, 0));  // -1 on old kernels: then TetGen is not stopped
-            crossing_thread = std::thread(test_crossings);
-        });
+        tm = detail::run_tetgen_into(
+            plc, rep.switches,
+            [&](int pid) {
+                if (!options.check) return;
+                child = int(::syscall(SYS_pidfd_open, pid, 0));  // -1 on old kernels: then TetGen is not stopped
+                crossing_thread = std::thread(test_crossings);
+            },
+            [&](const detail::TetgenCounts& n) {
+                io::resize_whole_huge(m.points.raw(), n.points);
+                io::resize_whole_huge(items, 4 * n.tets);
+                io::resize_whole_huge(fitems, 3 * n.triangles);
+                io::resize_whole_huge(m.facet_tag.raw(), n.triangles);
+                attr = io::MappedArray<double>(n.attributes * n.tets);
+                static_assert(sizeof(MeshVertexId) == 4 && sizeof(Tag) == sizeof(int) && sizeof(Point) == 24);
+                return detail::TetgenArrays{m.points.raw().data(), items.data(), attr.data(), fitems.data(),
+                                            m.facet_tag.raw().data()};
+            });
     } catch (...) {
         if (options.check) finish_crossings();  // an intersection explains TetGen's failure better
         throw;
@@ -186,47 +211,40 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     rep.seconds_tetgen_total = tm.total_seconds;
 
     t0 = std::chrono::steady_clock::now();
-    VolumeMesh& m = result.mesh;
-    m.points.raw() = std::move(tm.points);
-    const std::size_t nt = tm.tets.size();
-    // Filled by push_back into tables reserved once: no zero fill, no regrowth.
-    m.cell_type.raw() = io::big_vector(nt, CellType::tet);
-    io::reserve_huge(m.cell_tag.raw(), nt);
-    io::reserve_huge(result.cell_region.raw(), nt);
+    const std::size_t nt = tm.counts.tets, na = tm.counts.attributes;
+    io::reserve_whole_huge(m.cell_type.raw(), nt);
+    m.cell_type.raw().assign(nt, CellType::tet);
+    io::resize_whole_huge(m.cell_tag.raw(), nt);
+    io::resize_whole_huge(result.cell_region.raw(), nt);
     auto& offs = m.cell_nodes.offsets();
-    auto& items = m.cell_nodes.items();
-    io::reserve_huge(offs, nt + 1);
-    io::reserve_huge(items, 4 * nt);
+    io::resize_whole_huge(offs, nt + 1);
+    for (std::size_t t = 0; t <= nt; ++t) offs[t] = std::uint32_t(4 * t);
+    // Region attribute (TR index + 1) -> TR and tag; 0 for an attribute no meshed TR has.
+    const std::size_t nr = brep.num_regions();
+    std::vector<Tag> tag_of(nr + 1, kNoTag);
+    std::vector<RegionId> region_of(nr + 1);
+    for (std::size_t r = 0; r < nr; ++r)
+        if (plc.meshed[RegionId(std::uint32_t(r))])
+            region_of[r + 1] = RegionId(std::uint32_t(r)), tag_of[r + 1] = Tag(region_attribute(brep, RegionId(std::uint32_t(r))));
     std::size_t unknown_attr = 0;
     for (std::size_t t = 0; t < nt; ++t) {
-        offs.push_back(std::uint32_t(4 * (t + 1)));
-        for (int k = 0; k < 4; ++k) items.push_back(MeshVertexId(tm.tets[t][k]));
-        const double a = tm.tet_attribute[t];
-        const std::uint64_t r = a >= 1 && a <= double(brep.num_regions()) ? std::uint64_t(a) - 1 : UINT64_MAX;
-        if (r == UINT64_MAX || double(r + 1) != a || !plc.meshed[RegionId(std::uint32_t(r))]) {
-            ++unknown_attr;
-            m.cell_tag.push_back(kNoTag);
-            result.cell_region.push_back(RegionId());
-            continue;
-        }
-        result.cell_region.push_back(RegionId(std::uint32_t(r)));
-        m.cell_tag.push_back(Tag(region_attribute(brep, RegionId(std::uint32_t(r)))));
+        const double a = na ? attr[t * na] : 0.0;
+        std::size_t k = a >= 1 && a <= double(nr) ? std::size_t(a) : 0;
+        if (double(k) != a) k = 0;
+        unknown_attr += !region_of[k].valid();
+        result.cell_region[CellId(std::uint32_t(t))] = region_of[k];
+        m.cell_tag[CellId(std::uint32_t(t))] = tag_of[k];
     }
     if (unknown_attr)
         rep.problems.push_back(std::to_string(unknown_attr) + " tets carry a region attribute no region has");
-    const std::size_t nf = tm.triangles.size();
+    const std::size_t nf = tm.counts.triangles;
     auto& foffs = m.facet_nodes.offsets();
-    auto& fitems = m.facet_nodes.items();
     foffs.resize(nf + 1);
-    fitems.resize(3 * nf);
-    m.facet_tag.resize(nf);
-    result.facet_face.resize(nf);
+    io::resize_whole_huge(result.facet_face.raw(), nf);
     std::size_t bad_marker = 0;
     for (std::size_t f = 0; f < nf; ++f) {
         foffs[f + 1] = std::uint32_t(3 * (f + 1));
-        for (int k = 0; k < 3; ++k) fitems[3 * f + k] = MeshVertexId(tm.triangles[f][k]);
-        const int mk = tm.triangle_marker[f];
-        m.facet_tag[FacetId(std::uint32_t(f))] = mk;
+        const int mk = m.facet_tag[FacetId(std::uint32_t(f))];
         if (mk >= 1 && std::size_t(mk) <= brep.num_faces()) result.facet_face[FacetId(std::uint32_t(f))] = FaceId(std::uint32_t(mk - 1));
         else ++bad_marker;
     }
@@ -278,7 +296,7 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
     const std::size_t nt = m.num_cells(), nf = m.num_facets();
     Conformity out;
     // Records (face key, owner): owner = tet index, or 1<<31 | output triangle. Bucketed by the
-    // smallest corner (counting sort), then each small bucket sorted by the other two corners.
+    // smallest corner (counting sort), then each small bucket grouped by the other two corners.
     const std::size_t np = P.size();
     std::vector<std::uint32_t> start(np + 1, 0);
     static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
@@ -295,10 +313,11 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
     struct Rec {
         std::uint64_t first;   // the face's two larger corners
         std::uint32_t second;  // owner
-        bool operator<(const Rec& o) const { return first != o.first ? first < o.first : second < o.second; }
     };
-    const auto rec_buf = io::uninitialized_huge<Rec>(start[np]);  // every slot is written below
-    const std::span<Rec> recs(rec_buf.get(), start[np]);
+    // Every slot is written below; fresh pages (malloc's recycled ones may still be shared with
+    // TetGen's exiting child, and would be copied on their first write).
+    const io::MappedArray<Rec> rec_buf(start[np]);
+    const std::span<Rec> recs(rec_buf.data(), start[np]);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
@@ -314,22 +333,20 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
             put(c[0].value, c[1].value, c[2].value, std::uint32_t(f) | 0x80000000u);
         }
     }
-    for (std::size_t v = 0; v < np; ++v) std::sort(recs.begin() + start[v], recs.begin() + start[v + 1]);
+    // Within each bucket, the records of one key are grouped through a small hash table (no sort:
+    // a bucket holds some 25 records, whose insertion sort mispredicts most of its branches), each
+    // group in record order (= by owner: tets, then triangles, as they went in).
     auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = out;
     auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
-    std::size_t bucket = 0;
-    for (std::size_t i = 0; i < recs.size();) {
-        while (start[bucket + 1] <= i) ++bucket;
-        const std::size_t bucket_end = start[bucket + 1];
-        std::size_t j = i;
+    std::pair<std::uint64_t, std::uint64_t> first_wrong_key{UINT64_MAX, UINT64_MAX};  // (bucket, key): the order of a sort
+    auto judge = [&](std::uint64_t bucket, std::uint64_t key, const std::uint32_t* owners, int n) {
         std::uint32_t tets[3];
         int ntet = 0, ntri = 0;
         std::uint32_t tri = 0;
-        while (j < bucket_end && recs[j].first == recs[i].first) {
-            if (recs[j].second & 0x80000000u) tri = recs[j].second & 0x7fffffffu, ++ntri;
-            else if (ntet < 3) tets[ntet++] = recs[j].second;
+        for (int q = 0; q < n; ++q) {
+            if (owners[q] & 0x80000000u) tri = owners[q] & 0x7fffffffu, ++ntri;
+            else if (ntet < 3) tets[ntet++] = owners[q];
             else ++ntet;
-            ++j;
         }
         if (ntet > 2) ++overshared;
         else if (ntri > 1) ++duplicate_marked;
@@ -350,13 +367,53 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
                                     ntet == 2 ? result.cell_region[CellId(tets[1])] : RegionId()};
                 const bool same = (want[0] == have[0] && want[1] == have[1]) || (want[0] == have[1] && want[1] == have[0]);
                 if (!same) {
-                    if (!wrong_sides)
+                    if (std::pair(bucket, key) < first_wrong_key) {
+                        first_wrong_key = {bucket, key};
                         first_wrong = "TF " + std::to_string(tf.value) + " (output triangle " + std::to_string(tri) + ")";
+                    }
                     ++wrong_sides;
                 }
             }
         }
-        i = j;
+    };
+    {
+        std::vector<std::uint64_t> slot_key;
+        std::vector<std::int32_t> slot_head, slot_tail, next;
+        std::vector<std::int32_t> groups;  // slots in use, in order of first record
+        std::vector<std::uint32_t> owners;
+        for (std::size_t v = 0; v < np; ++v) {
+            const std::size_t s = start[v], n = start[v + 1] - s;
+            if (n == 0) continue;
+            if (n == 1) {
+                judge(v, recs[s].first, &recs[s].second, 1);
+                continue;
+            }
+            int bits = 2;
+            while ((std::size_t(1) << bits) < 2 * n) ++bits;
+            const std::size_t size = std::size_t(1) << bits;
+            if (slot_key.size() < size) slot_key.resize(size), slot_head.resize(size, -1), slot_tail.resize(size);
+            if (next.size() < n) next.resize(n);
+            groups.clear();
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint64_t key = recs[s + k].first;
+                std::size_t h = std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+                while (slot_head[h] >= 0 && slot_key[h] != key) h = (h + 1) & (size - 1);
+                next[k] = -1;
+                if (slot_head[h] < 0) {
+                    slot_key[h] = key, slot_head[h] = slot_tail[h] = std::int32_t(k);
+                    groups.push_back(std::int32_t(h));
+                } else {
+                    next[std::size_t(slot_tail[h])] = std::int32_t(k), slot_tail[h] = std::int32_t(k);
+                }
+            }
+            for (std::int32_t h : groups) {
+                owners.clear();
+                for (std::int32_t k = slot_head[std::size_t(h)]; k >= 0; k = next[std::size_t(k)])
+                    owners.push_back(recs[s + std::size_t(k)].second);
+                judge(v, slot_key[std::size_t(h)], owners.data(), int(owners.size()));
+                slot_head[std::size_t(h)] = -1;
+            }
+        }
     }
     return out;
 }
@@ -388,29 +445,32 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
     else run_conformity();
 
     // 1. Positive volumes and quality.
-    const auto rer_buf = io::uninitialized_huge<double>(nt);
-    const std::span<double> rer(rer_buf.get(), nt);
-    double cos_min = 1, cos_max = -1;
+    const io::MappedArray<double> rer_buf(nt);
+    const std::span<double> rer(rer_buf.data(), nt);
+    double scos_min = 1, scos_max = -1;
     std::size_t nonpositive = 0;
     std::uint32_t first_bad = 0;
     std::vector<double> reg_vol(brep.num_regions(), 0.0);
     std::vector<std::size_t> reg_tets(brep.num_regions(), 0);
     V3 origin = P.empty() ? V3{0, 0, 0} : P.raw()[0];
+    constexpr std::size_t kAhead = 8;  // tets whose corners are fetched ahead (they are scattered)
     for (std::size_t t = 0; t < nt; ++t) {
+        if (t + kAhead < nt)
+            for (MeshVertexId v : m.cell_nodes[CellId(std::uint32_t(t + kAhead))]) __builtin_prefetch(P.raw().data() + v.value);
         const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
         const V3 a = sub(P[c[0]], origin), b = sub(P[c[1]], origin), cc = sub(P[c[2]], origin),
                  d = sub(P[c[3]], origin);
-        const double v = dot(sub(b, a), cross(sub(cc, a), sub(d, a))) / 6.0;
+        const TetQuality q = tet_quality(a, b, cc, d);
+        const double v = q.det / 6.0;
         if (!(v > 0)) {
             if (!nonpositive) first_bad = std::uint32_t(t);
             ++nonpositive;
         }
         const RegionId r = result.cell_region[CellId(std::uint32_t(t))];
         if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
-        const TetQuality q = tet_quality(a, b, cc, d);
         rer[t] = q.radius_edge;
-        cos_min = std::min(cos_min, q.min_cos);
-        cos_max = std::max(cos_max, q.max_cos);
+        scos_min = std::min(scos_min, q.min_scos);
+        scos_max = std::max(scos_max, q.max_scos);
     }
     if (nonpositive)
         rep.problems.push_back(std::to_string(nonpositive) + " tets without positive volume (first: tet " +
@@ -423,8 +483,8 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         rep.median_radius_edge = *mid;
         rep.min_radius_edge = *std::min_element(rer.begin(), rer.end());
         rep.max_radius_edge = *std::max_element(rer.begin(), rer.end());
-        rep.min_dihedral = degrees_of(cos_max);
-        rep.max_dihedral = degrees_of(cos_min);
+        rep.min_dihedral = degrees_of(cos_of(scos_max));
+        rep.max_dihedral = degrees_of(cos_of(scos_min));
     }
 
     // 2. Region volumes against the BRep's (from its shells).
@@ -498,7 +558,6 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
 
     // 5. Boundary kept: the output triangles are exactly the PLC's facets.
     if (boundary_kept) {
-        std::vector<std::array<std::uint32_t, 3>> a, b;
         std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
         // Output point i < #used is the i-th used PLC point, in first-use order.
         std::uint32_t next = 0;
@@ -508,19 +567,28 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         bool same_points = next <= P.size();
         for (std::size_t v = 0; v < plc.points.size() && same_points; ++v)
             if (local[v] != UINT32_MAX && P.raw()[local[v]] != plc.points.raw()[v]) same_points = false;
-        for (std::size_t i = 0; i < plc.facets.size(); ++i) {
-            const auto& f = plc.facets[i];
-            a.push_back(sorted3(local[f[0].value], local[f[1].value], local[f[2].value]));
-        }
-        for (std::size_t f = 0; f < nf; ++f) {
-            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
-            b.push_back(sorted3(c[0].value, c[1].value, c[2].value));
-        }
-        std::sort(a.begin(), a.end());
-        std::sort(b.begin(), b.end());
-        if (same_points && a == b) rep.checks.push_back("boundary kept: the output triangles are exactly the input MFs");
+        // The two sorted lists of sorted corner triples, packed in 63 bits when the indices allow.
+        auto same_triangles = [&](auto key) {
+            std::vector<decltype(key(0, 0, 0))> a, b;
+            a.reserve(plc.facets.size());
+            b.reserve(nf);
+            for (const auto& f : plc.facets) a.push_back(key(local[f[0].value], local[f[1].value], local[f[2].value]));
+            for (std::size_t f = 0; f < nf; ++f) {
+                const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+                b.push_back(key(c[0].value, c[1].value, c[2].value));
+            }
+            std::sort(a.begin(), a.end());
+            std::sort(b.begin(), b.end());
+            return a == b;
+        };
+        auto packed = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+            const auto k = sorted3(x, y, z);
+            return std::uint64_t(k[0]) << 42 | std::uint64_t(k[1]) << 21 | k[2];
+        };
+        const bool same = same_points && (P.size() < (std::size_t(1) << 21) ? same_triangles(packed) : same_triangles(sorted3));
+        if (same) rep.checks.push_back("boundary kept: the output triangles are exactly the input MFs");
         else rep.problems.push_back("boundary not kept: the output triangles differ from the input MFs (" +
-                                    std::to_string(b.size()) + " vs " + std::to_string(a.size()) + ")");
+                                    std::to_string(nf) + " vs " + std::to_string(plc.facets.size()) + ")");
     }
 }
 

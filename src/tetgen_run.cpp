@@ -1,7 +1,8 @@
 // Runs TetGen's library (tetgenio / tetrahedralize) on a PLC in a forked child process: TetGen's
 // thrown ints become TetgenError with its reason, and its exit/abort/crash never kills the caller.
-// The result comes back through a memory file (memfd; the pipe when there is none) after a header on a
-// pipe; TetGen's printing goes to a temporary file. O(output).
+// The result comes back through an unlinked temporary file (else a memfd, else the pipe) after a
+// header on a pipe, read straight into the caller's tables; TetGen's printing goes to a temporary
+// file. O(output).
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/types.h>
@@ -11,6 +12,7 @@
 #include <tetgen.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "cpu_clock.hpp"
+#include "tetgen_run.hpp"
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
@@ -31,6 +34,7 @@ namespace {
 struct Header {
     std::int32_t status = 0;  // 0 ok, 1 TetGen threw an int, 2 other exception
     std::int32_t code = 0;
+    std::int32_t on_pipe = 0;  // 1: the arrays follow the header on the pipe (no data file, or it failed)
     std::uint64_t points = 0, tets = 0, attributes = 0, triangles = 0;
     double seconds = 0;
     double cpu_seconds = 0;
@@ -86,25 +90,30 @@ std::string last_words(const std::string& log, int lines = 3) {
     Header h;
     try {
         tetgenio in, out;
+        // The input tables on fresh (huge) pages: in this forked child, heap allocations land on
+        // the parent's pages and copy each on its first write. One polygon per facet, all from
+        // pooled arrays. tetgenio would delete[] them, so the guard below hides them from its
+        // destructor (which runs only when TetGen throws).
+        const std::size_t nf = plc.facets.size();
+        io::MappedArray<REAL> points(used.size() * 3);
+        io::MappedArray<tetgenio::facet> facets(nf);
+        io::MappedArray<tetgenio::polygon> polygons(nf);
+        io::MappedArray<int> corners(3 * nf), markers(nf);
+        struct HideInput {
+            tetgenio& io;
+            ~HideInput() {
+                io.numberoffacets = 0;
+                io.pointlist = nullptr, io.facetlist = nullptr, io.facetmarkerlist = nullptr;
+            }
+        } hide{in};
         in.firstnumber = 0;
         in.numberofpoints = int(used.size());
-        in.pointlist = new REAL[used.size() * 3];
+        in.pointlist = points.data();
         for (std::size_t i = 0; i < used.size(); ++i)
             for (int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = plc.points[used[i]][k];
-        // One polygon per facet, all from two pooled arrays (one allocation each instead of two per
-        // facet: in this forked child, small allocations land on the parent's heap pages and copy
-        // them on write). TetGen's tetgenio would delete[] them one by one, so the guard below
-        // hides the facets from its destructor, which then frees only facetlist itself.
-        const std::size_t nf = plc.facets.size();
-        std::vector<tetgenio::polygon> polygons(nf);
-        std::vector<int> corners(3 * nf);
-        struct HideFacets {
-            tetgenio& io;
-            ~HideFacets() { io.numberoffacets = 0; }
-        } hide{in};
         in.numberoffacets = int(nf);
-        in.facetlist = new tetgenio::facet[nf];
-        in.facetmarkerlist = new int[nf];
+        in.facetlist = facets.data();
+        in.facetmarkerlist = markers.data();
         for (std::size_t f = 0; f < nf; ++f) {
             tetgenio::facet& fa = in.facetlist[f];
             tetgenio::init(&fa);
@@ -150,19 +159,22 @@ std::string last_words(const std::string& log, int lines = 3) {
         h.triangles = std::uint64_t(out.numberoftrifaces);
         std::fflush(stdout);
         if (out.numberofcorners != 4) throw 2;
-        // The arrays go to the shared memory file when there is one (written at once, read by the
-        // caller after the header: no ping-pong through the pipe), else after the header.
-        const int arrays_fd = data_fd >= 0 ? data_fd : fd;
-        if (data_fd < 0 && !write_all(fd, &h, sizeof h)) ::_exit(3);
-        const bool ok = write_all(arrays_fd, out.pointlist, sizeof(REAL) * 3 * h.points) &&
-                        write_all(arrays_fd, out.tetrahedronlist, sizeof(int) * 4 * h.tets) &&
-                        (h.attributes == 0 ||
-                         write_all(arrays_fd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
-                        write_all(arrays_fd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
-                        (out.trifacemarkerlist != nullptr
-                             ? write_all(arrays_fd, out.trifacemarkerlist, sizeof(int) * h.triangles)
-                             : write_all(arrays_fd, std::vector<int>(h.triangles, 0).data(), sizeof(int) * h.triangles)) &&
-                        (data_fd < 0 || write_all(fd, &h, sizeof h));
+        // The arrays go to the data file when there is one (written at once, read by the caller
+        // after the header: no ping-pong through the pipe), else (or when writing it fails, e.g.
+        // a full disk) after the header on the pipe.
+        auto arrays_to = [&](int afd) {
+            return write_all(afd, out.pointlist, sizeof(REAL) * 3 * h.points) &&
+                   write_all(afd, out.tetrahedronlist, sizeof(int) * 4 * h.tets) &&
+                   (h.attributes == 0 ||
+                    write_all(afd, out.tetrahedronattributelist, sizeof(REAL) * h.attributes * h.tets)) &&
+                   write_all(afd, out.trifacelist, sizeof(int) * 3 * h.triangles) &&
+                   (out.trifacemarkerlist != nullptr
+                        ? write_all(afd, out.trifacemarkerlist, sizeof(int) * h.triangles)
+                        : write_all(afd, std::vector<int>(h.triangles, 0).data(), sizeof(int) * h.triangles));
+        };
+        bool ok;
+        if (data_fd >= 0 && arrays_to(data_fd)) ok = write_all(fd, &h, sizeof h);
+        else h.on_pipe = 1, ok = write_all(fd, &h, sizeof h) && arrays_to(fd);
         std::fflush(stdout);
         ::_exit(ok ? 0 : 3);
     } catch (int code) {
@@ -180,7 +192,10 @@ std::string last_words(const std::string& log, int lines = 3) {
 
 }  // namespace
 
-TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started) {
+namespace detail {
+
+TetgenRun run_tetgen_into(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started,
+                          const std::function<TetgenArrays(const TetgenCounts&)>& place) {
     const auto t0 = std::chrono::steady_clock::now();
     // Compact the points to those the facets use (TetGen would insert stray ones too).
     std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
@@ -198,12 +213,18 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         std::fclose(log_file);
         throw TetgenError(-1, std::string("cannot create a pipe: ") + std::strerror(errno));
     }
-    // The result's arrays come back through a memory file (-1 if unavailable: then the pipe; the
-    // environment variable MESHBREP_TETGEN_PIPE=1 forces the pipe, for its test).
-    const char* force_pipe = std::getenv("MESHBREP_TETGEN_PIPE");
-    const int data_fd = force_pipe && *force_pipe && std::string(force_pipe) != "0"
-                            ? -1
-                            : ::memfd_create("meshbrep-tetgen", MFD_CLOEXEC);
+    // The result's arrays come back through an unlinked file in TMPDIR (its page cache takes big
+    // folios: a tenth of a memfd's cost per byte here), else a memfd (-1 if neither: the pipe).
+    int data_fd = -1;
+    const char* transfer = "pipe";
+    if (const char* e = std::getenv("MESHBREP_TETGEN_PIPE"); !e || !*e || std::string(e) == "0") {
+        const char* dir = std::getenv("TMPDIR");
+#ifdef O_TMPFILE
+        data_fd = ::open(dir && *dir ? dir : "/tmp", O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+        if (data_fd >= 0) transfer = "file";
+#endif
+        if (data_fd < 0 && (data_fd = ::memfd_create("meshbrep-tetgen", MFD_CLOEXEC)) >= 0) transfer = "memfd";
+    }
     std::fflush(stdout);
     std::fflush(stderr);
     const pid_t pid = ::fork();
@@ -223,57 +244,75 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         child_run(plc, used, local, switches, fds[1], data_fd);
     }
     ::close(fds[1]);
+    // When this side fails (the callback throws, no memory): stop and reap the child, free ours.
+    auto abandon_child = [&] {
+        ::kill(pid, SIGKILL);
+        while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+        ::close(fds[0]);
+        if (data_fd >= 0) ::close(data_fd);
+        std::fclose(log_file);
+    };
     if (started) {
         try {
             started(int(pid));
         } catch (...) {
-            ::kill(pid, SIGKILL);
-            while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
-            }
-            ::close(fds[0]);
-            if (data_fd >= 0) ::close(data_fd);
-            std::fclose(log_file);
+            abandon_child();
             throw;
         }
     }
 #ifdef F_SETPIPE_SZ
     ::fcntl(fds[0], F_SETPIPE_SZ, 1 << 20);  // fewer wake-ups for a big result; the default if refused
 #endif
-    // Read the header, then the arrays straight into their places.
-    TetgenMesh out;
+    // Read the header, then the arrays straight into the caller's places.
+    TetgenRun out;
     Header h;
+    bool from_file = false;
     std::uint64_t data_offset = 0;
-    auto read_exact = [&](void* dst, std::size_t n) {
+    auto read_exact = [&](void* dst, std::size_t n, bool header = false) {
         char* p = static_cast<char*>(dst);
         while (n > 0) {
-            const ssize_t k = data_fd >= 0 && dst != &h ? ::pread(data_fd, p, n, off_t(data_offset))
-                                                         : ::read(fds[0], p, n);
+            const ssize_t k = from_file && !header ? ::pread(data_fd, p, n, off_t(data_offset)) : ::read(fds[0], p, n);
             if (k < 0 && errno == EINTR) continue;
             if (k <= 0) return false;
             p += k;
             n -= std::size_t(k);
-            if (dst != &h) data_offset += std::uint64_t(k);
+            if (!header) data_offset += std::uint64_t(k);
         }
         return true;
     };
     bool complete = false;
-    const bool have_header = read_exact(&h, sizeof h);
+    const char* bad_index = nullptr;
+    const bool have_header = read_exact(&h, sizeof h, true);
     constexpr std::uint64_t kMax = std::uint64_t(1) << 31;
     if (have_header && h.status == 0 && h.points < kMax && h.tets < kMax && h.triangles < kMax && h.attributes < 64) {
-        out.points = io::big_vector<Point>(h.points);
-        out.tets = io::big_vector<std::array<std::uint32_t, 4>>(h.tets);
-        out.triangles = io::big_vector<std::array<std::uint32_t, 3>>(h.triangles);
-        out.triangle_marker = io::big_vector<int>(h.triangles);
-        std::vector<double> attr = io::big_vector<double>(h.attributes * h.tets);
-        complete = read_exact(out.points.data(), sizeof(double) * 3 * h.points) &&
-                   read_exact(out.tets.data(), sizeof(std::uint32_t) * 4 * h.tets) &&
-                   read_exact(attr.data(), sizeof(double) * attr.size()) &&
-                   read_exact(out.triangles.data(), sizeof(std::uint32_t) * 3 * h.triangles) &&
-                   read_exact(out.triangle_marker.data(), sizeof(int) * h.triangles);
-        if (h.attributes == 1) out.tet_attribute = std::move(attr);
-        else {
-            out.tet_attribute.assign(h.tets, 0.0);
-            for (std::size_t t = 0; h.attributes > 0 && t < h.tets; ++t) out.tet_attribute[t] = attr[t * h.attributes];
+        from_file = data_fd >= 0 && !h.on_pipe;
+        out.transfer = from_file ? transfer : "pipe";
+        out.counts = {std::size_t(h.points), std::size_t(h.tets), std::size_t(h.attributes), std::size_t(h.triangles)};
+        TetgenArrays a;
+        try {
+            a = place(out.counts);
+        } catch (...) {
+            abandon_child();
+            throw;
+        }
+        complete = read_exact(a.points, sizeof(double) * 3 * h.points) &&
+                   read_exact(a.tets, sizeof(std::uint32_t) * 4 * h.tets) &&
+                   read_exact(a.attributes, sizeof(double) * h.attributes * h.tets) &&
+                   read_exact(a.triangles, sizeof(std::uint32_t) * 3 * h.triangles) &&
+                   read_exact(a.markers, sizeof(int) * h.triangles);
+        if (complete) {
+            // Indices in range (one pass each, the maximum first: no branch per index).
+            auto max_of = [](const void* v, std::size_t n) {
+                const auto* x = static_cast<const std::uint32_t*>(v);
+                std::uint32_t m = 0;
+                for (std::size_t i = 0; i < n; ++i) m = std::max(m, x[i]);
+                return m;
+            };
+            if (h.tets && max_of(a.tets, 4 * h.tets) >= h.points)
+                bad_index = "TetGen returned a tet with a vertex out of range";
+            else if (h.triangles && max_of(a.triangles, 3 * h.triangles) >= h.points)
+                bad_index = "TetGen returned a triangle with a vertex out of range";
         }
     }
     ::close(fds[0]);
@@ -312,17 +351,40 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
         throw TetgenError(-1, with_words("TetGen stopped without a complete result (exit status " +
                                          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"));
     }
+    if (bad_index) throw TetgenError(-1, bad_index);
     out.log = std::move(log);
     out.tetgen_seconds = h.seconds;
     out.tetgen_cpu_seconds = h.cpu_seconds;
-    for (const auto& t : out.tets)
-        for (auto v : t)
-            if (v >= h.points) throw TetgenError(-1, "TetGen returned a tet with a vertex out of range");
-    for (const auto& t : out.triangles)
-        for (auto v : t)
-            if (v >= h.points) throw TetgenError(-1, "TetGen returned a triangle with a vertex out of range");
     out.input_point = std::move(used);
     out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace detail
+
+TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started) {
+    TetgenMesh out;
+    std::vector<double> attr;
+    detail::TetgenRun run = detail::run_tetgen_into(plc, switches, started, [&](const detail::TetgenCounts& n) {
+        out.points = io::big_vector<Point>(n.points);
+        out.tets = io::big_vector<std::array<std::uint32_t, 4>>(n.tets);
+        out.triangles = io::big_vector<std::array<std::uint32_t, 3>>(n.triangles);
+        out.triangle_marker = io::big_vector<int>(n.triangles);
+        attr = io::big_vector<double>(n.attributes * n.tets);
+        return detail::TetgenArrays{out.points.data(), out.tets.data(), attr.data(), out.triangles.data(),
+                                    out.triangle_marker.data()};
+    });
+    const std::size_t na = run.counts.attributes, nt = run.counts.tets;
+    if (na == 1) out.tet_attribute = std::move(attr);
+    else {
+        out.tet_attribute.assign(nt, 0.0);
+        for (std::size_t t = 0; na > 0 && t < nt; ++t) out.tet_attribute[t] = attr[t * na];
+    }
+    out.input_point = std::move(run.input_point);
+    out.log = std::move(run.log);
+    out.tetgen_seconds = run.tetgen_seconds;
+    out.tetgen_cpu_seconds = run.tetgen_cpu_seconds;
+    out.total_seconds = run.total_seconds;
     return out;
 }
 

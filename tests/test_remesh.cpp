@@ -12,6 +12,7 @@
 #include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
 #include "remesh_fixtures.hpp"
+#include "tetgen_run.hpp"
 
 using namespace meshbrep;
 
@@ -204,7 +205,7 @@ TEST_CASE("remesh: with_mesh gets the tagged mesh beside the verification; what 
     CHECK_THROWS_AS(remesh(test::cube_brep(), o), IoError);
 }
 
-TEST_CASE("TetGen's arrays through the pipe (no memory file) give the same mesh", "[tetgen]") {
+TEST_CASE("TetGen's arrays through the pipe (no data file) give the same mesh", "[tetgen]") {
     // Two unit cubes in tets of at most 2e-5: some 65k tets, a result (> 1.5 MB) bigger than the
     // pipe's buffer, so that the child writes while this process reads.
     const Brep b = test::two_cubes_brep(4);
@@ -213,12 +214,28 @@ TEST_CASE("TetGen's arrays through the pipe (no memory file) give the same mesh"
     o.plc.max_volume = 2e-5;
     const Plc plc = build_plc(b, o.plc);
     const std::string sw = remesh_switches(plc, o);
-    const TetgenMesh by_file = run_tetgen(plc, sw);
+    auto arrays = [&](detail::TetgenRun& run) {
+        TetgenMesh tm;
+        run = detail::run_tetgen_into(plc, sw, {}, [&](const detail::TetgenCounts& n) {
+            tm.points.resize(n.points);
+            tm.tets.resize(n.tets);
+            tm.tet_attribute.resize(n.tets * n.attributes);
+            tm.triangles.resize(n.triangles);
+            tm.triangle_marker.resize(n.triangles);
+            return detail::TetgenArrays{tm.points.data(), tm.tets.data(), tm.tet_attribute.data(), tm.triangles.data(),
+                                        tm.triangle_marker.data()};
+        });
+        return tm;
+    };
+    detail::TetgenRun file_run, pipe_run;
+    const TetgenMesh by_file = arrays(file_run);
     const RemeshResult r_file = remesh(b, o);
     ::setenv("MESHBREP_TETGEN_PIPE", "1", 1);
-    const TetgenMesh by_pipe = run_tetgen(plc, sw);
+    const TetgenMesh by_pipe = arrays(pipe_run);
     const RemeshResult r_pipe = remesh(b, o);
     ::unsetenv("MESHBREP_TETGEN_PIPE");
+    CHECK(std::string(file_run.transfer) != "pipe");
+    CHECK(std::string(pipe_run.transfer) == "pipe");
     REQUIRE(by_file.tets.size() > 50000);
     CHECK(by_pipe.points == by_file.points);
     CHECK(by_pipe.tets == by_file.tets);
@@ -232,4 +249,60 @@ TEST_CASE("TetGen's arrays through the pipe (no memory file) give the same mesh"
     CHECK(r_pipe.mesh.cell_tag.raw() == r_file.mesh.cell_tag.raw());
     CHECK(r_pipe.mesh.facet_nodes.items() == r_file.mesh.facet_nodes.items());
     CHECK(r_pipe.mesh.facet_tag.raw() == r_file.mesh.facet_tag.raw());
+}
+
+TEST_CASE("the verification finds broken results: faces shared thrice, unmarked or marked twice, wrong sides", "[remesh]") {
+    using Catch::Matchers::Contains;
+    const Brep b = test::two_cubes_brep(2);
+    const RemeshResult good = remesh(b);
+    REQUIRE(good.report.ok());
+    const Plc plc = build_plc(b);
+    auto verify = [&](RemeshResult r) {
+        r.report = {};
+        verify_remesh(b, plc, true, r);
+        return problems(r.report);
+    };
+    CHECK(verify(good).empty());
+    {  // Tet 0 twice: its inner faces are on three tets (and its region's volume is off).
+        RemeshResult r = good;
+        const auto c = r.mesh.cell_nodes[CellId(0)];
+        r.mesh.cell_nodes.push_row(std::vector<MeshVertexId>(c.begin(), c.end()));
+        r.mesh.cell_type.push_back(CellType::tet);
+        r.mesh.cell_tag.push_back(r.mesh.cell_tag[CellId(0)]);
+        r.cell_region.push_back(r.cell_region[CellId(0)]);
+        CHECK_THAT(verify(r), Contains(" faces shared by 3+ tets;"));
+    }
+    {  // Output triangle 0 twice.
+        RemeshResult r = good;
+        const auto c = r.mesh.facet_nodes[FacetId(0)];
+        r.mesh.facet_nodes.push_row(std::vector<MeshVertexId>(c.begin(), c.end()));
+        r.mesh.facet_tag.push_back(r.mesh.facet_tag[FacetId(0)]);
+        r.facet_face.push_back(r.facet_face[FacetId(0)]);
+        CHECK_THAT(verify(r), Contains("1 triangles marked twice"));
+    }
+    {  // The last output triangle dropped: its face is on tets but carries no marker.
+        RemeshResult r = good;
+        r.mesh.facet_nodes.offsets().pop_back();
+        r.mesh.facet_nodes.items().resize(r.mesh.facet_nodes.items().size() - 3);
+        r.mesh.facet_tag.raw().pop_back();
+        r.facet_face.raw().pop_back();
+        CHECK_THAT(verify(r), Contains("1 boundary faces without a TF marker") || Contains("1 faces between two regions without a TF marker"));
+    }
+    {  // A triangle on no tet.
+        RemeshResult r = good;
+        const std::uint32_t n = std::uint32_t(r.mesh.points.size());
+        r.mesh.points.push_back({5, 5, 5});
+        r.mesh.points.push_back({6, 5, 5});
+        r.mesh.points.push_back({5, 6, 5});
+        r.mesh.facet_nodes.push_row(std::vector<MeshVertexId>{MeshVertexId(n), MeshVertexId(n + 1), MeshVertexId(n + 2)});
+        r.mesh.facet_tag.push_back(1);
+        r.facet_face.push_back(FaceId(0));
+        CHECK_THAT(verify(r), Contains("1 marked triangles on no tet"));
+    }
+    {  // Every tet in region 0: the interface triangles and the second cube's sides have the wrong
+       // regions on their sides; the first of them in face order is named.
+        RemeshResult r = good;
+        for (auto& x : r.cell_region.raw()) x = RegionId(0);
+        CHECK_THAT(verify(r), Contains("output triangles separate other regions than their TF's (first: TF "));
+    }
 }

@@ -1,14 +1,16 @@
 // Volume-mesh writers for remesh output: Gmsh MSH 4.1 / 2.2 (physical volume = cell tag, physical
 // surface = facet tag), Medit .mesh (refs), VTU (cell data region / face), TetGen .node/.ele/.face.
-// One pass over the tables into a memory buffer; O(size of the mesh).
+// One pass over the tables, streamed to the file through a small buffer; O(size of the mesh).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <span>
 
 #include "io/cell_kinds.hpp"
 #include "io/file_bytes.hpp"
+#include "io/huge_pages.hpp"
 #include "io/text_out.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/write.hpp"
@@ -47,37 +49,74 @@ void check_mesh(const std::string& path, const VolumeMesh& m) {
             throw IoError(path, 0, "cannot write non-finite coordinates");
 }
 
-// Elements grouped by (tag, type): MSH entity blocks.
+// Elements grouped by (tag, type): MSH entity blocks, volumes first, else in order of first use;
+// each group's elements (cell or facet indices) in order, all in one table (counted, then filled).
 struct Group {
     Tag tag;
     int type;
     int dim;
-    std::vector<std::uint32_t> items;  // cell or facet indices
+    std::span<const std::uint32_t> items;
+};
+struct Groups {
+    std::vector<Group> list;
+    io::MappedArray<std::uint32_t> items;
+    auto begin() const { return list.begin(); }
+    auto end() const { return list.end(); }
+    std::size_t size() const { return list.size(); }
 };
 
-std::vector<Group> groups(const VolumeMesh& m) {
+Groups groups(const VolumeMesh& m) {
     std::map<std::pair<Tag, int>, std::size_t> idx;
-    std::vector<Group> out;
+    Groups out;
+    std::vector<std::size_t> count;
     std::pair<Tag, int> last_key{};
     std::size_t last = SIZE_MAX;  // the group of the previous element: runs of one tag skip the map
-    auto put = [&](int dim, Tag tag, int type, std::uint32_t i) {
+    auto group_of = [&](int dim, Tag tag, int type) {
         const std::pair<Tag, int> key{tag, dim * 100 + type};
         if (last == SIZE_MAX || key != last_key) {
-            auto [it, fresh] = idx.try_emplace(key, out.size());
-            if (fresh) out.push_back({tag, type, dim, {}});
+            auto [it, fresh] = idx.try_emplace(key, out.list.size());
+            if (fresh) out.list.push_back({tag, type, dim, {}}), count.push_back(0);
             last = it->second, last_key = key;
         }
-        out[last].items.push_back(i);
+        return last;
     };
-    for (std::uint32_t c = 0; c < m.num_cells(); ++c) put(3, m.cell_tag[CellId(c)], io::gmsh_cell_type(m.cell_type[CellId(c)]), c);
-    for (std::uint32_t f = 0; f < m.num_facets(); ++f)
-        put(2, m.facet_tag[FacetId(f)], msh_facet_type(m.facet_nodes.row_size(FacetId(f))), f);
-    std::stable_sort(out.begin(), out.end(), [](const Group& a, const Group& b) { return a.dim > b.dim; });
+    // use(group, first, end) for each run of elements of one (tag, type).
+    auto each = [&](auto&& use) {
+        last = SIZE_MAX;
+        const auto nc = std::uint32_t(m.num_cells()), nf = std::uint32_t(m.num_facets());
+        for (std::uint32_t c = 0, e; c < nc; c = e) {
+            const Tag tag = m.cell_tag[CellId(c)];
+            const CellType type = m.cell_type[CellId(c)];
+            for (e = c + 1; e < nc && m.cell_tag[CellId(e)] == tag && m.cell_type[CellId(e)] == type;) ++e;
+            use(group_of(3, tag, io::gmsh_cell_type(type)), c, e);
+        }
+        for (std::uint32_t f = 0, e; f < nf; f = e) {
+            const Tag tag = m.facet_tag[FacetId(f)];
+            const std::size_t n = m.facet_nodes.row_size(FacetId(f));
+            for (e = f + 1; e < nf && m.facet_tag[FacetId(e)] == tag && m.facet_nodes.row_size(FacetId(e)) == n;) ++e;
+            use(group_of(2, tag, msh_facet_type(n)), f, e);
+        }
+    };
+    each([&](std::size_t g, std::uint32_t first, std::uint32_t end) { count[g] += end - first; });
+    std::vector<std::size_t> order(out.list.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.list[a].dim > out.list[b].dim; });
+    std::vector<std::size_t> fill(out.list.size());
+    std::size_t total = 0;
+    for (std::size_t g : order) fill[g] = total, total += count[g];
+    out.items = io::MappedArray<std::uint32_t>(total);
+    for (std::size_t g = 0; g < out.list.size(); ++g) out.list[g].items = {out.items.data() + fill[g], count[g]};
+    each([&](std::size_t g, std::uint32_t first, std::uint32_t end) {
+        for (std::uint32_t i = first; i < end; ++i) out.items[fill[g]++] = i;
+    });
+    std::vector<Group> sorted;
+    for (std::size_t g : order) sorted.push_back(out.list[g]);
+    out.list = std::move(sorted);
     return out;
 }
 
 // One entity per distinct tag and dimension: entity tag = position + 1, physical = the tag.
-void number_entities(const std::vector<Group>& gs, std::map<Tag, int>& vol, std::map<Tag, int>& surf) {
+void number_entities(const Groups& gs, std::map<Tag, int>& vol, std::map<Tag, int>& surf) {
     for (const auto& g : gs) {
         auto& e = g.dim == 3 ? vol : surf;
         e.try_emplace(g.tag, int(e.size()) + 1);
@@ -107,18 +146,26 @@ void write_msh4(const std::string& path, const VolumeMesh& m) {
     number_entities(gs, vol_entity, surf_entity);
     write_physical_names(o, m, vol_entity, surf_entity);
     // Entity bounding boxes.
-    auto bbox = [&](const Group& g, std::array<double, 6>& bb) {
+    // Each node once per box (stamped with the box's number): its corners are read once, not
+    // once per element around it.
+    std::vector<std::uint32_t> stamp(m.points.size(), UINT32_MAX);
+    auto bbox = [&](const Group& g, std::array<double, 6>& bb, std::uint32_t box) {
         for (std::uint32_t i : g.items) {
             auto nodes = g.dim == 3 ? m.cell_nodes[CellId(i)] : m.facet_nodes[FacetId(i)];
-            for (MeshVertexId v : nodes)
+            for (MeshVertexId v : nodes) {
+                if (stamp[v.value] == box) continue;
+                stamp[v.value] = box;
                 for (int k = 0; k < 3; ++k) bb[k] = std::min(bb[k], m.points[v][k]), bb[3 + k] = std::max(bb[3 + k], m.points[v][k]);
+            }
         }
     };
     std::map<Tag, std::array<double, 6>> vb, sb;
+    std::map<std::pair<int, Tag>, std::uint32_t> box_of;
     for (const auto& g : gs) {
         auto& mp = g.dim == 3 ? vb : sb;
         auto [it, fresh] = mp.try_emplace(g.tag, std::array<double, 6>{HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL});
-        bbox(g, it->second);
+        const std::uint32_t box = box_of.try_emplace({g.dim, g.tag}, std::uint32_t(box_of.size())).first->second;
+        bbox(g, it->second, box);
     }
     o << "$Entities\n0 0 " << surf_entity.size() << ' ' << vol_entity.size() << '\n';
     for (const auto& [t, e] : surf_entity) {

@@ -1,26 +1,57 @@
-// Fast text output for the writers: one growing buffer, numbers through std::to_chars (shortest
-// round-trip form for doubles, locale-free), written to the file in one go. Throws IoError.
+// Fast text output for the writers: numbers through std::to_chars (shortest round-trip form for
+// doubles, locale-free) into a cache-sized buffer that goes to the file whenever it fills (the
+// file is opened at the first such write; a TextOut destroyed before save() removes what it wrote).
+// O(size of the text), with the same small buffer reused: no page faults beyond the file's own.
+// Throws IoError.
 #pragma once
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
-#include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep::io {
 
 class TextOut {
 public:
-    // expected: the bytes the text will take about (room reserved once, on huge pages).
-    explicit TextOut(std::string path, std::size_t expected = 1 << 20) : path_(std::move(path)) {
-        reserve_huge(buf_, std::max<std::size_t>(expected, 1 << 20));
+    // expected: the bytes the text will take about (unused: the buffer is small and reused).
+    explicit TextOut(std::string path, std::size_t expected = 0) : path_(std::move(path)) {
+        (void)expected;
+        pos_ = buf_.get();
     }
-    TextOut& operator<<(std::string_view s) { buf_.append(s); return *this; }
-    TextOut& operator<<(char c) { buf_.push_back(c); return *this; }
+    TextOut(const TextOut&) = delete;
+    TextOut& operator=(const TextOut&) = delete;
+    ~TextOut() {
+        if (fd_ >= 0) {  // not saved (an exception is on its way): leave no half-written file
+            ::close(fd_);
+            ::unlink(path_.c_str());
+        }
+    }
+    TextOut& operator<<(std::string_view s) {
+        if (std::size_t(end() - pos_) < s.size()) {
+            flush();
+            if (s.size() > kSize) return put(s.data(), s.size()), *this;
+        }
+        std::memcpy(pos_, s.data(), s.size());
+        pos_ += s.size();
+        return *this;
+    }
+    TextOut& operator<<(const char* s) { return *this << std::string_view(s); }
+    TextOut& operator<<(const std::string& s) { return *this << std::string_view(s); }
+    TextOut& operator<<(char c) {
+        if (pos_ == end()) flush();
+        *pos_++ = c;
+        return *this;
+    }
     TextOut& operator<<(double v) { return num(v); }
     TextOut& operator<<(int v) { return num(v); }
     TextOut& operator<<(long v) { return num(v); }
@@ -28,24 +59,49 @@ public:
     TextOut& operator<<(unsigned v) { return num(v); }
     TextOut& operator<<(unsigned long v) { return num(v); }
     TextOut& operator<<(unsigned long long v) { return num(v); }
-    // Writes the buffer to the file (replacing it).
+    // Writes what is left and closes the file (creating it when nothing was written yet).
     void save() {
-        std::FILE* f = std::fopen(path_.c_str(), "wb");
-        if (!f) throw IoError(path_, 0, "cannot open for writing");
-        const bool ok = std::fwrite(buf_.data(), 1, buf_.size(), f) == buf_.size();
-        if (std::fclose(f) != 0 || !ok) throw IoError(path_, 0, "write failed (disk full?)");
+        flush();
+        if (fd_ < 0) open();
+        const int fd = fd_;
+        fd_ = -1;
+        if (::close(fd) != 0) {
+            ::unlink(path_.c_str());
+            throw IoError(path_, 0, "write failed (disk full?)");
+        }
     }
 
 private:
+    static constexpr std::size_t kSize = std::size_t(256) << 10;  // fits in a core's L2 cache
+    char* end() const { return buf_.get() + kSize; }
     template <class T>
     TextOut& num(T v) {
-        char tmp[32];
-        auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-        buf_.append(tmp, r.ptr);
+        if (end() - pos_ < 32) flush();
+        pos_ = std::to_chars(pos_, end(), v).ptr;
         return *this;
     }
+    void open() {
+        fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+        if (fd_ < 0) throw IoError(path_, 0, "cannot open for writing");
+    }
+    void put(const char* p, std::size_t n) {
+        if (fd_ < 0) open();
+        while (n > 0) {
+            const ssize_t k = ::write(fd_, p, n);
+            if (k < 0 && errno == EINTR) continue;
+            if (k <= 0) throw IoError(path_, 0, "write failed (disk full?)");
+            p += k;
+            n -= std::size_t(k);
+        }
+    }
+    void flush() {
+        put(buf_.get(), std::size_t(pos_ - buf_.get()));
+        pos_ = buf_.get();
+    }
     std::string path_;
-    std::string buf_;
+    std::unique_ptr<char[]> buf_{new char[kSize]};
+    char* pos_ = nullptr;
+    int fd_ = -1;
 };
 
 }  // namespace meshbrep::io
