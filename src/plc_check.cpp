@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <new>
 #include <sstream>
 #include <type_traits>
@@ -120,7 +121,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> self_intersections(const Pl
                               std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]}));
         new (boxes + i) Box(bb, i);
     }
-    std::copy(boxes, boxes + n, boxes + n);
+    std::uninitialized_copy(boxes, boxes + n, boxes + n);
     auto corners = [&](const std::array<MeshVertexId, 3>& f) {
         std::array<P3, 3> t;
         for (int k = 0; k < 3; ++k) t[k] = P3(plc.points[f[k]][0], plc.points[f[k]][1], plc.points[f[k]][2]);
