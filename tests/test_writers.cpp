@@ -13,6 +13,7 @@
 #include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
 #include "meshbrep/write.hpp"
+#include "io/text_out.hpp"
 #include "remesh_fixtures.hpp"
 
 using namespace meshbrep;
@@ -135,4 +136,35 @@ TEST_CASE("a .poly and a .smesh are meshed by the tetgen program with the region
         CHECK(s["regions"]["1"]["volume"].get<double>() == Approx(26.0).epsilon(1e-9));
         CHECK(s["regions"]["2"]["volume"].get<double>() == Approx(1.0).epsilon(1e-9));
     }
+}
+
+TEST_CASE("TextOut replaces a file only when the text is complete", "[writers]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "meshbrep_text_out";
+    fs::create_directories(dir);
+    const std::string path = (dir / "out.txt").string();
+    auto read_all = [](const std::string& p) {
+        std::ifstream in(p);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    {
+        meshbrep::io::TextOut out(path);
+        out << "old " << 1 << '\n';
+        out.save();
+    }
+    CHECK(read_all(path) == "old 1\n");
+    {  // abandoned after more than one buffer of text (so a partial file existed): the old file stays
+        meshbrep::io::TextOut out(path);
+        for (int i = 0; i < 100000; ++i) out << "new line " << i << '\n';
+    }
+    CHECK(read_all(path) == "old 1\n");
+    CHECK_FALSE(fs::exists(path + ".part"));
+    {
+        meshbrep::io::TextOut out(path);
+        out << "new\n";
+        out.save();
+    }
+    CHECK(read_all(path) == "new\n");
+    CHECK_FALSE(fs::exists(path + ".part"));
+    fs::remove_all(dir);
 }

@@ -1,11 +1,14 @@
 // Fast text output for the writers: numbers through std::to_chars (shortest round-trip form for
 // doubles, locale-free) into a cache-sized buffer that goes to the file whenever it fills (the
-// file is opened at the first such write; a TextOut destroyed before save() removes what it wrote).
+// text goes to PATH.part, renamed to PATH by save(), so a failed write never touches an existing
+// PATH; a TextOut destroyed before save() removes the partial file. A PATH that exists and is not
+// a regular file (/dev/stdout, a FIFO) is written directly).
 // O(size of the text), with the same small buffer reused: no page faults beyond the file's own.
 // Throws IoError.
 #pragma once
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,7 +36,7 @@ public:
     ~TextOut() {
         if (fd_ >= 0) {  // not saved (an exception is on its way): leave no half-written file
             ::close(fd_);
-            ::unlink(path_.c_str());
+            if (target_ != path_) ::unlink(target_.c_str());
         }
     }
     TextOut& operator<<(std::string_view s) {
@@ -66,8 +69,12 @@ public:
         const int fd = fd_;
         fd_ = -1;
         if (::close(fd) != 0) {
-            ::unlink(path_.c_str());
+            if (target_ != path_) ::unlink(target_.c_str());
             throw IoError(path_, 0, "write failed (disk full?)");
+        }
+        if (target_ != path_ && ::rename(target_.c_str(), path_.c_str()) != 0) {
+            ::unlink(target_.c_str());
+            throw IoError(path_, 0, std::string("cannot replace the file: ") + std::strerror(errno));
         }
     }
 
@@ -81,7 +88,10 @@ private:
         return *this;
     }
     void open() {
-        fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+        struct stat st;
+        const bool special = ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+        target_ = special ? path_ : path_ + ".part";
+        fd_ = ::open(target_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
         if (fd_ < 0) throw IoError(path_, 0, "cannot open for writing");
     }
     void put(const char* p, std::size_t n) {
@@ -99,6 +109,7 @@ private:
         pos_ = buf_.get();
     }
     std::string path_;
+    std::string target_;  // the file written: PATH.part, or PATH itself when that is not a regular file
     std::unique_ptr<char[]> buf_{new char[kSize]};
     char* pos_ = nullptr;
     int fd_ = -1;
