@@ -336,7 +336,11 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
     // Within each bucket, the records of one key are grouped through a small hash table (no sort:
     // a bucket holds some 25 records, whose insertion sort mispredicts most of its branches), each
     // group in record order (= by owner: tets, then triangles, as they went in).
-    auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = out;
+    // plain references, not a structured binding: clang 14 (the fuzz build) cannot capture those
+    std::size_t &overshared = out.overshared, &unmarked_boundary = out.unmarked_boundary,
+                &unmarked_interface = out.unmarked_interface, &stray_marked = out.stray_marked,
+                &wrong_sides = out.wrong_sides, &duplicate_marked = out.duplicate_marked;
+    std::string& first_wrong = out.first_wrong;
     auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
     std::pair<std::uint64_t, std::uint64_t> first_wrong_key{UINT64_MAX, UINT64_MAX};  // (bucket, key): the order of a sort
     auto judge = [&](std::uint64_t bucket, std::uint64_t key, const std::uint32_t* owners, int n) {
