@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "surface_brep_util.hpp"
+#include "union_find.hpp"
 
 namespace meshbrep {
 
@@ -26,15 +27,8 @@ namespace {
 // surface non-orientable. O(#MF + sum over those MEs of m log m).
 std::size_t crossing_check(const SurfaceMesh& mesh, const MeshEdges& edges, const std::vector<std::uint32_t>& piece,
                            std::size_t pieces) {
-    std::vector<std::uint32_t> parent(pieces), parity(pieces, 0);
-    std::vector<std::uint8_t> bad(pieces, 0);
-    for (std::uint32_t i = 0; i < pieces; ++i) parent[i] = i;
-    auto find = [&](std::uint32_t x, std::uint32_t& p) {  // root of x, p = parity of x to it
-        p = 0;
-        std::uint32_t r = x;
-        while (parent[r] != r) p ^= parity[r], r = parent[r];
-        return r;
-    };
+    ParityUnionFind sets(pieces);  // pieces with known relative orientation
+    std::vector<std::uint8_t> bad(pieces, 0);  // a relation of this piece contradicted its set
     std::vector<std::pair<double, MeshFaceId>> fan;
     for (std::uint32_t i = 0; i < edges.size(); ++i) {
         const MeshEdgeId e(i);
@@ -69,27 +63,16 @@ std::size_t crossing_check(const SurfaceMesh& mesh, const MeshEdges& edges, cons
         for (std::size_t k = first; k < first + pairs; ++k) {
             const MeshFaceId a = fan[k % n].second, b = fan[(k + step) % n].second;
             const std::uint32_t rel = compatibly_oriented(mesh, edges, e, a, b) ? 0 : 1;
-            std::uint32_t pa, pb;
-            const std::uint32_t ra = find(piece[a.value], pa), rb = find(piece[b.value], pb);
-            if (ra == rb) {
-                if ((pa ^ pb) != rel) bad[ra] = 1;
-            } else {
-                parent[rb] = ra;
-                parity[rb] = pa ^ pb ^ rel;
-                bad[ra] |= bad[rb];
-            }
+            if (!sets.relate(piece[a.value], piece[b.value], rel)) bad[piece[a.value]] = 1;
         }
     }
+    // a set is non-orientable when any of its pieces saw a contradiction
+    std::vector<std::uint8_t> bad_set(pieces, 0);
+    std::uint32_t p;
+    for (std::uint32_t i = 0; i < pieces; ++i)
+        if (bad[i]) bad_set[sets.find(i, p)] = 1;
     std::size_t count = 0;
-    for (std::uint32_t i = 0; i < pieces; ++i) {
-        std::uint32_t p;
-        const std::uint32_t r = find(i, p);
-        if (r == i) count += bad[i];
-        else bad[r] |= bad[i];
-    }
-    // pieces merged after being marked: recount on roots
-    count = 0;
-    for (std::uint32_t i = 0; i < pieces; ++i) count += parent[i] == i && bad[i];
+    for (std::uint32_t i = 0; i < pieces; ++i) count += bad_set[i];
     return count;
 }
 
@@ -148,41 +131,16 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
 // members. Returns false, changing nothing, when some piece is not orientable.
 bool orient_by_parity(SurfaceMesh& mesh, MeshEdges& edges, OrientResult& result, std::vector<std::uint32_t>& piece) {
     const std::size_t nf = mesh.num_triangles();
-    std::vector<std::uint32_t> parent(nf);
-    std::vector<std::uint8_t> parity(nf, 0);  // relative to parent
-    for (std::uint32_t f = 0; f < nf; ++f) parent[f] = f;
-    // root of X and X's parity to it; the path is pointed at the root (two passes)
-    auto find = [&](std::uint32_t x, std::uint32_t& p) {
-        std::uint32_t r = x, q = 0;
-        while (parent[r] != r) q ^= parity[r], r = parent[r];
-        p = q;
-        while (parent[x] != r) {
-            const std::uint32_t next = parent[x], px = parity[x];
-            parent[x] = r;
-            parity[x] = static_cast<std::uint8_t>(q);
-            q ^= px;
-            x = next;
-        }
-        return r;
-    };
+    ParityUnionFind sets(nf);
     for (std::uint32_t i = 0; i < edges.size(); ++i) {
         const MeshEdgeId e(i);
         if (edges.face_count(e) != 2) continue;
         const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
-        const std::uint32_t rel = compatibly_oriented(mesh, edges, e, a, b) ? 0 : 1;
-        std::uint32_t pa, pb;
-        const std::uint32_t ra = find(a.value, pa), rb = find(b.value, pb);
-        if (ra == rb) {
-            if ((pa ^ pb) != rel) return false;
-            continue;
-        }
-        const std::uint32_t lo = std::min(ra, rb), hi = std::max(ra, rb);
-        parent[hi] = lo;
-        parity[hi] = static_cast<std::uint8_t>(pa ^ pb ^ rel);
+        if (!sets.relate(a.value, b.value, compatibly_oriented(mesh, edges, e, a, b) ? 0 : 1)) return false;
     }
     for (std::uint32_t f = 0; f < nf; ++f) {
         std::uint32_t p;
-        const std::uint32_t r = find(f, p);
+        const std::uint32_t r = sets.find(f, p);
         piece[f] = r == f ? static_cast<std::uint32_t>(result.pieces++) : piece[r];  // r <= f: numbered already
         if (!p) continue;
         auto& t = mesh.triangles[MeshFaceId(f)];

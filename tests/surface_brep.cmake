@@ -5,6 +5,7 @@ target_compile_definitions(meshbrep_test_support PRIVATE MESHBREP_TEST_DATA="${C
 
 meshbrep_add_test(test_edges test_edges.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
 meshbrep_add_test(test_orient test_orient.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
+meshbrep_add_test(test_union_find test_union_find.cpp)
 meshbrep_add_test(test_faces test_faces.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
 meshbrep_add_test(test_loops test_loops.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
 meshbrep_add_test(test_verify test_verify.cpp $<TARGET_OBJECTS:meshbrep_test_support>)
