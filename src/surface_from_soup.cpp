@@ -17,6 +17,7 @@
 
 #include "io/huge_pages.hpp"
 #include "parallel.hpp"
+#include "tagged_hash_table.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep {
@@ -50,60 +51,29 @@ using io::big_vector;  // a vector of N copies on huge pages where they help
 
 constexpr std::size_t kWeldChunk = 1 << 16;  // points per thread at least (same chunks in every pass)
 
-std::size_t table_size_for(std::size_t n) { return std::bit_ceil(std::max<std::size_t>(2 * n, 64)); }
-
 // Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i;
 // rep[w] = the coordinates of welded point w (kept compact: cache-friendly comparisons).
 std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
-    struct Slot {
-        std::uint32_t id;   // welded index, kNone = empty
-        std::uint32_t tag;  // high hash bits
-    };
     constexpr std::size_t kAhead = 16;
     std::uint64_t ahead[kAhead];
     for (std::size_t i = 0; i < kAhead && i < pts.size(); ++i) ahead[i] = hash_point(pts[i]);
-    std::size_t cap = table_size_for(std::max<std::size_t>(pts.size() / 4, 1024));
-    std::vector<Slot> table = big_vector(cap, Slot{kNone, 0});
-    std::vector<std::uint64_t> rep_hash;
+    auto hash_of = [&rep](std::uint32_t w) { return hash_point(rep[w]); };
+    detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(pts.size() / 4, 1024), hash_of);
     io::reserve_huge(map, pts.size());
     io::reserve_huge(rep, pts.size());
-    io::reserve_huge(rep_hash, pts.size());
     map.resize(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
-        if (2 * rep.size() >= cap) {  // grow: rehash the representatives
-            cap *= 2;
-            table = big_vector(cap, Slot{kNone, 0});
-            for (std::uint32_t r = 0; r < rep.size(); ++r) {
-                std::size_t s = rep_hash[r] & (cap - 1);
-                while (table[s].id != kNone) s = (s + 1) & (cap - 1);
-                table[s] = {r, static_cast<std::uint32_t>(rep_hash[r] >> 32)};
-            }
-        }
         // The lookups miss the cache (the table is larger than it): the slot of the point
         // kAhead places on is prefetched, so that several misses are in flight at once.
         const std::uint64_t h = ahead[i % kAhead];
         if (i + kAhead < pts.size()) {
             const std::uint64_t later = hash_point(pts[i + kAhead]);
             ahead[i % kAhead] = later;
-            __builtin_prefetch(&table[later & (cap - 1)]);
+            table.prefetch(later);
         }
-        std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
-        std::size_t s = h & (cap - 1);
-        while (true) {
-            Slot& slot = table[s];
-            if (slot.id == kNone) {
-                slot = {static_cast<std::uint32_t>(rep.size()), tag};
-                map[i] = static_cast<std::uint32_t>(rep.size());
-                rep.push_back(pts[i]);
-                rep_hash.push_back(h);
-                break;
-            }
-            if (slot.tag == tag && same_point(rep[slot.id], pts[i])) {
-                map[i] = slot.id;
-                break;
-            }
-            s = (s + 1) & (cap - 1);
-        }
+        const auto next = static_cast<std::uint32_t>(rep.size());
+        map[i] = table.find_or_insert(h, next, [&](std::uint32_t w) { return same_point(rep[w], pts[i]); });
+        if (map[i] == next) rep.push_back(pts[i]);
     }
     return static_cast<std::uint32_t>(rep.size());
 }
@@ -126,41 +96,13 @@ std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned thread
     first.resize(n);
     detail::for_chunks(threads, threads, 1, [&](unsigned, std::size_t t0, std::size_t t1) {
         for (std::size_t t = t0; t < t1; ++t) {
-            struct Slot {
-                std::uint32_t first;  // kNone = empty
-                std::uint32_t tag;
-            };
-            std::size_t cap = table_size_for(std::max<std::size_t>(n / 4 / threads, 1024));
-            std::vector<Slot> table = big_vector(cap, Slot{kNone, 0});
-            std::vector<std::uint32_t> owned;  // this thread's distinct points (for rehashing)
+            auto hash_of = [&hash](std::uint32_t f) { return hash[f]; };
+            detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(n / 4 / threads, 1024), hash_of);
             for (std::size_t i = 0; i < n; ++i) {
                 const std::uint64_t h = hash[i];
                 if ((h >> 40) % threads != t) continue;
-                if (2 * owned.size() >= cap) {
-                    cap *= 2;
-                    table = big_vector(cap, Slot{kNone, 0});
-                    for (std::uint32_t f : owned) {
-                        std::size_t s = hash[f] & (cap - 1);
-                        while (table[s].first != kNone) s = (s + 1) & (cap - 1);
-                        table[s] = {f, static_cast<std::uint32_t>(hash[f] >> 32)};
-                    }
-                }
-                const auto tag = static_cast<std::uint32_t>(h >> 32);
-                std::size_t s = h & (cap - 1);
-                while (true) {
-                    Slot& slot = table[s];
-                    if (slot.first == kNone) {
-                        slot = {static_cast<std::uint32_t>(i), tag};
-                        owned.push_back(static_cast<std::uint32_t>(i));
-                        first[i] = static_cast<std::uint32_t>(i);
-                        break;
-                    }
-                    if (slot.tag == tag && same_point(pts[slot.first], pts[i])) {
-                        first[i] = slot.first;
-                        break;
-                    }
-                    s = (s + 1) & (cap - 1);
-                }
+                first[i] = table.find_or_insert(h, static_cast<std::uint32_t>(i),
+                                                [&](std::uint32_t f) { return same_point(pts[f], pts[i]); });
             }
         }
     });
@@ -205,7 +147,7 @@ std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, dou
                    mix(static_cast<std::uint64_t>(k[1]) + 0x632be59bd9b4e019ULL) ^
                    static_cast<std::uint64_t>(k[2]) * 0x2545f4914f6cdd1dULL);
     };
-    std::size_t cap = table_size_for(pts.size());
+    std::size_t cap = detail::hash_capacity_for(pts.size());
     std::vector<Cell> table = big_vector(cap, Cell{{0, 0, 0}, kNone});
     std::vector<std::uint32_t> next;
     auto find_cell = [&](const std::int64_t* k) -> Cell& {
@@ -374,7 +316,9 @@ bool collinear(const Point& a, const Point& b, const Point& c) {
 // A slot keeps the key's high hash bits, so that a probe reads the key itself only on a likely hit.
 class TriangleSet {
 public:
-    explicit TriangleSet(std::size_t n) : cap_(table_size_for(n)), slots_(big_vector(cap_, Slot{kNone, 0})) {}
+    // Room for N triangles; KEYS receives the key of each distinct one.
+    TriangleSet(std::size_t n, std::vector<std::array<std::uint32_t, 3>>& keys)
+        : keys_(keys), table_(n, HashOf{&keys}) {}
     static std::array<std::uint32_t, 3> key(const std::array<std::uint32_t, 3>& t) {
         std::array<std::uint32_t, 3> k = t;
         std::sort(k.begin(), k.end());
@@ -384,29 +328,23 @@ public:
         return mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
     }
     // A hint that the triangle T will be inserted soon (its slot is fetched meanwhile).
-    void prefetch(const std::array<std::uint32_t, 3>& t) const { __builtin_prefetch(&slots_[hash(key(t)) & (cap_ - 1)]); }
-    bool insert(const std::array<std::uint32_t, 3>& t, std::vector<std::array<std::uint32_t, 3>>& keys) {
+    void prefetch(const std::array<std::uint32_t, 3>& t) const { table_.prefetch(hash(key(t))); }
+    bool insert(const std::array<std::uint32_t, 3>& t) {
         const std::array<std::uint32_t, 3> k = key(t);
-        const std::uint64_t h = hash(k);
-        const auto tag = static_cast<std::uint32_t>(h >> 32);
-        std::size_t s = h & (cap_ - 1);
-        while (slots_[s].id != kNone) {
-            if (slots_[s].tag == tag && keys[slots_[s].id] == k) return false;
-            s = (s + 1) & (cap_ - 1);
-        }
-        slots_[s] = {static_cast<std::uint32_t>(keys.size()), tag};
-        keys.push_back(k);
+        const auto next = static_cast<std::uint32_t>(keys_.size());
+        if (table_.find_or_insert(hash(k), next, [&](std::uint32_t id) { return keys_[id] == k; }) != next) return false;
+        keys_.push_back(k);
         return true;
     }
-    void release() { std::vector<Slot>().swap(slots_); }
+    void release() { table_.release(); }
 
 private:
-    struct Slot {
-        std::uint32_t id;  // index in keys, kNone = empty
-        std::uint32_t tag;
+    struct HashOf {
+        const std::vector<std::array<std::uint32_t, 3>>* keys;
+        std::uint64_t operator()(std::uint32_t id) const { return hash((*keys)[id]); }
     };
-    std::size_t cap_;
-    std::vector<Slot> slots_;
+    std::vector<std::array<std::uint32_t, 3>>& keys_;
+    detail::TaggedHashTable<HashOf> table_;
 };
 
 }  // namespace
@@ -464,7 +402,7 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     auto& tri_poly = result.triangle_polygon.raw();
     io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
     io::reserve_huge(tri_poly, tris.capacity());
-    TriangleSet seen(soup.polygons.items().size() / 3 + 1);
+    TriangleSet seen(soup.polygons.items().size() / 3 + 1, keys);
     io::reserve_huge(keys, tris.capacity());
     PolygonTriangulator triangulator(wpts);
     std::vector<std::uint32_t> poly;
@@ -474,7 +412,7 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
             ++rep.degenerate_dropped;
             return;
         }
-        if (!seen.insert(t, keys)) {
+        if (!seen.insert(t)) {
             ++rep.duplicate_merged;
             return;
         }

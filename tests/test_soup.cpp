@@ -2,7 +2,9 @@
 // removal, unused points, tags. Tiny soups built in code; expected values argued from geometry.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "meshbrep/errors.hpp"
@@ -274,5 +276,45 @@ TEST_CASE("the exact weld on 2..4 threads gives the one-thread result", "[soup]"
         CHECK(many.report.welded_points == one.report.welded_points);
         CHECK(many.report.degenerate_dropped == one.report.degenerate_dropped);
         CHECK(many.report.duplicate_merged == one.report.duplicate_merged);
+    }
+}
+
+TEST_CASE("the weld's hash tables grow past their first size and keep every point", "[soup]") {
+    // 240,000 corners, each a new point except every 8th, which repeats a random earlier one: about
+    // 210,000 distinct points, more than the first table size of the one-thread weld (it doubles
+    // twice) and of each thread's table. The reference is a std::map over the coordinates.
+    PolygonSoup soup;
+    std::uint64_t x = 0x243f6a8885a308d3ULL;
+    auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17, x; };
+    std::map<std::array<double, 3>, std::uint32_t> first;
+    std::size_t repeats = 0;
+    for (std::uint32_t i = 0; i < 240'000; ++i) {
+        Point p;
+        if (i % 8 == 7) {
+            p = soup.points[MeshVertexId(static_cast<std::uint32_t>(next() % i))];
+        } else {
+            p = {double(next() % 1'000'003), double(next() % 999'983), double(i)};  // z = i: new
+        }
+        repeats += !first.emplace(std::array<double, 3>{p[0], p[1], p[2]}, i).second;
+        soup.points.push_back(p);
+    }
+    for (std::uint32_t i = 0; i + 2 < 240'000; i += 3)
+        soup.polygons.push_row(std::vector<MeshVertexId>{MeshVertexId(i), MeshVertexId(i + 1), MeshVertexId(i + 2)});
+    const SoupResult one = surface_from_soup(soup, {.tolerance = 0, .threads = 1});
+    CHECK(one.report.welded_points == repeats);
+    CHECK(one.mesh.num_vertices() + one.report.unused_points == first.size());
+    // every kept triangle has its polygon's corners, in its polygon's order
+    bool corners_kept = true;
+    for (std::uint32_t t = 0; t < one.mesh.num_triangles(); ++t) {
+        const auto& tri = one.mesh.triangles[MeshFaceId(t)];
+        const auto row = soup.polygons[one.triangle_polygon[MeshFaceId(t)]];
+        for (int k = 0; k < 3; ++k) corners_kept &= one.mesh.points[tri[k]] == soup.points[row[k]];
+    }
+    CHECK(corners_kept);
+    for (unsigned threads : {2u, 3u}) {
+        const SoupResult many = surface_from_soup(soup, {.tolerance = 0, .threads = threads});
+        CHECK(many.mesh.points == one.mesh.points);
+        CHECK(many.mesh.triangles == one.mesh.triangles);
+        CHECK(many.report.welded_points == repeats);
     }
 }
