@@ -1,7 +1,7 @@
 // Using both cores where it pays (issue 8), with results that do not depend on the thread count:
-// work is cut into contiguous chunks whose results are combined in chunk order, and sorts are
-// stable, so 1 and N threads give the same bytes. Plain std::thread; no pool (the stages that use
-// it run for tens of milliseconds or more, against ~50 us to start a thread).
+// work is cut into contiguous chunks whose results are combined in chunk order, so 1 and N threads
+// give the same bytes. Plain std::thread; no pool (the stages that use it run for tens of
+// milliseconds or more, against ~50 us to start a thread).
 #pragma once
 
 #include <algorithm>
@@ -60,31 +60,6 @@ void run_both(unsigned threads, A&& a, B&& b) {
     for_chunks(threads > 1 ? 2u : 1u, 2, 1, [&](unsigned, std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) i == 0 ? a() : b();
     });
-}
-
-// std::stable_sort of V by LESS, its chunks sorted on THREADS threads and merged pairwise. A stable
-// sort's result is unique, so it is the same for every thread count.
-template <class T, class Less>
-void stable_sort(unsigned threads, std::vector<T>& v, Less less, std::size_t min_chunk = 1 << 16) {
-    std::vector<std::size_t> cut;
-    const unsigned chunks = for_chunks(threads, v.size(), min_chunk, [&](unsigned, std::size_t begin, std::size_t end) {
-        std::stable_sort(v.begin() + static_cast<std::ptrdiff_t>(begin), v.begin() + static_cast<std::ptrdiff_t>(end), less);
-    });
-    if (chunks <= 1) return;
-    for (std::size_t c = 0; c <= chunks; ++c) cut.push_back(v.size() * c / chunks);
-    while (cut.size() > 2) {  // merge neighbouring runs, pairs side by side
-        std::vector<std::size_t> next;
-        const std::size_t pairs = (cut.size() - 1) / 2;
-        for_chunks(threads, pairs, 1, [&](unsigned, std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p)
-                std::inplace_merge(v.begin() + static_cast<std::ptrdiff_t>(cut[2 * p]),
-                                   v.begin() + static_cast<std::ptrdiff_t>(cut[2 * p + 1]),
-                                   v.begin() + static_cast<std::ptrdiff_t>(cut[2 * p + 2]), less);
-        });
-        for (std::size_t i = 0; i < cut.size(); i += 2) next.push_back(cut[i]);
-        if (next.back() != cut.back()) next.push_back(cut.back());
-        cut.swap(next);
-    }
 }
 
 }  // namespace meshbrep::detail

@@ -1,6 +1,5 @@
-// detail::for_chunks / run_both / stable_sort (src/parallel.hpp): every item visited once, errors
-// rethrown, and the sort the same as std::stable_sort for any thread count (the property the
-// 1-vs-N-threads guarantee of issue 8 rests on).
+// detail::for_chunks / run_both (src/parallel.hpp): every item visited once, in contiguous chunks
+// (the property the 1-vs-N-threads guarantee of issue 8 rests on), and errors rethrown.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -52,23 +51,5 @@ TEST_CASE("run_both runs each function once", "[parallel]") {
         run_both(threads, [&] { ++a; }, [&] { ++b; });
         CHECK(a == 1);
         CHECK(b == 1);
-    }
-}
-
-TEST_CASE("stable_sort equals std::stable_sort for 1..5 threads", "[parallel]") {
-    // keys with many ties (value % 97) and a payload that tells equal keys apart
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> input(200'003);
-    std::uint32_t x = 12345;
-    for (std::uint32_t i = 0; i < input.size(); ++i) {
-        x = x * 1103515245u + 12345u;
-        input[i] = {(x >> 8) % 97, i};
-    }
-    auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
-    auto expected = input;
-    std::stable_sort(expected.begin(), expected.end(), less);
-    for (unsigned threads = 1; threads <= 5; ++threads) {
-        auto v = input;
-        stable_sort(threads, v, less, 1000);
-        CHECK(v == expected);
     }
 }
