@@ -37,10 +37,15 @@ private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-void check_options(const ExtractOptions& o) {
+// OPTIONS checked, with the thread count resolved (0: every hardware thread), once per call.
+ExtractOptions checked(const ExtractOptions& options) {
+    const ExtractOptions& o = options;
     if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) throw InvalidInput("crease angle must be in 0..180 degrees");
     if (!(o.corner_deg >= 0 && o.corner_deg <= 180)) throw InvalidInput("corner angle must be in 0..180 degrees");
     if (o.threads > 1024) throw InvalidInput("thread count " + std::to_string(o.threads) + " is more than 1024");
+    ExtractOptions out = options;
+    out.threads = detail::thread_count(options.threads);
+    return out;
 }
 
 void check_mesh(const SurfaceMesh& mesh) {
@@ -54,13 +59,12 @@ void check_mesh(const SurfaceMesh& mesh) {
         throw InvalidInput("surface tags given for " + std::to_string(mesh.surface_tag.size()) + " of " + std::to_string(nf) + " triangles");
 }
 
-// Everything after welding / boundary extraction. REGION_TAG and REGION_VOLUME: per TR when the
+// Everything after welding / boundary extraction; OPTIONS are checked() ones. REGION_TAG and REGION_VOLUME: per TR when the
 // sides are known (null: derive the TR count from the sides, without tags or volumes).
 ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVector<RegionId, Tag>* region_tag,
                   const IdVector<RegionId, double>* region_volume, ExtractResult result) {
-    check_options(options);
     check_mesh(mesh);
-    const unsigned threads = detail::thread_count(options.threads);
+    const unsigned threads = options.threads;
     Brep& brep = result.brep;
     brep.mesh = std::move(mesh);
     Stopwatch clock(result.timings);
@@ -145,7 +149,7 @@ void conserve(ExtractResult& result, Check check) {
 }  // namespace
 
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options) {
-    ExtractResult result = run(mesh, options, nullptr, nullptr, {});
+    ExtractResult result = run(mesh, checked(options), nullptr, nullptr, {});
     conserve(result, [&] { return check_conservation(mesh, result.brep, result.verify); });
     return result;
 }
@@ -155,12 +159,12 @@ namespace {
 // The soup path; FREE_POINTS (the soup's own points, or null) is emptied once welded: the rest of the
 // pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded corners
 // are a third of the peak memory.
-ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* free_points, const ExtractOptions& options) {
-    check_options(options);
+ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* free_points, const ExtractOptions& given) {
+    const ExtractOptions options = checked(given);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
     WeldOptions weld = options.weld;
-    weld.threads = detail::thread_count(options.threads);
+    weld.threads = options.threads;
     SoupResult welded = surface_from_soup(soup, weld);
     if (free_points) *free_points = {};
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
@@ -197,11 +201,11 @@ ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options) {
     return soup_path(soup, &soup.points, options);
 }
 
-ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options) {
-    check_options(options);
+ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& given) {
+    const ExtractOptions options = checked(given);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
-    VolumeBoundary boundary = extract_boundary(mesh, detail::thread_count(options.threads));
+    VolumeBoundary boundary = extract_boundary(mesh, options.threads);
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
     IdVector<CellId, RegionId> cell_region = std::move(boundary.cell_region);
