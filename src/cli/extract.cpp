@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/json.hpp"
@@ -54,7 +55,7 @@ void add_extract_command(CLI::App& app) {
         if (!(o.weld.tolerance >= 0))
             throw CLI::ValidationError("--weld-tolerance", "must be a non-negative fraction of the bounding-box diagonal");
 
-        MeshInput in = read_mesh(args->input, args->read);
+        MeshInput in = read_input(args->input, args->read);
         ExtractResult result;
         try {
             result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)

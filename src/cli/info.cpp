@@ -10,6 +10,7 @@
 
 #include "cli/brep_report.hpp"
 #include "cli/commands.hpp"
+#include "cli/memory.hpp"
 #include "parallel.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/surface_from_soup.hpp"
@@ -120,7 +121,7 @@ void add_info_command(CLI::App& app) {
         ->check(CLI::Range(0u, 1024u));
     cmd->callback([args] {
         args->weld.threads = detail::thread_count(args->extract.threads);
-        MeshInput in = read_mesh(args->input, args->read);
+        MeshInput in = read_input(args->input, args->read);
         print_read_report(in.report);
         if (const auto* soup = std::get_if<PolygonSoup>(&in.mesh)) {
             auto t0 = std::chrono::steady_clock::now();

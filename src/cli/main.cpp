@@ -1,23 +1,16 @@
 // meshbrep command-line tool: info, extract, remesh. Every failure ends in one line
 // "meshbrep: error: WHAT" on stderr and a non-zero exit status (1: bad input, 2: bad usage).
-#include <malloc.h>
-
-#include <climits>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
 
 #include "cli/commands.hpp"
+#include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 
 int main(int argc, char** argv) {
-    // The stages allocate and free tables of tens of MB one after another. glibc would mmap each
-    // and unmap it when freed, so the next stage faults in (and the kernel zeroes) fresh pages:
-    // a third of the CPU time of a surface extraction on this kind of VM. Blocks up to 1 GiB come
-    // from the heap instead, and freed memory stays for the next stage (peak memory about +20%).
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    mallopt(M_TRIM_THRESHOLD, INT_MAX);
+    meshbrep::cli::configure_heap();
     CLI::App app{"meshbrep: boundary representation (BRep) of meshes after Krysl & Ortiz, handed to TetGen "
                  "for remeshing"};
     app.require_subcommand(1);

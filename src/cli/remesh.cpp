@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
@@ -104,7 +105,7 @@ void add_remesh_command(CLI::App& app) {
         if (a.max_volume < 0) throw InvalidInput("--max-volume must be positive");
 
         auto t0 = std::chrono::steady_clock::now();
-        MeshInput in = read_mesh(a.input, a.read);
+        MeshInput in = read_input(a.input, a.read);
         const double t_read = since(t0);
         std::map<Tag, std::string> region_names;
         t0 = std::chrono::steady_clock::now();
