@@ -156,17 +156,16 @@ ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& opt
 
 namespace {
 
-// The soup path; FREE_POINTS (the soup's own points, or null) is emptied once welded: the rest of the
-// pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded corners
-// are a third of the peak memory.
-ExtractResult soup_path(const PolygonSoup& soup, IdVector<MeshVertexId, Point>* free_points, const ExtractOptions& given) {
+// The soup path; OWNED (SOUP itself, or null) has its points emptied once they are welded: the rest
+// of the pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded
+// corners are a third of the peak memory.
+ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const ExtractOptions& given) {
     const ExtractOptions options = checked(given);
     ExtractResult result;
     const auto start = std::chrono::steady_clock::now();
     WeldOptions weld = options.weld;
     weld.threads = options.threads;
-    SoupResult welded = surface_from_soup(soup, weld);
-    if (free_points) *free_points = {};
+    SoupResult welded = owned ? surface_from_soup(std::move(*owned), weld) : surface_from_soup(soup, weld);
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;
     if (r.welded_points)
@@ -198,7 +197,7 @@ ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& option
 }
 
 ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options) {
-    return soup_path(soup, &soup.points, options);
+    return soup_path(soup, &soup, options);
 }
 
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& given) {

@@ -312,17 +312,19 @@ bool collinear(const Point& a, const Point& b, const Point& c) {
     return CGAL::collinear(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
 }
 
-// Flat hash set of triangles keyed by their sorted corners; insert() returns false for a repeat.
-// A slot keeps the key's high hash bits, so that a probe reads the key itself only on a likely hit.
+// Flat hash set of triangles keyed by their sorted corners, over the kept triangles TRIS themselves
+// (no copy of the keys): insert() returns false for a repeat; on true the caller appends T to TRIS.
 class TriangleSet {
 public:
-    // Room for N triangles; KEYS receives the key of each distinct one.
-    TriangleSet(std::size_t n, std::vector<std::array<std::uint32_t, 3>>& keys)
-        : keys_(keys), table_(n, HashOf{&keys}) {}
+    using Triangles = std::vector<std::array<MeshVertexId, 3>>;
+    TriangleSet(std::size_t n, const Triangles& tris) : tris_(tris), table_(n, HashOf{&tris}) {}
     static std::array<std::uint32_t, 3> key(const std::array<std::uint32_t, 3>& t) {
         std::array<std::uint32_t, 3> k = t;
         std::sort(k.begin(), k.end());
         return k;
+    }
+    static std::array<std::uint32_t, 3> key(const std::array<MeshVertexId, 3>& t) {
+        return key(std::array<std::uint32_t, 3>{t[0].value, t[1].value, t[2].value});
     }
     static std::uint64_t hash(const std::array<std::uint32_t, 3>& k) {
         return mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
@@ -331,25 +333,22 @@ public:
     void prefetch(const std::array<std::uint32_t, 3>& t) const { table_.prefetch(hash(key(t))); }
     bool insert(const std::array<std::uint32_t, 3>& t) {
         const std::array<std::uint32_t, 3> k = key(t);
-        const auto next = static_cast<std::uint32_t>(keys_.size());
-        if (table_.find_or_insert(hash(k), next, [&](std::uint32_t id) { return keys_[id] == k; }) != next) return false;
-        keys_.push_back(k);
-        return true;
+        const auto next = static_cast<std::uint32_t>(tris_.size());
+        return table_.find_or_insert(hash(k), next, [&](std::uint32_t id) { return key(tris_[id]) == k; }) == next;
     }
     void release() { table_.release(); }
 
 private:
     struct HashOf {
-        const std::vector<std::array<std::uint32_t, 3>>* keys;
-        std::uint64_t operator()(std::uint32_t id) const { return hash((*keys)[id]); }
+        const Triangles* tris;
+        std::uint64_t operator()(std::uint32_t id) const { return hash(key((*tris)[id])); }
     };
-    std::vector<std::array<std::uint32_t, 3>>& keys_;
+    const Triangles& tris_;
     detail::TaggedHashTable<HashOf> table_;
 };
 
-}  // namespace
-
-SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options) {
+// surface_from_soup; FREE_POINTS (the soup's own points, or null) is emptied once they are welded.
+SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, IdVector<MeshVertexId, Point>* free_points) {
     const auto& pts = soup.points.raw();
     const std::size_t np = pts.size();
     const std::size_t npoly = soup.polygons.size();
@@ -394,16 +393,17 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
          : threads > 1 ? weld_exact_parallel(pts, threads, map, wpts)
                        : weld_exact(pts, map, wpts);
     rep.welded_points = np - nw;
+    // The unwelded points are not needed any more: the tables that follow take their place.
+    if (free_points) *free_points = {};
 
     // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
     // The kept triangles go straight into the output (welded ids, renumbered in place below).
-    std::vector<std::array<std::uint32_t, 3>> keys, pieces;
+    std::vector<std::array<std::uint32_t, 3>> pieces;
     auto& tris = result.mesh.triangles.raw();
     auto& tri_poly = result.triangle_polygon.raw();
     io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
     io::reserve_huge(tri_poly, tris.capacity());
-    TriangleSet seen(soup.polygons.items().size() / 3 + 1, keys);
-    io::reserve_huge(keys, tris.capacity());
+    TriangleSet seen(soup.polygons.items().size() / 3 + 1, tris);
     PolygonTriangulator triangulator(wpts);
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
@@ -460,10 +460,8 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
         for (const auto& t : pieces) emit(t, p);
     }
     rep.nonsimple_polygons = rep.nonsimple_polygon_ids.size();
-    // Done with the duplicate keys and the corner map: free them before the output is built (the
-    // peak memory of a large STL is here, bench-memory).
+    // Done with the duplicate set and the corner map: free them before the output is built.
     seen.release();
-    std::vector<std::array<std::uint32_t, 3>>().swap(keys);
     std::vector<std::uint32_t>().swap(map);
 
     // 3. Remove unused points; keep the welded (first-occurrence) order.
@@ -489,6 +487,16 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
     }
     mesh.tag_names = soup.tag_names;
     return result;
+}
+
+}  // namespace
+
+SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options) {
+    return soup_to_surface(soup, options, nullptr);
+}
+
+SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options) {
+    return soup_to_surface(soup, options, &soup.points);
 }
 
 }  // namespace meshbrep

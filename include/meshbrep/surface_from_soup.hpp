@@ -37,5 +37,8 @@ struct SoupResult {
 };
 
 SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options = {});
+// The same, emptying SOUP's points as soon as they are welded (its polygons, tags and names stay):
+// the tables built after the weld take their place, so the peak memory is lower.
+SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options = {});
 
 }  // namespace meshbrep
