@@ -89,6 +89,22 @@ TEST_CASE("two triangles given by six corners weld into a 4-vertex square", "[so
     CHECK(r.triangle_polygon[MeshFaceId(1)] == PolygonId(1));
 }
 
+TEST_CASE("surface_from_soup on an rvalue empties the points only, with the same result", "[soup]") {
+    // a quad and a duplicate triangle: the polygons and their tags must survive for conservation
+    auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2, 3}, {4, 5, 6}});
+    s.polygon_tag.raw() = {7, 8};
+    const SoupResult kept = surface_from_soup(s);
+    PolygonSoup moved = s;
+    const SoupResult freed = surface_from_soup(std::move(moved));
+    CHECK(freed.mesh.points == kept.mesh.points);
+    CHECK(freed.mesh.triangles == kept.mesh.triangles);
+    CHECK(freed.mesh.surface_tag == kept.mesh.surface_tag);
+    CHECK(freed.report.duplicate_merged == 1);
+    CHECK(moved.points.empty());
+    CHECK(moved.polygons.items() == s.polygons.items());
+    CHECK(moved.polygon_tag == s.polygon_tag);
+}
+
 TEST_CASE("exact weld treats -0.0 and 0.0 as one coordinate, and nearly equal as distinct", "[soup]") {
     auto s = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.0, -0.0, 0}, {0, 1, 0}, {0, 0, 1e-300}},
                        {{0, 1, 2}, {3, 4, 5}});
