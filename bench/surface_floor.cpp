@@ -49,7 +49,9 @@ int main(int argc, char** argv) {
     }
     try {
         const auto start = Clock::now();
-        MeshInput in = read_mesh(argv[1]);
+        ReadOptions one_thread;
+        one_thread.threads = 1;  // the floor reads on one thread
+        MeshInput in = read_mesh(argv[1], one_thread);
         const double read = since(start);
         if (in.is_volume()) {
             std::fprintf(stderr, "%s: a volume mesh (use meshbrep_bench_volume)\n", argv[1]);

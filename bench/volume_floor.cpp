@@ -63,7 +63,9 @@ int main(int argc, char** argv) {
     const bool floor_only = argc > 3 && std::string_view(argv[3]) == "--floor-only";
     const unsigned threads = argc > 4 && std::string_view(argv[3]) == "--threads" ? unsigned(std::atoi(argv[4])) : 1;
     auto t0 = Clock::now();
-    MeshInput in = read_mesh(argv[1]);
+    ReadOptions one_thread;
+    one_thread.threads = 1;  // the floor reads on one thread
+    MeshInput in = read_mesh(argv[1], one_thread);
     double read = since(t0);
     if (!in.is_volume()) {
         std::fprintf(stderr, "%s: not a volume mesh\n", argv[1]);

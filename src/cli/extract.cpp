@@ -40,7 +40,7 @@ void add_extract_command(CLI::App& app) {
                     "where two feature edges meet, a corner (TV) when the turning angle exceeds this, degrees "
                     "0..180 (default 45)");
     cmd->add_option("--threads", args->extract.threads,
-                    "threads for the BRep stages (default 0: every core); the result is the same for any count")
+                    "threads for reading (ASCII MSH) and the BRep stages (default 0: every core); the result is the same for any count")
         ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_option("--weld-tolerance", args->extract.weld.tolerance,
@@ -55,6 +55,7 @@ void add_extract_command(CLI::App& app) {
         if (!(o.weld.tolerance >= 0))
             throw CLI::ValidationError("--weld-tolerance", "must be a non-negative fraction of the bounding-box diagonal");
 
+        args->read.threads = args->extract.threads;
         MeshInput in = read_input(args->input, args->read);
         ExtractResult result;
         try {

@@ -117,10 +117,11 @@ void add_info_command(CLI::App& app) {
     cmd->add_option("--corner", args->extract.corner_deg, "corner angle of the BRep summary, degrees (default 45)")
         ->check(CLI::Range(0.0, 180.0));
     cmd->add_option("--threads", args->extract.threads,
-                    "threads for the weld and the BRep summary (default 0: every core); the report is the same for any count")
+                    "threads for reading (ASCII MSH), the weld and the BRep summary (default 0: every core); the report is the same for any count")
         ->check(CLI::Range(0u, 1024u));
     cmd->callback([args] {
         args->weld.threads = detail::thread_count(args->extract.threads);
+        args->read.threads = args->extract.threads;
         MeshInput in = read_input(args->input, args->read);
         print_read_report(in.report);
         if (const auto* soup = std::get_if<PolygonSoup>(&in.mesh)) {

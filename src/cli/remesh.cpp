@@ -84,7 +84,7 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--corner", args->extract.corner_deg, "corner angle in degrees (default 45)");
     cmd->add_option("--poly", args->poly, "also write the PLC handed to TetGen (.poly or .smesh)");
     cmd->add_option("--threads", args->extract.threads,
-                    "threads for the BRep stages (default 0: every core); the result is the same for any count")
+                    "threads for reading (ASCII MSH) and the BRep stages (default 0: every core); the result is the same for any count")
         ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
@@ -105,7 +105,9 @@ void add_remesh_command(CLI::App& app) {
         if (a.max_volume < 0) throw InvalidInput("--max-volume must be positive");
 
         auto t0 = std::chrono::steady_clock::now();
-        MeshInput in = read_input(a.input, a.read);
+        ReadOptions read = a.read;
+        read.threads = a.extract.threads;
+        MeshInput in = read_input(a.input, read);
         const double t_read = since(t0);
         std::map<Tag, std::string> region_names;
         t0 = std::chrono::steady_clock::now();

@@ -127,6 +127,14 @@ private:
 class NodeMap {
 public:
     void add(std::int64_t file_id, std::uint32_t index) { pairs_.emplace_back(file_id, index); }
+    // Room for N more (file id, index) pairs, to be filled in place (readers parsing on threads).
+    std::pair<std::int64_t, std::uint32_t>* append(std::size_t n) {
+        reserve(pairs_.size() + n);
+        pairs_.resize(pairs_.size() + n);
+        return pairs_.data() + (pairs_.size() - n);
+    }
+    // Drops the last N pairs (a parallel parse that gave up).
+    void drop_last(std::size_t n) { pairs_.resize(pairs_.size() - n); }
     void reserve(std::size_t n) {  // geometric, so many small blocks stay linear
         if (n > pairs_.capacity()) reserve_huge(pairs_, std::max(n, 2 * pairs_.capacity()));
     }

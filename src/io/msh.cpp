@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/cell_kinds.hpp"
+#include "io/parallel_lines.hpp"
 #include "io/readers.hpp"
 #include "io/scanner.hpp"
 
@@ -59,7 +60,8 @@ std::string type_name(std::int64_t type) { return "gmsh-type-" + std::to_string(
 
 class MshReader {
 public:
-    MshReader(const std::string& file, std::string_view data) : file_(file), data_(data), sc_(file, data) {}
+    MshReader(const std::string& file, std::string_view data, unsigned threads)
+        : file_(file), data_(data), sc_(file, data), threads_(threads) {}
 
     MeshInput read() {
         auto first = sc_.token();
@@ -275,6 +277,7 @@ private:
             checked_count(n, 8, "number of nodes", false);
             b_.reserve_points(n);
             nodes_.reserve(n);
+            if (nodes2_in_parallel(n)) return;
             for (std::uint64_t i = 0; i < n; ++i) {
                 auto id = sc_.integer("a node number");
                 double x = sc_.real("a node coordinate"), y = sc_.real("a node coordinate"), z = sc_.real("a node coordinate");
@@ -341,6 +344,10 @@ private:
                 }
             } else {
                 checked_count(n, 2 + 2 * ncoord, "number of nodes in block", false);
+                if (nodes4_in_parallel(n, ncoord, total)) {
+                    total += n;
+                    continue;
+                }
                 tags.resize(static_cast<std::size_t>(n));
                 for (auto& t : tags) t = sc_.integer("a node tag");
                 for (std::uint64_t i = 0; i < n; ++i) {
@@ -355,6 +362,89 @@ private:
         if (binary_) end_binary();
         if (total != nnodes)
             throw IoError(file_, sc_.line(), "$Nodes header says " + std::to_string(nnodes) + " nodes, blocks hold " + std::to_string(total));
+    }
+
+    // ---- ASCII tables on threads (io/parallel_lines.hpp): the same records and errors as the
+    // sequential loops, which run instead whenever these return false.
+
+    // MSH 2.2 nodes "id x y z".
+    bool nodes2_in_parallel(std::uint64_t n) {
+        auto& pts = b_.mesh.points.raw();
+        const std::size_t p0 = pts.size();
+        auto* pairs = nodes_.append(static_cast<std::size_t>(n));
+        pts.resize(p0 + static_cast<std::size_t>(n));
+        const bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+            for (std::uint64_t i = first; i < first + count; ++i) {
+                const auto id = piece.integer("a node number");
+                const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
+                pairs[i] = {id, static_cast<std::uint32_t>(i)};
+                pts[p0 + i] = {x, y, z};
+            }
+        });
+        if (!done) {
+            nodes_.drop_last(static_cast<std::size_t>(n));
+            pts.resize(p0);
+        }
+        return done;
+    }
+
+    // An MSH 4.1 node block: N tag lines, then N lines of NCOORD coordinates; nodes from TOTAL on.
+    bool nodes4_in_parallel(std::uint64_t n, std::uint64_t ncoord, std::uint64_t total) {
+        auto& pts = b_.mesh.points.raw();
+        const std::size_t p0 = pts.size();
+        const std::size_t s0 = sc_.pos();
+        const std::uint64_t l0 = sc_.line();
+        auto* pairs = nodes_.append(static_cast<std::size_t>(n));
+        bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+            for (std::uint64_t i = first; i < first + count; ++i)
+                pairs[i] = {piece.integer("a node tag"), static_cast<std::uint32_t>(total + i)};
+        });
+        if (done) {
+            pts.resize(p0 + static_cast<std::size_t>(n));
+            done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+                for (std::uint64_t i = first; i < first + count; ++i) {
+                    const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
+                    for (std::uint64_t k = 3; k < ncoord; ++k) piece.real("a parametric coordinate");
+                    pts[p0 + i] = {x, y, z};
+                }
+            });
+        }
+        if (!done) {
+            nodes_.drop_last(static_cast<std::size_t>(n));
+            pts.resize(p0);
+            sc_.seek(s0, l0);
+        }
+        return done;
+    }
+
+    // An MSH 4.1 block of N cells of kind K, all with TAG: lines "id node...".
+    bool cells4_in_parallel(const ElementKind& k, std::uint64_t n, Tag tag) {
+        auto& m = b_.mesh;
+        auto& items = m.cell_nodes.items();
+        const std::size_t i0 = items.size();
+        const auto corners = static_cast<std::size_t>(k.corners);
+        items.resize(i0 + static_cast<std::size_t>(n) * corners);
+        const bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+            MeshVertexId* out = items.data() + i0 + first * corners;
+            for (std::uint64_t e = 0; e < count; ++e, out += corners) {
+                piece.integer("an element tag");
+                for (int j = 0; j < k.nodes; ++j) {
+                    const auto ix = nodes_.find(piece.integer("a node tag"));
+                    if (ix == NodeMap::kNone) piece.fail("undefined node");  // named by the sequential parse
+                    if (j < k.corners) out[j] = MeshVertexId(ix);
+                }
+            }
+        });
+        if (!done) {
+            items.resize(i0);
+            return false;
+        }
+        auto& offsets = m.cell_nodes.offsets();
+        for (std::uint64_t e = 1; e <= n; ++e) offsets.push_back(static_cast<std::uint32_t>(i0 + e * corners));
+        m.cell_type.raw().insert(m.cell_type.raw().end(), static_cast<std::size_t>(n), k.cell);
+        m.cell_tag.raw().insert(m.cell_tag.raw().end(), static_cast<std::size_t>(n), tag);
+        b_.count(k, n);
+        return true;
     }
 
     // ---- $Elements -----------------------------------------------------------------------------
@@ -536,6 +626,10 @@ private:
             } else {
                 checked_count(n, 2 * (1 + static_cast<std::uint64_t>(k.nodes)), "number of elements in block", false);
                 if (k.cls == ElementClass::cell) b_.reserve_cells(n, k.corners);
+                if (k.cls == ElementClass::cell && cells4_in_parallel(k, n, tag)) {
+                    total += n;
+                    continue;
+                }
                 for (std::uint64_t e = 0; e < n; ++e) {
                     auto id = sc_.integer("an element tag");
                     for (int j = 0; j < k.nodes; ++j) {
@@ -555,6 +649,7 @@ private:
     std::string file_;
     std::string_view data_;
     Scanner sc_;
+    unsigned threads_ = 1;  // for the ASCII tables (parse_lines)
     bool v4_ = false, binary_ = false, swap_ = false;
     bool have_nodes_ = false, have_elements_ = false, have_entities_ = false, multi_phys_ = false;
     std::string version_text_ = "2.2";
@@ -568,8 +663,8 @@ private:
 
 }  // namespace
 
-MeshInput read_msh(const std::string& file, std::string_view data, const ReadOptions&) {
-    return MshReader(file, data).read();
+MeshInput read_msh(const std::string& file, std::string_view data, const ReadOptions& options) {
+    return MshReader(file, data, detail::thread_count(options.threads)).read();
 }
 
 }  // namespace meshbrep::io
