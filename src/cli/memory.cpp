@@ -14,28 +14,49 @@ namespace meshbrep::cli {
 
 namespace {
 
-// Heap populated before the read of a small file: four times the file (about what its first tables
-// take), for files of 64 KiB to 1 MiB. On the VMs measured, memory new to the process costs far
-// more when its pages fault in one at a time than when one madvise(MADV_POPULATE_WRITE) fills them:
-// extract on a 9,444-triangle STL took 12.6 ms instead of 15.0 (medians of 21 runs), populating
-// included. Larger files gained nothing: 4 MiB populated ahead of a 500k-tet MSH made its read
-// about 25% slower, which is why the population is for small files only.
+// On the VMs measured, memory new to the process is what small and mid-size inputs mostly spend
+// their time on: a 4 KiB page that faults in costs about 15 us, so reading a 50k-tet MSH took 19 ms
+// cold and 2 ms with its memory warm. Two remedies, both before the read:
+//
+// - The heap is extended (virtually: nothing is touched) by 16 times the file, between 64 MiB and
+//   1 GiB, and that range asks for transparent huge pages: then one fault brings in 2 MiB. This is
+//   glibc.malloc.hugetlb=1, which cannot be set from inside the process. Medians of 5 runs, extract
+//   on one thread, before and after: 50k-tet MSH 4.1 42 -> 21 ms, 85k-triangle STL 68 -> 48 ms,
+//   500k-tet MSH 2.2 214 -> 181 ms, 827k-triangle STL 605 -> 530 ms, 1.36M-tet MSH 4.1 730 -> 635 ms;
+//   peak memory up to 2% more, the 3.3M-triangle STL unchanged (its big tables were on huge pages).
+// - A small file (64 KiB to 1 MiB) also gets four times its size of heap filled at once with
+//   madvise(MADV_POPULATE_WRITE): extract on a 9,444-triangle STL 8.6 -> 7.1 ms. (4 MiB filled
+//   ahead of a 500k-tet MSH made its read slower, hence small files only.)
+// Under a sanitizer, malloc is the sanitizer's own: none of this applies (and a 1 GiB block would
+// only cost it shadow memory).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kOwnHeap = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+constexpr bool kOwnHeap = false;
+#else
+constexpr bool kOwnHeap = true;
+#endif
+#else
+constexpr bool kOwnHeap = true;
+#endif
+constexpr std::uintmax_t kHugeHeapPerByte = 16;
+constexpr std::uintmax_t kHugeHeapMin = std::uintmax_t(64) << 20;
+constexpr std::uintmax_t kHugeHeapMax = (std::uintmax_t(1) << 30) - (std::uintmax_t(1) << 20);  // below the mmap threshold
 constexpr std::uintmax_t kPrefaultPerByte = 4;
 constexpr std::uintmax_t kPrefaultMax = std::uintmax_t(4) << 20;
 constexpr std::uintmax_t kPrefaultMin = std::uintmax_t(256) << 10;
 
-void prefault_heap(std::size_t bytes) {
-#ifdef MADV_POPULATE_WRITE
+// Takes BYTES from the heap, gives the ALIGN-aligned inside of the block ADVICE, and frees it again:
+// the block stays in the heap (configure_heap: never trimmed) for the tables that follow. The
+// advice is a hint; its failure is harmless.
+void advise_heap(std::size_t bytes, std::uintptr_t align, int advice) {
     char* block = static_cast<char*>(std::malloc(bytes));
     if (!block) return;
-    constexpr std::uintptr_t page = 4096;
-    const auto b = (reinterpret_cast<std::uintptr_t>(block) + page - 1) & ~(page - 1);
-    const auto e = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(page - 1);
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);  // a hint: failure is harmless
-    std::free(block);  // stays in the heap (configure_heap) for the tables that follow
-#else
-    (void)bytes;
-#endif
+    const auto b = (reinterpret_cast<std::uintptr_t>(block) + align - 1) & ~(align - 1);
+    const auto e = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(align - 1);
+    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, advice);
+    std::free(block);
 }
 
 }  // namespace
@@ -53,8 +74,17 @@ MeshInput read_input(const std::string& path, const ReadOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);  // errors are read_mesh's to report
-    const std::uintmax_t heap = ec ? 0 : kPrefaultPerByte * size;
-    if (heap >= kPrefaultMin && heap <= kPrefaultMax) prefault_heap(static_cast<std::size_t>(heap));
+    if (kOwnHeap && !ec) {
+#ifdef MADV_HUGEPAGE
+        // virtual: malloc extends the heap, nothing is touched
+        advise_heap(static_cast<std::size_t>(std::clamp(kHugeHeapPerByte * size, kHugeHeapMin, kHugeHeapMax)),
+                    std::uintptr_t(2) << 20, MADV_HUGEPAGE);
+#endif
+#ifdef MADV_POPULATE_WRITE
+        const std::uintmax_t heap = kPrefaultPerByte * size;
+        if (heap >= kPrefaultMin && heap <= kPrefaultMax) advise_heap(static_cast<std::size_t>(heap), 4096, MADV_POPULATE_WRITE);
+#endif
+    }
     MeshInput in = read_mesh(path, options);
     in.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return in;

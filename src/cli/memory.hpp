@@ -1,5 +1,6 @@
-// The CLI's use of the C heap: how glibc keeps memory between stages, and a populated heap before
-// the input is read. Programs that link the library choose their own allocator settings.
+// The CLI's use of the C heap: how glibc keeps memory between stages, and a heap on huge pages
+// (populated, for a small file) before the input is read. Programs that link the library choose
+// their own allocator settings.
 #pragma once
 
 #include <string>
@@ -11,8 +12,8 @@ namespace meshbrep::cli {
 // Sets glibc's malloc up for a run of large tables allocated and freed one after another.
 void configure_heap();
 
-// read_mesh after populating the start of the heap in one system call, sized by the file; the
-// time of both is the read stage's (report.seconds).
+// read_mesh after the heap is prepared for a file of this size; the time of both is the read
+// stage's (report.seconds).
 MeshInput read_input(const std::string& path, const ReadOptions& options);
 
 }  // namespace meshbrep::cli
