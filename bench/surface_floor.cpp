@@ -1,7 +1,8 @@
 // Floor of the surface front end (issue 8): the project's reader, a weld of exactly coincident
 // corners (open-addressing hash of the coordinate bits) and one sort of the (edge key, triangle)
 // pairs: the least any extractor does before it knows an edge's triangles. O(n) + O(n log n).
-// Usage: meshbrep_bench_surface MESH. Prints `time read|weld|adjacency|total S s` and the counts.
+// Usage: meshbrep_bench_surface MESH [--default-heap] (bench/floor_input.hpp). Prints
+// `time read|weld|adjacency|total S s` and the counts.
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "floor_input.hpp"
 #include "meshbrep/read.hpp"
 
 using namespace meshbrep;
@@ -43,15 +45,14 @@ static std::uint32_t weld(const PolygonSoup& soup, std::vector<std::uint32_t>& i
 }
 
 int main(int argc, char** argv) {
+    const bool default_heap = bench::take_default_heap(argc, argv);
     if (argc != 2) {
-        std::fprintf(stderr, "usage: %s SURFACE_MESH\n", argv[0]);
+        std::fprintf(stderr, "usage: %s SURFACE_MESH [--default-heap]\n", argv[0]);
         return 2;
     }
     try {
         const auto start = Clock::now();
-        ReadOptions one_thread;
-        one_thread.threads = 1;  // the floor reads on one thread
-        MeshInput in = read_mesh(argv[1], one_thread);
+        MeshInput in = bench::floor_read(argv[1], default_heap);
         const double read = since(start);
         if (in.is_volume()) {
             std::fprintf(stderr, "%s: a volume mesh (use meshbrep_bench_volume)\n", argv[1]);

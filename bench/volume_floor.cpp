@@ -1,6 +1,6 @@
 // Speed of the volume front end against its floor (issue 4): read a volume mesh, then (a) the bare
 // floor: key every cell face by its sorted corners and sort the keys; (b) extract_boundary.
-// Usage: meshbrep_bench_volume MESH [repeats] [--floor-only | --threads N]. Prints seconds and the
+// Usage: meshbrep_bench_volume MESH [repeats] [--floor-only | --threads N] [--default-heap]. Prints seconds and the
 // counts; --floor-only skips extract_boundary (scripts/bench: the floor's own time and peak memory);
 // --threads N runs extract_boundary on N threads (default 1; the floor is always one thread).
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "meshbrep/boundary.hpp"
+#include "floor_input.hpp"
 #include "meshbrep/read.hpp"
 
 using namespace meshbrep;
@@ -55,17 +56,16 @@ static std::size_t sort_face_keys(const VolumeMesh& m) {
 }
 
 int main(int argc, char** argv) {
+    const bool default_heap = bench::take_default_heap(argc, argv);
     if (argc < 2) {
-        std::fprintf(stderr, "usage: %s MESH [repeats] [--floor-only | --threads N]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s MESH [repeats] [--floor-only | --threads N] [--default-heap]\n", argv[0]);
         return 2;
     }
     int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
     const bool floor_only = argc > 3 && std::string_view(argv[3]) == "--floor-only";
     const unsigned threads = argc > 4 && std::string_view(argv[3]) == "--threads" ? unsigned(std::atoi(argv[4])) : 1;
     auto t0 = Clock::now();
-    ReadOptions one_thread;
-    one_thread.threads = 1;  // the floor reads on one thread
-    MeshInput in = read_mesh(argv[1], one_thread);
+    MeshInput in = bench::floor_read(argv[1], default_heap);
     double read = since(t0);
     if (!in.is_volume()) {
         std::fprintf(stderr, "%s: not a volume mesh\n", argv[1]);

@@ -37,6 +37,9 @@ for r in results:
     check(e.get("verify") == "ok" and e["brep"].get("TR", 0) >= 1, f"{name}: verify {e.get('verify')}, brep {e.get('brep')}")
     check(r["floor"]["total"] and r["floor"]["total"] > 0 and r["floor"]["peak_mb"] > 0, f"{name}: floor {r['floor']}")
     check(r.get("ratio_to_floor", 0) > 0, f"{name}: ratio to the floor")
+    nf = r["naive_floor"]
+    check(nf["total"] and nf["total"] > 0 and nf["program"].endswith("--default-heap"), f"{name}: naive floor {nf}")
+    check(r.get("ratio_to_naive_floor", 0) > 0, f"{name}: ratio to the naive floor")
     check("gmsh" not in r, f"{name}: Gmsh ran under --no-gmsh")
 remeshed = [r for r in results if "remesh" in r]
 check(len(remeshed) == 2, f"remesh on the STL and the MSH 4.1 input, got {[r['name'] for r in remeshed]}")
