@@ -49,6 +49,21 @@ std::string msh22(int split_node = -1) {
         s += std::to_string(i) + " " + std::to_string(i * 0.25) + (i == split_node ? "\n" : " ") + std::to_string(i % 5) + " 1\n";
     s += "$EndNodes\n$Elements\n" + std::to_string(kTets) + "\n";
     for (int e = 0; e < kTets; ++e) {
+        // now and then a line element (read and counted, not kept), a triangle (a facet) and an
+        // element of a type the reader does not know (skipped with a note)
+        if (e % 9'001 == 5) {
+            s += std::to_string(e + 1) + " 1 2 3 3 " + std::to_string(node_of(e, 0)) + " " + std::to_string(node_of(e, 1)) + "\n";
+            continue;
+        }
+        if (e % 7'919 == 11) {
+            s += std::to_string(e + 1) + " 2 2 9 9 " + std::to_string(node_of(e, 0)) + " " + std::to_string(node_of(e, 1)) + " " +
+                 std::to_string(node_of(e, 2)) + "\n";
+            continue;
+        }
+        if (e % 12'007 == 3) {
+            s += std::to_string(e + 1) + " 199 0 1 2 3\n";
+            continue;
+        }
         s += std::to_string(e + 1) + " 4 2 7 7";
         for (int j = 0; j < 4; ++j) {
             s += ' ';
@@ -59,12 +74,13 @@ std::string msh22(int split_node = -1) {
     return s + "$EndElements\n";
 }
 
-VolumeMesh read(const std::string& text, unsigned threads) {
+MeshInput read_input(const std::string& text, unsigned threads) {
     ReadOptions o;
     o.threads = threads;
-    MeshInput in = io::read_msh("t.msh", text, o);
-    return std::get<VolumeMesh>(std::move(in.mesh));
+    return io::read_msh("t.msh", text, o);
 }
+
+VolumeMesh read(const std::string& text, unsigned threads) { return std::get<VolumeMesh>(read_input(text, threads).mesh); }
 
 void check_same(const VolumeMesh& a, const VolumeMesh& b) {
     CHECK(a.points.raw() == b.points.raw());
@@ -89,10 +105,16 @@ std::string error_of(const std::string& text, unsigned threads) {
 
 TEST_CASE("ASCII MSH 4.1 and 2.2 read the same on 1, 2 and 3 threads", "[msh][threads]") {
     for (const std::string& text : {msh41(), msh41(-1, 20'000), msh22(), msh22(30'000)}) {
-        const VolumeMesh one = read(text, 1);
-        REQUIRE(one.num_cells() == kTets);
+        const MeshInput in = read_input(text, 1);
+        const VolumeMesh& one = std::get<VolumeMesh>(in.mesh);
+        REQUIRE(one.num_cells() > 49'000);
+        for (unsigned threads : {2u, 3u}) {
+            const MeshInput many = read_input(text, threads);
+            CHECK(many.report.elements == in.report.elements);
+            CHECK(many.report.notes == in.report.notes);
+        }
         CHECK(one.points.size() == kNodes);
-        CHECK(one.cell_nodes.items()[4 * 123 + 1] == MeshVertexId(node_of(123, 1) - 1));  // node n is point n - 1
+        CHECK(one.cell_nodes.items()[4 * 1 + 2] == MeshVertexId(node_of(1, 2) - 1));  // node n is point n - 1
         for (unsigned threads : {2u, 3u}) check_same(read(text, threads), one);
     }
 }
@@ -104,6 +126,16 @@ TEST_CASE("an error in a table parsed on threads names the same line as on one t
     CHECK(one.find("t.msh:" + std::to_string(8 + 2 * kNodes + 5 + 41'000) + ":") == 0);
     CHECK(error_of(text, 2) == one);
     CHECK(error_of(text, 3) == one);
+    // MSH 2.2: an element line with a node too many, late in the table
+    std::string text22 = msh22();
+    const std::string line = "\n45000 4 2 7 7 ";
+    const auto at = text22.find(line);
+    REQUIRE(at != std::string::npos);
+    text22.insert(text22.find('\n', at + 1), " 1");
+    const std::string one22 = error_of(text22, 1);
+    CHECK(one22.find("element 45000: more nodes than its type 4 has") != std::string::npos);
+    CHECK(error_of(text22, 2) == one22);
+    CHECK(error_of(text22, 3) == one22);
 }
 
 TEST_CASE("parse_lines: the last record without a newline, and line numbers in the pieces", "[msh][threads]") {
@@ -115,7 +147,7 @@ TEST_CASE("parse_lines: the last record without a newline, and line numbers in t
     io::Scanner sc("t.txt", text);
     std::vector<std::int64_t> v(40'000, -1);
     std::vector<std::uint64_t> first_line(2, 0);
-    REQUIRE(io::parse_lines(sc, 40'000, 2, [&](io::Scanner& piece, std::uint64_t first, std::uint64_t count) {
+    REQUIRE(io::parse_lines(sc, 40'000, 2, [&](unsigned, io::Scanner& piece, std::uint64_t first, std::uint64_t count) {
         first_line[first == 0 ? 0 : 1] = piece.line();
         for (std::uint64_t i = first; i < first + count; ++i) v[i] = piece.integer();
     }));

@@ -16,7 +16,7 @@ struct ReadOptions {
     std::string format;        // empty: by extension, then content; else one of format_names()
     std::string region_array;  // VTK/VTU cell-data array holding the region tag (empty: default)
     // Threads for parsing big ASCII tables (0: every hardware thread); the result is the same for
-    // any count. Used by the MSH reader (2.2 nodes, 4.1 nodes and cell blocks).
+    // any count. Used by the MSH reader's ASCII tables (2.2 nodes and elements, 4.1 node and cell blocks).
     unsigned threads = 0;
 };
 

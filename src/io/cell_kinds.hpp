@@ -89,10 +89,19 @@ public:
         count(k);
     }
     // Counted by name pointer (kind names are string literals): no string or map work per element.
-    void count(const ElementKind& k, std::uint64_t n = 1) {
-        for (auto& f : fast_)
-            if (f.name == k.name) { f.n += n; return; }
-        fast_.push_back({k.name, k.cls == ElementClass::skipped, n});
+    void count(const ElementKind& k, std::uint64_t n = 1) { add_fast(k.name, k.cls == ElementClass::skipped, n); }
+
+    // Appends O's cells, facets and counts after this builder's: O holds a later piece of a table
+    // parsed on another thread (and no points).
+    void append(VolumeBuilder&& o) {
+        append_rows(mesh.cell_nodes, o.mesh.cell_nodes);
+        append_all(mesh.cell_type.raw(), o.mesh.cell_type.raw());
+        append_all(mesh.cell_tag.raw(), o.mesh.cell_tag.raw());
+        append_rows(mesh.facet_nodes, o.mesh.facet_nodes);
+        append_all(mesh.facet_tag.raw(), o.mesh.facet_tag.raw());
+        for (const auto& [name, n] : o.counts) counts[name] += n;
+        for (const auto& [name, n] : o.skipped) skipped[name] += n;
+        for (const auto& f : o.fast_) add_fast(f.name, f.skipped, f.n);
     }
 
     // Moves the mesh and counts into a MeshInput; notes the skipped element kinds.
@@ -119,6 +128,23 @@ private:
         bool skipped;
         std::uint64_t n;
     };
+    void add_fast(const char* name, bool is_skipped, std::uint64_t n) {
+        for (auto& f : fast_)
+            if (f.name == name) { f.n += n; return; }
+        fast_.push_back({name, is_skipped, n});
+    }
+    template <class V>
+    static void append_all(V& to, const V& from) {
+        grow(to, from.size());
+        to.insert(to.end(), from.begin(), from.end());
+    }
+    template <class Csr>
+    static void append_rows(Csr& to, const Csr& from) {
+        const auto base = static_cast<std::uint32_t>(to.items().size());
+        append_all(to.items(), from.items());
+        grow(to.offsets(), from.size());
+        for (std::size_t r = 1; r < from.offsets().size(); ++r) to.offsets().push_back(base + from.offsets()[r]);
+    }
     std::vector<FastCount> fast_;
 };
 

@@ -373,7 +373,7 @@ private:
         const std::size_t p0 = pts.size();
         auto* pairs = nodes_.append(static_cast<std::size_t>(n));
         pts.resize(p0 + static_cast<std::size_t>(n));
-        const bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+        const bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
             for (std::uint64_t i = first; i < first + count; ++i) {
                 const auto id = piece.integer("a node number");
                 const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
@@ -395,13 +395,13 @@ private:
         const std::size_t s0 = sc_.pos();
         const std::uint64_t l0 = sc_.line();
         auto* pairs = nodes_.append(static_cast<std::size_t>(n));
-        bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+        bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
             for (std::uint64_t i = first; i < first + count; ++i)
                 pairs[i] = {piece.integer("a node tag"), static_cast<std::uint32_t>(total + i)};
         });
         if (done) {
             pts.resize(p0 + static_cast<std::size_t>(n));
-            done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+            done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
                 for (std::uint64_t i = first; i < first + count; ++i) {
                     const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
                     for (std::uint64_t k = 3; k < ncoord; ++k) piece.real("a parametric coordinate");
@@ -424,7 +424,7 @@ private:
         const std::size_t i0 = items.size();
         const auto corners = static_cast<std::size_t>(k.corners);
         items.resize(i0 + static_cast<std::size_t>(n) * corners);
-        const bool done = parse_lines(sc_, n, threads_, [&](Scanner& piece, std::uint64_t first, std::uint64_t count) {
+        const bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
             MeshVertexId* out = items.data() + i0 + first * corners;
             for (std::uint64_t e = 0; e < count; ++e, out += corners) {
                 piece.integer("an element tag");
@@ -456,10 +456,10 @@ private:
         expect_end("Elements");
     }
 
-    std::uint32_t node_ascii(std::int64_t id, std::int64_t element) {
+    std::uint32_t node_ascii(const Scanner& sc, std::int64_t id, std::int64_t element) const {
         auto ix = nodes_.find(id);
         if (ix == NodeMap::kNone)
-            sc_.fail("element " + std::to_string(element) + " references undefined node " + std::to_string(id));
+            sc.fail("element " + std::to_string(element) + " references undefined node " + std::to_string(id));
         return ix;
     }
     std::uint32_t node_binary(std::int64_t id, std::int64_t element) {
@@ -473,43 +473,57 @@ private:
         return static_cast<Tag>(t);
     }
 
+    // One ASCII MSH 2.2 element line "id type ntags tag... node..." from SC into B.
+    void element2(Scanner& sc, VolumeBuilder& b) const {
+        std::uint32_t nodes[125];
+        auto id = sc.integer("an element number");
+        auto type = sc.integer("an element type");
+        auto ntags = sc.integer_in(0, 1000, "number of element tags");
+        std::int64_t tags[2] = {0, 0};
+        for (std::int64_t k = 0; k < ntags; ++k) {
+            auto t = sc.integer("an element tag");
+            if (k < 2) tags[k] = t;
+        }
+        ElementKind k = msh_kind(type);
+        if (k.nodes == 0) {
+            sc.rest_of_line();
+            b.skipped[type_name(type)]++;
+            b.counts[type_name(type)]++;
+            return;
+        }
+        for (int j = 0; j < k.nodes; ++j) {
+            auto ix = node_ascii(sc, sc.integer("a node number"), id);  // every node must exist
+            if (j < k.corners) nodes[j] = ix;
+        }
+        if (!sc.at_line_end()) sc.fail("element " + std::to_string(id) + ": more nodes than its type " + std::to_string(type) + " has");
+        bool bad = false;
+        Tag tag = ntags == 0 ? kNoTag : tags[0] != 0 || ntags < 2 ? clamp_tag(tags[0], bad) : clamp_tag(tags[1], bad);
+        if (bad) sc.fail("element " + std::to_string(id) + ": tag out of the 32-bit range");
+        b.add(k, nodes, tag);
+    }
+
+    // MSH 2.2 elements on threads: each piece into a builder of its own, appended in order.
+    bool elements2_in_parallel(std::uint64_t n) {
+        const unsigned pieces = line_pieces(n, threads_);
+        if (pieces < 2) return false;
+        std::vector<VolumeBuilder> local(pieces);
+        const bool done = parse_lines(sc_, n, threads_, [&](unsigned k, Scanner& piece, std::uint64_t, std::uint64_t count) {
+            local[k].reserve_cells(count);
+            for (std::uint64_t e = 0; e < count; ++e) element2(piece, local[k]);
+        });
+        if (!done) return false;
+        for (VolumeBuilder& piece : local) b_.append(std::move(piece));
+        return true;
+    }
+
     void read_elements2() {
         auto n = static_cast<std::uint64_t>(sc_.integer_in(0, kMaxTableSize, "number of elements"));
         std::uint32_t nodes[125];
         if (!binary_) {
             checked_count(n, 8, "number of elements", false);
+            if (elements2_in_parallel(n)) return;
             b_.reserve_cells(n);
-            for (std::uint64_t i = 0; i < n; ++i) {
-                auto id = sc_.integer("an element number");
-                auto type = sc_.integer("an element type");
-                auto ntags = sc_.integer_in(0, 1000, "number of element tags");
-                std::int64_t tags[2] = {0, 0};
-                for (std::int64_t k = 0; k < ntags; ++k) {
-                    auto t = sc_.integer("an element tag");
-                    if (k < 2) tags[k] = t;
-                }
-                ElementKind k = msh_kind(type);
-                if (k.nodes == 0) {
-                    sc_.rest_of_line();
-                    b_.skipped[type_name(type)]++;
-                    b_.counts[type_name(type)]++;
-                    continue;
-                }
-                for (int j = 0; j < k.nodes; ++j) {
-                    auto ref = sc_.integer("a node number");
-                    if (j < k.corners || k.cls == ElementClass::skipped) {
-                        auto ix = node_ascii(ref, id);
-                        if (j < k.corners) nodes[j] = ix;
-                    } else {
-                        node_ascii(ref, id);
-                    }
-                }
-                if (!sc_.at_line_end()) sc_.fail("element " + std::to_string(id) + ": more nodes than its type " + std::to_string(type) + " has");
-                bool bad = false;
-                Tag tag = ntags == 0 ? kNoTag : tags[0] != 0 || ntags < 2 ? clamp_tag(tags[0], bad) : clamp_tag(tags[1], bad);
-                if (bad) sc_.fail("element " + std::to_string(id) + ": tag out of the 32-bit range");
-                b_.add(k, nodes, tag);
-            }
+            for (std::uint64_t i = 0; i < n; ++i) element2(sc_, b_);
             return;
         }
         begin_binary();
@@ -633,7 +647,7 @@ private:
                 for (std::uint64_t e = 0; e < n; ++e) {
                     auto id = sc_.integer("an element tag");
                     for (int j = 0; j < k.nodes; ++j) {
-                        auto ix = node_ascii(sc_.integer("a node tag"), id);
+                        auto ix = node_ascii(sc_, sc_.integer("a node tag"), id);
                         if (j < k.corners) nodes[j] = ix;
                     }
                     b_.add(k, nodes, tag);

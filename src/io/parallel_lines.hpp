@@ -18,13 +18,17 @@ namespace meshbrep::io {
 // Records per piece at least: below this, starting a thread costs more than it saves.
 constexpr std::uint64_t kParallelLinesMin = 16384;
 
-// BODY(Scanner& piece, std::uint64_t first, std::uint64_t count) parses records [first, first +
-// count) from PIECE. True when the N records were parsed and SC is past them; false, SC unchanged,
-// when the caller must parse them itself.
+// The number of pieces parse_lines cuts N records into on THREADS threads (below 2: it does not).
+inline unsigned line_pieces(std::uint64_t n, unsigned threads) {
+    return static_cast<unsigned>(std::min<std::uint64_t>(threads, n / kParallelLinesMin));
+}
+
+// BODY(unsigned k, Scanner& piece, std::uint64_t first, std::uint64_t count) parses records
+// [first, first + count), piece K of line_pieces(N, THREADS), from PIECE. True when the N records
+// were parsed and SC is past them; false, SC unchanged, when the caller must parse them itself.
 template <class Body>
 bool parse_lines(Scanner& sc, std::uint64_t n, unsigned threads, Body&& body) {
-    const std::uint64_t most = n / kParallelLinesMin;
-    const auto pieces = static_cast<unsigned>(std::min<std::uint64_t>(threads, most));
+    const unsigned pieces = line_pieces(n, threads);
     if (pieces < 2) return false;
     const std::size_t pos0 = sc.pos();
     const std::uint64_t line0 = sc.line();
@@ -60,7 +64,7 @@ bool parse_lines(Scanner& sc, std::uint64_t n, unsigned threads, Body&& body) {
                 const std::uint64_t first = n * k / pieces;
                 Scanner piece(sc.file(), text.substr(0, cut[k + 1]), cut[k]);
                 piece.seek(cut[k], first_line + first);
-                body(piece, first, n * (k + 1) / pieces - first);
+                body(static_cast<unsigned>(k), piece, first, n * (k + 1) / pieces - first);
                 ok[k] = piece.at_end();
             } catch (const IoError&) {
                 ok[k] = 0;  // the sequential parse names it
