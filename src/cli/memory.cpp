@@ -23,10 +23,11 @@ namespace {
 //   glibc.malloc.hugetlb=1, which cannot be set from inside the process. Medians of 5 runs, extract
 //   on one thread, before and after: 50k-tet MSH 4.1 42 -> 21 ms, 85k-triangle STL 68 -> 48 ms,
 //   500k-tet MSH 2.2 214 -> 181 ms, 827k-triangle STL 605 -> 530 ms, 1.36M-tet MSH 4.1 730 -> 635 ms;
-//   peak memory up to 2% more, the 3.3M-triangle STL unchanged (its big tables were on huge pages).
+//   the 3.3M-triangle STL unchanged (its big tables were on huge pages already). Peak memory grows
+//   by a few MB (huge pages fill 2 MiB at a time): 85 -> 92 MB on the 500k-tet MSH.
 // - A small file (64 KiB to 1 MiB) also gets four times its size of heap filled at once with
-//   madvise(MADV_POPULATE_WRITE): extract on a 9,444-triangle STL 8.6 -> 7.1 ms. (4 MiB filled
-//   ahead of a 500k-tet MSH made its read slower, hence small files only.)
+//   madvise(MADV_POPULATE_WRITE): extract on a 9,444-triangle STL 7.6 -> 7.1 ms (8.6 without
+//   either). (4 MiB filled ahead of a 500k-tet MSH made its read slower, hence small files only.)
 // Under a sanitizer, malloc is the sanitizer's own: none of this applies (and a 1 GiB block would
 // only cost it shadow memory).
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
