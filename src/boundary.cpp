@@ -19,6 +19,7 @@
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "parallel.hpp"
+#include "small_sort.hpp"
 #include "union_find.hpp"
 
 namespace meshbrep {
@@ -76,19 +77,6 @@ void unite_concurrently(std::vector<std::uint32_t>& parent, std::uint32_t a, std
     }
 }
 
-// Sorts one bucket (owners are distinct: the order is unique). Buckets hold a few dozen keys.
-void sort_bucket(Entry* begin, Entry* end) {
-    if (end - begin > 32) {
-        std::sort(begin, end, [](const Entry& a, const Entry& b) { return entry_less(a, b); });
-        return;
-    }
-    for (Entry* i = begin + 1; i < end; ++i) {
-        const Entry x = *i;
-        Entry* j = i;
-        for (; j > begin && entry_less(x, j[-1]); --j) *j = j[-1];
-        *j = x;
-    }
-}
 
 void sort4(std::uint32_t* k, int n) {
     if (n == 3) {
@@ -408,7 +396,8 @@ private:
                         __builtin_prefetch(info + entries[x].owner / 8);
                         __builtin_prefetch(uf->parent.data() + entries[x].owner / 8);
                     }
-            sort_bucket(entries + bucket_[v], entries + n);
+            // owners are distinct, so the order is unique
+            detail::small_stable_sort(entries + bucket_[v], entries + n, entry_less);
             for (std::size_t i = bucket_[v]; i < n;) {
                 std::size_t j = i + 1;
                 while (j < n && same_key(entries[j], entries[i])) ++j;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "meshbrep/errors.hpp"
+#include "small_sort.hpp"
 
 namespace meshbrep {
 
@@ -19,20 +20,6 @@ struct Side {
     std::uint32_t corner;  // 3 * MF + k: side k joins corners k and k+1
 };
 
-// Stable sort of one bucket by hi: insertion sort for the usual handful, std::stable_sort for a
-// vertex with many sides (a fan around one vertex).
-void sort_bucket(Side* b, Side* e) {
-    if (e - b > 32) {
-        std::stable_sort(b, e, [](const Side& x, const Side& y) { return x.hi < y.hi; });
-        return;
-    }
-    for (Side* i = b + 1; i < e; ++i) {
-        const Side s = *i;
-        Side* j = i;
-        for (; j > b && j[-1].hi > s.hi; --j) *j = j[-1];
-        *j = s;
-    }
-}
 
 }  // namespace
 
@@ -79,7 +66,7 @@ MeshEdges build_mesh_edges(const SurfaceMesh& mesh) {
     for (std::uint32_t lo = 0; lo < nv; ++lo) {
         Side* const b = sides.data() + start[lo];
         Side* const e = sides.data() + start[lo + 1];
-        sort_bucket(b, e);
+        detail::small_stable_sort(b, e, [](const Side& x, const Side& y) { return x.hi < y.hi; });  // stable: by hi, then input order
         for (Side* s = b; s < e; ++s) {
             if (s == b || s->hi != s[-1].hi) {
                 if (!edges.ends.empty()) edges.faces.close_row();

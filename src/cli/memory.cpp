@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "io/huge_pages.hpp"
+
 namespace meshbrep::cli {
 
 namespace {
@@ -49,14 +51,11 @@ constexpr std::uintmax_t kPrefaultMax = std::uintmax_t(4) << 20;
 constexpr std::uintmax_t kPrefaultMin = std::uintmax_t(256) << 10;
 
 // Takes BYTES from the heap, gives the ALIGN-aligned inside of the block ADVICE, and frees it again:
-// the block stays in the heap (configure_heap: never trimmed) for the tables that follow. The
-// advice is a hint; its failure is harmless.
+// the block stays in the heap (configure_heap: never trimmed) for the tables that follow.
 void advise_heap(std::size_t bytes, std::uintptr_t align, int advice) {
-    char* block = static_cast<char*>(std::malloc(bytes));
+    void* block = std::malloc(bytes);
     if (!block) return;
-    const auto b = (reinterpret_cast<std::uintptr_t>(block) + align - 1) & ~(align - 1);
-    const auto e = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(align - 1);
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, advice);
+    io::advise_inside(block, bytes, align, advice);
     std::free(block);
 }
 
@@ -79,7 +78,7 @@ MeshInput read_input(const std::string& path, const ReadOptions& options) {
 #ifdef MADV_HUGEPAGE
         // virtual: malloc extends the heap, nothing is touched
         advise_heap(static_cast<std::size_t>(std::clamp(kHugeHeapPerByte * size, kHugeHeapMin, kHugeHeapMax)),
-                    std::uintptr_t(2) << 20, MADV_HUGEPAGE);
+                    io::kHugePage, MADV_HUGEPAGE);
 #endif
 #ifdef MADV_POPULATE_WRITE
         const std::uintmax_t heap = kPrefaultPerByte * size;

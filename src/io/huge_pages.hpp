@@ -16,17 +16,23 @@
 
 namespace meshbrep::io {
 
+constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+
+// madvise(ADVICE) on the whole ALIGN-aligned pages inside [P, P + BYTES). A hint: failure is harmless.
+inline void advise_inside(const void* p, std::size_t bytes, std::uintptr_t align, int advice) {
+    const auto a = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t b = (a + align - 1) & ~(align - 1), e = (a + bytes) & ~(align - 1);
+    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, advice);
+}
+
 // Reserves room for N items in V (std::vector or std::string) and asks for huge pages on it.
 template <class V>
 void reserve_huge(V& v, std::size_t n) {
     v.reserve(n);
     const std::size_t bytes = v.capacity() * sizeof(typename V::value_type);
-    constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-    if (bytes < 2 * huge) return;
-    auto p = reinterpret_cast<std::uintptr_t>(v.data());
-    std::uintptr_t b = (p + huge - 1) & ~(huge - 1), e = (p + bytes) & ~(huge - 1);
+    if (bytes < 2 * kHugePage) return;
 #ifdef MADV_HUGEPAGE
-    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+    advise_inside(v.data(), bytes, kHugePage, MADV_HUGEPAGE);
 #endif
 }
 

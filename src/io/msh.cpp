@@ -279,10 +279,9 @@ private:
             nodes_.reserve(n);
             if (nodes2_in_parallel(n)) return;
             for (std::uint64_t i = 0; i < n; ++i) {
-                auto id = sc_.integer("a node number");
-                double x = sc_.real("a node coordinate"), y = sc_.real("a node coordinate"), z = sc_.real("a node coordinate");
-                nodes_.add(id, static_cast<std::uint32_t>(i));
-                b_.add_point(x, y, z);
+                Point x;
+                nodes_.add(node2(sc_, x), static_cast<std::uint32_t>(i));
+                b_.add_point(x[0], x[1], x[2]);
             }
         }
     }
@@ -351,10 +350,9 @@ private:
                 tags.resize(static_cast<std::size_t>(n));
                 for (auto& t : tags) t = sc_.integer("a node tag");
                 for (std::uint64_t i = 0; i < n; ++i) {
-                    double x = sc_.real("a node coordinate"), y = sc_.real("a node coordinate"), z = sc_.real("a node coordinate");
-                    for (std::uint64_t k = 3; k < ncoord; ++k) sc_.real("a parametric coordinate");
+                    const Point x = coordinates(sc_, ncoord);
                     nodes_.add(tags[i], static_cast<std::uint32_t>(total + i));
-                    b_.add_point(x, y, z);
+                    b_.add_point(x[0], x[1], x[2]);
                 }
             }
             total += n;
@@ -362,6 +360,30 @@ private:
         if (binary_) end_binary();
         if (total != nnodes)
             throw IoError(file_, sc_.line(), "$Nodes header says " + std::to_string(nnodes) + " nodes, blocks hold " + std::to_string(total));
+    }
+
+    // ---- ASCII records, one parser each for the sequential loops and the pieces on threads.
+
+    // MSH 2.2 node "id x y z": the id, and X.
+    static std::int64_t node2(Scanner& sc, Point& x) {
+        const auto id = sc.integer("a node number");
+        x = coordinates(sc, 3);
+        return id;
+    }
+    // x y z and NCOORD - 3 parametric coordinates (ignored).
+    static Point coordinates(Scanner& sc, std::uint64_t ncoord) {
+        Point x;
+        for (double& c : x) c = sc.real("a node coordinate");
+        for (std::uint64_t k = 3; k < ncoord; ++k) sc.real("a parametric coordinate");
+        return x;
+    }
+    // MSH 4.1 element "id node..." of kind K: its corners' points into NODES (every node must exist).
+    void element4(Scanner& sc, const ElementKind& k, std::uint32_t* nodes) const {
+        const auto id = sc.integer("an element tag");
+        for (int j = 0; j < k.nodes; ++j) {
+            const auto ix = node_ascii(sc, sc.integer("a node tag"), id);
+            if (j < k.corners) nodes[j] = ix;
+        }
     }
 
     // ---- ASCII tables on threads (io/parallel_lines.hpp): the same records and errors as the
@@ -374,12 +396,7 @@ private:
         auto* pairs = nodes_.append(static_cast<std::size_t>(n));
         pts.resize(p0 + static_cast<std::size_t>(n));
         const bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
-            for (std::uint64_t i = first; i < first + count; ++i) {
-                const auto id = piece.integer("a node number");
-                const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
-                pairs[i] = {id, static_cast<std::uint32_t>(i)};
-                pts[p0 + i] = {x, y, z};
-            }
+            for (std::uint64_t i = first; i < first + count; ++i) pairs[i] = {node2(piece, pts[p0 + i]), static_cast<std::uint32_t>(i)};
         });
         if (!done) {
             nodes_.drop_last(static_cast<std::size_t>(n));
@@ -402,11 +419,7 @@ private:
         if (done) {
             pts.resize(p0 + static_cast<std::size_t>(n));
             done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
-                for (std::uint64_t i = first; i < first + count; ++i) {
-                    const double x = piece.real("a node coordinate"), y = piece.real("a node coordinate"), z = piece.real("a node coordinate");
-                    for (std::uint64_t k = 3; k < ncoord; ++k) piece.real("a parametric coordinate");
-                    pts[p0 + i] = {x, y, z};
-                }
+                for (std::uint64_t i = first; i < first + count; ++i) pts[p0 + i] = coordinates(piece, ncoord);
             });
         }
         if (!done) {
@@ -426,13 +439,10 @@ private:
         items.resize(i0 + static_cast<std::size_t>(n) * corners);
         const bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
             MeshVertexId* out = items.data() + i0 + first * corners;
+            std::uint32_t nodes[125];
             for (std::uint64_t e = 0; e < count; ++e, out += corners) {
-                piece.integer("an element tag");
-                for (int j = 0; j < k.nodes; ++j) {
-                    const auto ix = nodes_.find(piece.integer("a node tag"));
-                    if (ix == NodeMap::kNone) piece.fail("undefined node");  // named by the sequential parse
-                    if (j < k.corners) out[j] = MeshVertexId(ix);
-                }
+                element4(piece, k, nodes);
+                for (std::size_t j = 0; j < corners; ++j) out[j] = MeshVertexId(nodes[j]);
             }
         });
         if (!done) {
@@ -645,11 +655,7 @@ private:
                     continue;
                 }
                 for (std::uint64_t e = 0; e < n; ++e) {
-                    auto id = sc_.integer("an element tag");
-                    for (int j = 0; j < k.nodes; ++j) {
-                        auto ix = node_ascii(sc_, sc_.integer("a node tag"), id);
-                        if (j < k.corners) nodes[j] = ix;
-                    }
+                    element4(sc_, k, nodes);
                     b_.add(k, nodes, tag);
                 }
             }
