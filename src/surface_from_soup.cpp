@@ -58,7 +58,7 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
     std::uint64_t ahead[kAhead];
     for (std::size_t i = 0; i < kAhead && i < pts.size(); ++i) ahead[i] = hash_point(pts[i]);
     auto hash_of = [&rep](std::uint32_t w) { return hash_point(rep[w]); };
-    detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(pts.size() / 4, 1024), hash_of);
+    detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(pts.size() / 6, 1024), hash_of);
     io::reserve_huge(map, pts.size());
     io::reserve_huge(rep, pts.size());
     map.resize(pts.size());
@@ -97,7 +97,7 @@ std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned thread
     detail::for_chunks(threads, threads, 1, [&](unsigned, std::size_t t0, std::size_t t1) {
         for (std::size_t t = t0; t < t1; ++t) {
             auto hash_of = [&hash](std::uint32_t f) { return hash[f]; };
-            detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(n / 4 / threads, 1024), hash_of);
+            detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(n / 6 / threads, 1024), hash_of);
             for (std::size_t i = 0; i < n; ++i) {
                 const std::uint64_t h = hash[i];
                 if ((h >> 40) % threads != t) continue;
