@@ -3,6 +3,8 @@
 must hold every extract stage of each input, positive totals for extract, floor and remesh, peak
 memory, and a verified BRep. (A single stage may print 0.0000 s: the CLI rounds to 0.1 ms.)
 Usage: bench_smoke.py SCRIPTS_BENCH BUILD_DIR OUT_DIR"""
+import importlib.machinery
+import importlib.util
 import json
 import os
 import subprocess
@@ -47,6 +49,20 @@ for r in remeshed:
     m = r["remesh"]
     check(m.get("tets", 0) > 0 and m.get("wall_tetgen", 0) > 0 and m.get("wall_around", 0) > 0,
           f"{r['name']}: remesh {m}")
+for r in results:
+    e = r["extract"]
+    check(0 < e.get("min_without_write", 0) <= e.get("total_without_write", 0), f"{r['name']}: fastest run {e.get('min_without_write')}")
+check(report.get("spread") == {}, f"one size per family: no spread, got {report.get('spread')}")
+# spreads() on made-up results: 1.0 and 1.5 us per element (medians), 0.8 and 1.0 (fastest runs)
+loader = importlib.machinery.SourceFileLoader("bench_script", bench)
+mod = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
+loader.exec_module(mod)
+made_up = [{"name": f"part {n}", "kind": "surface", "elements": n,
+            "extract": {"total_without_write": n * med * 1e-6, "min_without_write": n * fast * 1e-6}}
+           for n, med, fast in ((1000, 1.0, 0.8), (100000, 1.5, 1.0))]
+sp = mod.spreads(made_up)
+check(set(sp) == {"part"} and sp["part"]["sizes"] == 2 and abs(sp["part"]["median"] - 1.5) < 1e-9
+      and abs(sp["part"]["fastest"] - 1.25) < 1e-9, f"spreads of made-up results: {sp}")
 check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
 if failures:
     sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
