@@ -17,6 +17,7 @@
 
 #include "io/huge_pages.hpp"
 #include "parallel.hpp"
+#include "small_sort.hpp"
 #include "tagged_hash_table.hpp"
 #include "meshbrep/errors.hpp"
 
@@ -312,40 +313,57 @@ bool collinear(const Point& a, const Point& b, const Point& c) {
     return CGAL::collinear(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
 }
 
-// Flat hash set of triangles keyed by their sorted corners, over the kept triangles TRIS themselves
-// (no copy of the keys): insert() returns false for a repeat; on true the caller appends T to TRIS.
-class TriangleSet {
-public:
-    using Triangles = std::vector<std::array<MeshVertexId, 3>>;
-    TriangleSet(std::size_t n, const Triangles& tris) : tris_(tris), table_(n, HashOf{&tris}) {}
-    static std::array<std::uint32_t, 3> key(const std::array<std::uint32_t, 3>& t) {
-        std::array<std::uint32_t, 3> k = t;
-        std::sort(k.begin(), k.end());
-        return k;
-    }
-    static std::array<std::uint32_t, 3> key(const std::array<MeshVertexId, 3>& t) {
-        return key(std::array<std::uint32_t, 3>{t[0].value, t[1].value, t[2].value});
-    }
-    static std::uint64_t hash(const std::array<std::uint32_t, 3>& k) {
-        return mix((std::uint64_t(k[0]) << 32 | k[1]) ^ mix(k[2] + 0x9e3779b97f4a7c15ULL));
-    }
-    // A hint that the triangle T will be inserted soon (its slot is fetched meanwhile).
-    void prefetch(const std::array<std::uint32_t, 3>& t) const { table_.prefetch(hash(key(t))); }
-    bool insert(const std::array<std::uint32_t, 3>& t) {
-        const std::array<std::uint32_t, 3> k = key(t);
-        const auto next = static_cast<std::uint32_t>(tris_.size());
-        return table_.find_or_insert(hash(k), next, [&](std::uint32_t id) { return key(tris_[id]) == k; }) == next;
-    }
-    void release() { table_.release(); }
+using Triangles = std::vector<std::array<MeshVertexId, 3>>;
 
-private:
-    struct HashOf {
-        const Triangles* tris;
-        std::uint64_t operator()(std::uint32_t id) const { return hash(key((*tris)[id])); }
+// The corner ids of T ascending.
+std::array<std::uint32_t, 3> sorted_corners(const std::array<MeshVertexId, 3>& t) {
+    std::uint32_t a = t[0].value, b = t[1].value, c = t[2].value;
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    return {a, b, c};
+}
+
+// Removes from TRIS (and TRI_POLY beside it) every triangle with the same three corners, in any
+// order, as an earlier one: the first stays. The triangles are bucketed by their smallest corner
+// (a counting sort over the NV corner ids, in triangle order) and each bucket sorted by the other
+// two corners, stably. The corners are welded ids, numbered in the order the soup first uses them,
+// so these passes run nearly in order through memory, where a hash set of the triangles (this
+// stage's earlier way) missed the cache at every triangle once there are millions. Returns the
+// number removed.
+std::size_t drop_duplicate_triangles(Triangles& tris, std::vector<PolygonId>& tri_poly, std::uint32_t nv) {
+    struct Entry {
+        std::uint32_t k1, k2;  // the larger two corners
+        std::uint32_t id;      // the triangle
     };
-    const Triangles& tris_;
-    detail::TaggedHashTable<HashOf> table_;
-};
+    const auto n = static_cast<std::uint32_t>(tris.size());
+    std::vector<std::uint32_t> bucket = big_vector<std::uint32_t>(std::size_t(nv) + 1, 0);
+    for (const auto& t : tris) ++bucket[sorted_corners(t)[0] + 1];
+    for (std::uint32_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+    auto entries = io::uninitialized_huge<Entry>(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const auto k = sorted_corners(tris[i]);
+        entries[bucket[k[0]]++] = {k[1], k[2], i};  // bucket[v] ends as the end of bucket v
+    }
+    std::vector<std::uint8_t> repeat(n, 0);
+    std::size_t dropped = 0;
+    for (std::uint32_t v = 0, b = 0; v < nv; b = bucket[v++]) {
+        const std::uint32_t e = bucket[v];
+        if (e - b < 2) continue;
+        detail::small_stable_sort(&entries[b], &entries[e], [](const Entry& x, const Entry& y) {
+            return x.k1 < y.k1 || (x.k1 == y.k1 && x.k2 < y.k2);
+        });
+        for (std::uint32_t j = b + 1; j < e; ++j)
+            if (entries[j].k1 == entries[j - 1].k1 && entries[j].k2 == entries[j - 1].k2) repeat[entries[j].id] = 1, ++dropped;
+    }
+    if (dropped == 0) return 0;
+    std::uint32_t kept = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (!repeat[i]) tris[kept] = tris[i], tri_poly[kept++] = tri_poly[i];
+    tris.resize(kept);
+    tri_poly.resize(kept);
+    return dropped;
+}
 
 // surface_from_soup; FREE_POINTS (the soup's own points, or null) is emptied once they are welded.
 SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, IdVector<MeshVertexId, Point>* free_points) {
@@ -396,14 +414,13 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
     // The unwelded points are not needed any more: the tables that follow take their place.
     if (free_points) *free_points = {};
 
-    // 2. Triangulate, dropping degenerate triangles and duplicates as they come.
+    // 2. Triangulate, dropping degenerate triangles as they come, then the duplicates.
     // The kept triangles go straight into the output (welded ids, renumbered in place below).
     std::vector<std::array<std::uint32_t, 3>> pieces;
     auto& tris = result.mesh.triangles.raw();
     auto& tri_poly = result.triangle_polygon.raw();
     io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
     io::reserve_huge(tri_poly, tris.capacity());
-    TriangleSet seen(soup.polygons.items().size() / 3 + 1, tris);
     PolygonTriangulator triangulator(wpts);
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
@@ -412,19 +429,10 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
             ++rep.degenerate_dropped;
             return;
         }
-        if (!seen.insert(t)) {
-            ++rep.duplicate_merged;
-            return;
-        }
         tris.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
         tri_poly.push_back(PolygonId(pid));
     };
-    constexpr std::uint32_t kAhead = 8;  // triangles whose set slot is prefetched ahead
     for (std::uint32_t p = 0; p < npoly; ++p) {
-        if (p + kAhead < npoly) {
-            auto later = soup.polygons[PolygonId(p + kAhead)];
-            if (later.size() == 3) seen.prefetch({map[later[0].value], map[later[1].value], map[later[2].value]});
-        }
         auto corners = soup.polygons[PolygonId(p)];
         if (corners.size() == 3) {
             emit({map[corners[0].value], map[corners[1].value], map[corners[2].value]}, p);
@@ -460,9 +468,9 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         for (const auto& t : pieces) emit(t, p);
     }
     rep.nonsimple_polygons = rep.nonsimple_polygon_ids.size();
-    // Done with the duplicate set and the corner map: free them before the output is built.
-    seen.release();
+    // Done with the corner map: freed before the duplicates are found and the output is built.
     std::vector<std::uint32_t>().swap(map);
+    rep.duplicate_merged = drop_duplicate_triangles(tris, tri_poly, nw);
 
     // 3. Remove unused points; keep the welded (first-occurrence) order.
     std::vector<std::uint32_t> renum = big_vector(nw, kNone);

@@ -1,5 +1,5 @@
 // Open addressing with linear probing over 64-bit hashes, for the flat hash tables of the soup
-// stage (welded points, distinct triangles): each distinct key is one 32-bit value (an index into
+// stage (the exact welds, one thread and several): each distinct key is one 32-bit value (an index into
 // the caller's keys, which the caller compares). A slot also keeps 32 high hash bits, so that a
 // probe reads a key only on a likely hit. The table doubles when half full, re-placing its values
 // by HASH_OF(value); the value found for a key does not depend on the capacity.

@@ -144,6 +144,34 @@ TEST_CASE("duplicate triangles in either orientation are merged, keeping the fir
     CHECK(r.mesh.triangles[MeshFaceId(0)] == std::array{MeshVertexId(0), MeshVertexId(1), MeshVertexId(2)});
 }
 
+TEST_CASE("duplicates around a vertex of many triangles: each first copy kept, in input order", "[soup]") {
+    // A fan of 60 triangles (apex, r_k, r_k+1) around the apex, point 0, the smallest corner of
+    // every one of them (so all 60 + copies share one bucket, more than a short sort takes). Every
+    // third fan triangle comes again later, in reverse orientation, and triangle 7 twice more.
+    // Tags record the input polygon, so the kept ones can be named.
+    constexpr std::uint32_t kFan = 60;
+    std::vector<Point> pts{{0, 0, 0}};
+    for (std::uint32_t k = 0; k <= kFan; ++k) {
+        const double a = 0.05 * k;
+        pts.push_back({std::cos(a), std::sin(a), 0.1 * k});
+    }
+    std::vector<std::vector<std::uint32_t>> polys;
+    std::vector<Tag> tags;
+    for (std::uint32_t k = 0; k < kFan; ++k) polys.push_back({0, k + 1, k + 2}), tags.push_back(Tag(k));
+    std::uint32_t copies = 0;
+    for (std::uint32_t k = 0; k < kFan; k += 3) polys.push_back({k + 2, k + 1, 0}), tags.push_back(Tag(1000 + k)), ++copies;
+    polys.push_back({8, 0, 9}), tags.push_back(Tag(2000));  // triangle 7 rotated
+    polys.push_back({9, 0, 8}), tags.push_back(Tag(2001));  // and reversed
+    copies += 2;
+    auto r = surface_from_soup(make_soup(pts, polys, tags));
+    CHECK(r.report.duplicate_merged == copies);
+    REQUIRE(r.mesh.num_triangles() == kFan);
+    for (std::uint32_t k = 0; k < kFan; ++k) {
+        CHECK(r.mesh.surface_tag[MeshFaceId(k)] == Tag(k));
+        CHECK(r.mesh.triangles[MeshFaceId(k)] == std::array{MeshVertexId(0), MeshVertexId(k + 1), MeshVertexId(k + 2)});
+    }
+}
+
 TEST_CASE("points referenced by no polygon are removed and counted", "[soup]") {
     auto s = make_soup({{5, 5, 5}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {7, 7, 7}}, {{1, 2, 3}});
     auto r = surface_from_soup(s);
