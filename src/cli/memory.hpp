@@ -1,5 +1,5 @@
 // The CLI's use of the C heap: how glibc keeps memory between stages, and a heap on huge pages
-// (populated, for a small file) before the input is read. Programs that link the library choose
+// (its top on a 2 MiB boundary) before the input is read. Programs that link the library choose
 // their own allocator settings.
 #pragma once
 
