@@ -39,25 +39,34 @@ std::vector<ShellTriangle> shell_triangles(const Brep& brep, ShellId shell, bool
     return tris;
 }
 
-// Per mesh edge and mesh vertex, what the shell being checked has seen of it; STAMP (shell + 1)
-// tells whether an entry belongs to the current shell, so the arrays are cleared once for all.
-// One record per edge and per vertex: each visit is one cache line (the arrays are large and
-// visited in MF order, not edge order).
+// Per mesh edge and mesh vertex, what the shell being checked has seen of it; a stamp tells whether
+// an entry belongs to the current shell, so the arrays are cleared once for all (and again only if
+// the stamps run out). One record per edge and per vertex: each visit is one cache line (the
+// arrays are large and visited in MF order, not edge order), and an edge's record is 8 bytes.
 struct Scratch {
     struct Edge {
-        std::uint32_t stamp = 0;
-        std::uint32_t uses;
+        std::uint32_t key = 0;  // stamp << 4 | min(uses, 3) << 2 | forward (bit u: use u runs lo -> hi, u < 2)
         std::uint32_t first;    // local triangle of the first use
-        std::uint32_t forward;  // bit u: use u runs lo -> hi (u < 2)
     };
     struct Vertex {
         std::uint32_t stamp = 0;
         std::uint32_t local;
     };
+    static constexpr std::uint32_t kStamps = 1u << 28;  // stamps 1 .. kStamps - 1 fit the key
     std::vector<Edge> edge;
     std::vector<Vertex> vertex;
     std::vector<MeshEdgeId> touched;  // the shell's edges
+    std::uint32_t stamp = 0;
     Scratch(std::size_t edges, std::size_t vertices) : edge(edges), vertex(vertices) {}
+    // The stamp of the next shell checked.
+    std::uint32_t next_stamp() {
+        if (++stamp == kStamps) {
+            std::fill(edge.begin(), edge.end(), Edge{});
+            std::fill(vertex.begin(), vertex.end(), Vertex{});
+            stamp = 1;
+        }
+        return stamp;
+    }
 };
 
 ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Scratch& s) {
@@ -66,7 +75,7 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
     const auto nt = static_cast<std::uint32_t>(tris.size());
     check.mesh_faces = nt;
     if (nt == 0) return check;
-    const std::uint32_t stamp = shell.value + 1;
+    const std::uint32_t stamp = s.next_stamp();
 
     UnionFind triangles(nt);
     std::uint32_t nverts = 0;
@@ -80,11 +89,13 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
             // side k runs corner k -> k+1; a reversed use runs it the other way
             const bool forward = (corners[k] < corners[(k + 1) % 3]) != tris[t].reversed;
             Scratch::Edge& e = s.edge[sides[k].value];
-            if (e.stamp != stamp) {
-                e = {stamp, 1, t, forward};
+            if (e.key >> 4 != stamp) {
+                e = {stamp << 4 | 1u << 2 | std::uint32_t(forward), t};
                 s.touched.push_back(sides[k]);
             } else {
-                if (e.uses++ == 1) e.forward |= std::uint32_t(forward) << 1;
+                const std::uint32_t uses = (e.key >> 2) & 3u;
+                if (uses == 1) e.key |= std::uint32_t(forward) << 1;
+                if (uses < 3) e.key += 1u << 2;
                 triangles.unite(e.first, t);
             }
         }
@@ -99,12 +110,13 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
     bool orientable = true;
     for (MeshEdgeId id : s.touched) {
         const Scratch::Edge& e = s.edge[id.value];
-        if (e.uses == 1) {
+        const std::uint32_t uses = (e.key >> 2) & 3u, forward = e.key & 3u;
+        if (uses == 1) {
             const auto& ends = edges.ends[id];
             const std::uint32_t a = s.vertex[ends[0].value].local, b = s.vertex[ends[1].value].local;
             boundary.unite(a, b);
             on_boundary[a] = on_boundary[b] = 1;
-        } else if (e.uses == 2 && (e.forward == 0 || e.forward == 3)) {
+        } else if (uses == 2 && (forward == 0 || forward == 3)) {
             orientable = false;  // both triangles run the edge the same way
         }
     }
