@@ -27,8 +27,12 @@ int corner_of(const MeshEdges& edges, MeshEdgeId e, MeshFaceId f) {
 }  // namespace
 
 bool runs_forward(const SurfaceMesh& mesh, const MeshEdges& edges, MeshEdgeId e, MeshFaceId f) {
-    int k = corner_of(edges, e, f);
-    return k >= 0 && mesh.triangles[f][k] == edges.ends[e][0];
+    // F's corners are distinct (build_mesh_edges rejects a repeated one), so E is the side of F
+    // that has both its ends, and F runs it forward when ends[1] follows ends[0]. This reads the
+    // triangle alone, not F's sides too: the callers visit MEs in id order and their MFs at random.
+    const auto& t = mesh.triangles[f];
+    const MeshVertexId a = edges.ends[e][0], b = edges.ends[e][1];
+    return (t[0] == a && t[1] == b) || (t[1] == a && t[2] == b) || (t[2] == a && t[0] == b);
 }
 
 // The angle theta of an opposite vertex c is measured from the reference half-plane (the one of the

@@ -1,6 +1,7 @@
 // RADIAL_ORDER on fans of pages around one ME: exact order for pages 1e-12 rad apart, ties reported.
 #include <catch2/catch.hpp>
 
+#include "meshbrep/mesh_edges.hpp"
 #include "meshbrep/radial_order.hpp"
 #include "shell_fixtures.hpp"
 
@@ -76,4 +77,29 @@ TEST_CASE("runs_forward follows the corner order", "[radial]") {
     auto b = fan({{1, 0, 0.5}, {0, 1, 0.5}, {-1, 0, 0.5}});
     CHECK_FALSE(runs_forward(b.mesh, b.mesh_edges, MeshEdgeId(0), MeshFaceId(0)));  // 1 -> 0
     CHECK(runs_forward(b.mesh, b.mesh_edges, MeshEdgeId(0), MeshFaceId(1)));        // 0 -> 1
+}
+
+TEST_CASE("runs_forward on every side of a small mesh, as the side order says", "[radial]") {
+    // The rule as documented: F runs E forward when its corner k is ends[0], side k (joining
+    // corners k and k + 1) being E. Four triangles, corners in every rotation.
+    SurfaceMesh m;
+    for (const Point& p : std::vector<Point>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 0, 0}}) m.points.push_back(p);
+    for (const auto& t : std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {3, 2, 1}, {1, 4, 3}, {4, 1, 0}})
+        m.triangles.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
+    const MeshEdges edges = build_mesh_edges(m);
+    int forward = 0;
+    for (std::uint32_t f = 0; f < 4; ++f) {
+        for (int k = 0; k < 3; ++k) {
+            const MeshEdgeId e = edges.face_edges[MeshFaceId(f)][k];
+            const bool expected = m.triangles[MeshFaceId(f)][k] == edges.ends[e][0];
+            CHECK(runs_forward(m, edges, e, MeshFaceId(f)) == expected);
+            forward += expected;
+        }
+    }
+    // by hand (ends are (smaller, larger)): (0,1,2) runs 0->1 and 1->2 forward, 2->0 back;
+    // (3,2,1) runs 1->3 forward, 3->2 and 2->1 back; (1,4,3) runs 1->4 forward, 4->3 and 3->1
+    // back; (4,1,0) runs 0->4 forward, 4->1 and 1->0 back
+    CHECK(forward == 5);
+    // an ME that is not a side of the triangle: not run forward
+    CHECK_FALSE(runs_forward(m, edges, edges.face_edges[MeshFaceId(1)][0], MeshFaceId(0)));
 }
