@@ -77,7 +77,6 @@ void unite_concurrently(std::vector<std::uint32_t>& parent, std::uint32_t a, std
     }
 }
 
-
 void sort4(std::uint32_t* k, int n) {
     if (n == 3) {
         if (k[0] > k[1]) std::swap(k[0], k[1]);

@@ -20,7 +20,6 @@ struct Side {
     std::uint32_t corner;  // 3 * MF + k: side k joins corners k and k+1
 };
 
-
 }  // namespace
 
 MeshEdges build_mesh_edges(const SurfaceMesh& mesh) {

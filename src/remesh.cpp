@@ -19,6 +19,7 @@
 #include "cpu_clock.hpp"
 #include "tetgen_run.hpp"
 #include "io/huge_pages.hpp"
+#include "small_sort.hpp"
 #include "meshbrep/errors.hpp"
 
 namespace meshbrep {
@@ -31,14 +32,6 @@ V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 double norm(const V3& a) { return std::sqrt(dot(a, a)); }
-
-// The corners of a triangle in increasing order: the key of a face whatever its orientation.
-std::array<std::uint32_t, 3> sorted3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    if (a > b) std::swap(a, b);
-    if (b > c) std::swap(b, c);
-    if (a > b) std::swap(a, b);
-    return {a, b, c};
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -321,7 +314,7 @@ Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
-            const auto k = sorted3(a, b, c);
+            const auto k = detail::sorted3(a, b, c);
             recs[fill[k[0]]++] = {std::uint64_t(k[1]) << 32 | k[2], owner};
         };
         for (std::size_t t = 0; t < nt; ++t) {
@@ -586,10 +579,10 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
             return a == b;
         };
         auto packed = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-            const auto k = sorted3(x, y, z);
+            const auto k = detail::sorted3(x, y, z);
             return std::uint64_t(k[0]) << 42 | std::uint64_t(k[1]) << 21 | k[2];
         };
-        const bool same = same_points && (P.size() < (std::size_t(1) << 21) ? same_triangles(packed) : same_triangles(sorted3));
+        const bool same = same_points && (P.size() < (std::size_t(1) << 21) ? same_triangles(packed) : same_triangles(detail::sorted3));
         if (same) rep.checks.push_back("boundary kept: the output triangles are exactly the input MFs");
         else rep.problems.push_back("boundary not kept: the output triangles differ from the input MFs (" +
                                     std::to_string(nf) + " vs " + std::to_string(plc.facets.size()) + ")");

@@ -1,8 +1,11 @@
-// Stable sort of a short range, such as one bucket of a counting sort: insertion sort for the
-// usual few dozen items, std::stable_sort beyond (a vertex with a large fan, say).
+// Short sorts: one bucket of a counting sort (insertion sort for the usual few dozen items,
+// std::stable_sort beyond: a vertex with a large fan, say), and the corners of a triangle.
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <utility>
 
 namespace meshbrep::detail {
 
@@ -18,6 +21,14 @@ void small_stable_sort(T* begin, T* end, Less less) {
         for (; j > begin && less(x, j[-1]); --j) *j = j[-1];
         *j = x;
     }
+}
+
+// The corners of a triangle in increasing order: the key of a face whatever its orientation.
+inline std::array<std::uint32_t, 3> sorted3(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+    return {a, b, c};
 }
 
 }  // namespace meshbrep::detail

@@ -317,11 +317,7 @@ using Triangles = std::vector<std::array<MeshVertexId, 3>>;
 
 // The corner ids of T ascending.
 std::array<std::uint32_t, 3> sorted_corners(const std::array<MeshVertexId, 3>& t) {
-    std::uint32_t a = t[0].value, b = t[1].value, c = t[2].value;
-    if (a > b) std::swap(a, b);
-    if (b > c) std::swap(b, c);
-    if (a > b) std::swap(a, b);
-    return {a, b, c};
+    return detail::sorted3(t[0].value, t[1].value, t[2].value);
 }
 
 // Removes from TRIS (and TRI_POLY beside it) every triangle with the same three corners, in any

@@ -53,7 +53,7 @@ struct FreeDeleter {
 template <class T>
 std::unique_ptr<T[], FreeDeleter> uninitialized_huge(std::size_t n) {
     static_assert(std::is_trivial_v<T>);
-    constexpr std::size_t huge = std::size_t(2) << 20;
+    constexpr std::size_t huge = kHugePage;
     const std::size_t bytes = std::max<std::size_t>(n * sizeof(T), 1);
     void* p = bytes >= 2 * huge ? std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge) : std::malloc(bytes);
     if (!p) throw std::bad_alloc();
@@ -70,7 +70,7 @@ std::unique_ptr<T[], FreeDeleter> uninitialized_huge(std::size_t n) {
 template <class V>
 void reserve_whole_huge(V& v, std::size_t n) {
     using T = typename V::value_type;
-    constexpr std::size_t huge = std::size_t(2) << 20;
+    constexpr std::size_t huge = kHugePage;
     const std::size_t bytes = n * sizeof(T);
     if (bytes < huge / 2) return v.reserve(n);
     v.reserve(((bytes + 4096 + huge - 1) / huge * huge - 4096) / sizeof(T));
@@ -97,7 +97,7 @@ public:
     MappedArray() = default;
     explicit MappedArray(std::size_t n) : n_(n) {
         static_assert(std::is_trivial_v<T>);
-        constexpr std::size_t huge = std::size_t(2) << 20;
+        constexpr std::size_t huge = kHugePage;
         const std::size_t bytes = std::max<std::size_t>(n * sizeof(T), 1);
         if (bytes < huge / 2) {
             p_ = static_cast<T*>(std::malloc(bytes));
