@@ -11,7 +11,9 @@ import subprocess
 import sys
 
 bench, build, out = sys.argv[1:4]
-p = subprocess.run([sys.executable, bench, "--sizes", "tiny", "--runs", "1", "--no-gmsh", "--build", build, "--out", out],
+# --min-seconds 0.02: the tiny part's runs take about 2 ms, so its one-thread extract runs on past --runs 1
+p = subprocess.run([sys.executable, bench, "--sizes", "tiny", "--runs", "1", "--min-seconds", "0.02", "--no-gmsh",
+                    "--build", build, "--out", out],
                    capture_output=True, text=True, timeout=120)
 if p.returncode != 0:
     sys.exit(f"scripts/bench failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
@@ -27,7 +29,8 @@ def check(cond, what):
 
 results = report["results"]
 check(report["generator"] == "own" and not report["gmsh"], "--no-gmsh: own generator, no Gmsh")
-check(sorted(r["kind"] for r in results) == ["surface", "volume", "volume"], "one STL part and two MSH inputs")
+check(sorted(r["name"].split()[0] for r in results) == ["inclusions", "inclusions", "part", "part-morton"],
+      f"the STL part, its Morton-ordered copy and two MSH inputs: {[r['name'] for r in results]}")
 check({r.get("msh") for r in results if r["kind"] == "volume"} == {"2.2", "4.1"}, "MSH 2.2 and 4.1")
 for r in results:
     name, e = r["name"], r["extract"]
@@ -43,6 +46,26 @@ for r in results:
     check(nf["total"] and nf["total"] > 0 and nf["program"].endswith("--default-heap"), f"{name}: naive floor {nf}")
     check(r.get("ratio_to_naive_floor", 0) > 0, f"{name}: ratio to the naive floor")
     check("gmsh" not in r, f"{name}: Gmsh ran under --no-gmsh")
+# The Morton copy: the same records in another order, so the same BRep counts (ids follow the
+# input order, the counts do not).
+part = next(r for r in results if r["name"].startswith("part "))
+morton = next(r for r in results if r["name"].startswith("part-morton"))
+
+
+def records(result):
+    """The 50-byte triangle records of RESULT's STL (its path is relative to the repository), sorted."""
+    with open(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(bench))), result["path"]), "rb") as f:
+        data = f.read()
+    return sorted(data[84 + 50 * i:134 + 50 * i] for i in range(result["elements"]))
+
+
+check(morton["elements"] == part["elements"] and records(part) == records(morton),
+      "the Morton copy holds the part's triangle records")
+check(morton["extract"]["brep"] == part["extract"]["brep"],
+      f"BRep of the Morton copy {morton['extract']['brep']} against the part's {part['extract']['brep']}")
+# (the own generator's part is written in strips, already local: no order between the two is implied)
+check(all(0 < x["reuse"]["median"] <= x["reuse"]["p90"] for x in (part, morton)),
+      f"reuse distances: Morton {morton.get('reuse')}, part {part.get('reuse')}")
 remeshed = [r for r in results if "remesh" in r]
 check(len(remeshed) == 2, f"remesh on the STL and the MSH 4.1 input, got {[r['name'] for r in remeshed]}")
 for r in remeshed:
@@ -52,6 +75,14 @@ for r in remeshed:
 for r in results:
     e = r["extract"]
     check(0 < e.get("min_without_write", 0) <= e.get("total_without_write", 0), f"{r['name']}: fastest run {e.get('min_without_write')}")
+    # runs past --runs 1 until 0.02 s of timed runs (at most 50): exactly when the sum reached it
+    for kind, times in (("extract", [x["stages"]["total"] - x["stages"]["write"] for x in e["runs"]]),
+                        ("floor", [x["stages"]["total"] for x in r["floor"]["runs"]])):
+        n = len(times)
+        check(1 <= n <= 50 and (sum(times) >= 0.02 or n == 50) and (n == 1 or sum(times[:-1]) < 0.02),
+              f"{r['name']}: {n} {kind} runs adding up to {sum(times):.4f} s")
+check(len(part["extract"]["runs"]) > 1, f"the tiny part's extract ran {len(part['extract']['runs'])} times")
+check(report["warmup"] == 1 and report["min_seconds"] == 0.02, "warm-up and --min-seconds in the report")
 check(report.get("spread") == {}, f"one size per family: no spread, got {report.get('spread')}")
 # spreads() on made-up results: 1.0 and 1.5 us per element (medians), 0.8 and 1.0 (fastest runs)
 loader = importlib.machinery.SourceFileLoader("bench_script", bench)
@@ -63,6 +94,21 @@ made_up = [{"name": f"part {n}", "kind": "surface", "elements": n,
 sp = mod.spreads(made_up)
 check(set(sp) == {"part"} and sp["part"]["sizes"] == 2 and abs(sp["part"]["median"] - 1.5) < 1e-9
       and abs(sp["part"]["fastest"] - 1.25) < 1e-9, f"spreads of made-up results: {sp}")
+# Morton order by hand: x in bit 0, y in bit 1, z in bit 2 of each bit triple.
+check(mod.morton_code(1, 0, 0) == 1 and mod.morton_code(0, 1, 0) == 2 and mod.morton_code(0, 0, 1) == 4
+      and mod.morton_code(3, 0, 0) == 9 and mod.morton_code(2 ** 21 - 1, 2 ** 21 - 1, 2 ** 21 - 1) == 2 ** 63 - 1,
+      "morton_code bit layout")
+check(mod.morton_order([(0, 0, 0), (1, 1, 1), (1, 0, 0), (0, 1, 0), (0, 0, 0)]) == [0, 4, 2, 3, 1],
+      "morton_order of the unit cube's corners (ties in input order)")
+# Reuse distances of four triangles: b and c come back after 1, y after 1, a after 3.
+a, b, c, d, x, y, z, w = [(float(i), 0.5 * i, 0.0) for i in range(8)]
+small = os.path.join(out, "reuse.stl")
+mod.write_stl(small, [(a, b, c), (b, c, d), (x, y, z), (a, y, w)])
+check(mod.reuse_distances(small) == {"median": 1, "p90": 3}, f"reuse_distances: {mod.reuse_distances(small)}")
+# more_runs: --runs first, then until --min-seconds, never past 50
+mr = mod.more_runs
+check(mr(0, 5.0, 3, 1.0) and mr(2, 5.0, 3, 1.0) and not mr(3, 1.0, 3, 1.0) and mr(3, 0.5, 3, 1.0)
+      and not mr(50, 0.5, 3, 1.0) and not mr(3, 0.0, 3, 0.0), "more_runs")
 check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
 if failures:
     sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
