@@ -109,6 +109,25 @@ check(mod.reuse_distances(small) == {"median": 1, "p90": 3}, f"reuse_distances: 
 mr = mod.more_runs
 check(mr(0, 5.0, 3, 1.0) and mr(2, 5.0, 3, 1.0) and not mr(3, 1.0, 3, 1.0) and mr(3, 0.5, 3, 1.0)
       and not mr(50, 0.5, 3, 1.0) and not mr(3, 0.0, 3, 0.0), "more_runs")
+# run_rounds: one run of each series that wants more, per round, in order
+
+
+class Fake:
+    def __init__(self, name, n, log):
+        self.name, self.n, self.log = name, n, log
+
+    def wants(self):
+        return self.n > 0
+
+    def step(self):
+        self.n -= 1
+        self.log.append(self.name)
+
+
+log = []
+check(mod.run_rounds([Fake("a", 3, log), Fake("b", 1, log), Fake("c", 2, log)]) == 3 and log == list("abcaca"),
+      f"run_rounds order: {log}")
+check(report.get("rounds", 0) >= len(part["extract"]["runs"]), f"rounds {report.get('rounds')}")
 check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
 if failures:
     sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
