@@ -6,7 +6,6 @@ Usage: bench_smoke.py SCRIPTS_BENCH BUILD_DIR OUT_DIR"""
 import importlib.machinery
 import importlib.util
 import json
-import math
 import os
 import subprocess
 import sys
@@ -76,11 +75,12 @@ for r in remeshed:
 for r in results:
     e = r["extract"]
     check(0 < e.get("min_without_write", 0) <= e.get("total_without_write", 0), f"{r['name']}: fastest run {e.get('min_without_write')}")
-    # runs planned from the warm-up's time: as many as add up to 0.02 s, at least 1, at most 50
-    for kind, series in (("extract", e), ("floor", r["floor"]), ("naive floor", r["naive_floor"])):
-        n, est = len(series["runs"]), series["estimate"]
-        check(est and est > 0 and n == max(1, min(50, math.ceil(0.02 / est))),
-              f"{r['name']}: {n} {kind} runs for a warm-up of {est} s")
+    # runs past --runs 1 until 0.02 s of timed runs (at most 50): exactly when the sum reached it
+    for kind, times in (("extract", [x["stages"]["total"] - x["stages"]["write"] for x in e["runs"]]),
+                        ("floor", [x["stages"]["total"] for x in r["floor"]["runs"]])):
+        n = len(times)
+        check(1 <= n <= 50 and (sum(times) >= 0.02 or n == 50) and (n == 1 or sum(times[:-1]) < 0.02),
+              f"{r['name']}: {n} {kind} runs adding up to {sum(times):.4f} s")
 check(len(part["extract"]["runs"]) > 1, f"the tiny part's extract ran {len(part['extract']['runs'])} times")
 check(report["warmup"] == 1 and report["min_seconds"] == 0.02, "warm-up and --min-seconds in the report")
 check(report.get("spread") == {}, f"one size per family: no spread, got {report.get('spread')}")
@@ -105,34 +105,10 @@ a, b, c, d, x, y, z, w = [(float(i), 0.5 * i, 0.0) for i in range(8)]
 small = os.path.join(out, "reuse.stl")
 mod.write_stl(small, [(a, b, c), (b, c, d), (x, y, z), (a, y, w)])
 check(mod.reuse_distances(small) == {"median": 1, "p90": 3}, f"reuse_distances: {mod.reuse_distances(small)}")
-# planned_runs: --runs, or as many as add up to --min-seconds, never past 50; spread_evenly
-pr = mod.planned_runs
-check(pr(0.3, 3, 1.0) == 4 and pr(0.5, 3, 1.0) == 3 and pr(0.001, 3, 1.0) == 50 and pr(None, 3, 1.0) == 3
-      and pr(0.01, 3, 0.0) == 3, "planned_runs")
-check([mod.spread_evenly(5, 50, r) for r in (0, 9, 10, 49)] == [1, 1, 2, 5]
-      and [mod.spread_evenly(50, 50, r) for r in (0, 49)] == [1, 50], "spread_evenly")
-# run_rounds: each series' runs spread evenly over as many rounds as the longest has runs
-
-
-class Fake:
-    """A series of N runs, logged by name (prepare: planned = N)."""
-
-    def __init__(self, name, n, log):
-        self.name, self.n, self.log, self.runs, self.ended, self.planned = name, n, log, [], False, None
-
-    def prepare(self):
-        self.planned = self.n
-
-    def step(self):
-        self.runs.append(1)
-        self.log.append(self.name)
-
-
-# a: 4 runs and c: 2 over 4 rounds; b: 1, done in round 0 (ceil(1/4))
-log = []
-check(mod.run_rounds([Fake("a", 4, log), Fake("b", 1, log), Fake("c", 2, log)]) == 4 and log == list("abcaaca"),
-      f"run_rounds order: {log}")
-check(report.get("rounds", 0) >= len(part["extract"]["runs"]), f"rounds {report.get('rounds')}")
+# more_runs: --runs first, then until --min-seconds, never past 50
+mr = mod.more_runs
+check(mr(0, 5.0, 3, 1.0) and mr(2, 5.0, 3, 1.0) and not mr(3, 1.0, 3, 1.0) and mr(3, 0.5, 3, 1.0)
+      and not mr(50, 0.5, 3, 1.0) and not mr(3, 0.0, 3, 0.0), "more_runs")
 check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
 if failures:
     sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
