@@ -142,7 +142,7 @@ inline void tetgen(std::string_view data) {
     read_one(io::read_tetgen, (dir / "f.node").string(), part(0));
 }
 
-// ---- extract: a small surface file (format by content) -> extract_soup -> verify ----
+// ---- extract: a small surface file (format by content) -> extract_soup -> verify, in input and Morton order ----
 
 inline Reader surface_reader(std::string_view data) {
     auto starts = [&](std::string_view w) { return data.substr(0, w.size()) == w; };
@@ -171,6 +171,14 @@ inline void extract(std::string_view data) {
         if (!r.verify.ok()) throw Finding("extract: verify failed: " + r.verify.problems.front());
         VerifyReport again = verify(r.brep);
         if (!again.ok()) throw Finding("verify of the returned BRep failed: " + again.problems.front());
+        // the same in Morton order: verified, the same triangles kept, each mapped to a polygon
+        ExtractOptions morton;
+        morton.order = TriangleOrder::morton;
+        ExtractResult m = extract_soup(soup, morton);
+        if (!m.verify.ok()) throw Finding("extract --order morton: verify failed: " + m.verify.problems.front());
+        if (m.brep.mesh.num_triangles() != r.brep.mesh.num_triangles() || m.triangle_polygon.size() != m.brep.mesh.num_triangles())
+            throw Finding("extract --order morton kept " + std::to_string(m.brep.mesh.num_triangles()) + " triangles, not " +
+                          std::to_string(r.brep.mesh.num_triangles()));
     } catch (const IoError&) {
     } catch (const InvalidInput&) {
     }

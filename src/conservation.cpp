@@ -102,26 +102,27 @@ Conservation check_conservation(const PolygonSoup& soup, const SoupReport& r,
     if (c.input_triangles != c.on_faces + c.degenerate + c.duplicate)
         problem(report, s(c.input_triangles) + " input triangles but " + s(c.on_faces) + " on TFs + " + s(c.degenerate) +
                             " degenerate + " + s(c.duplicate) + " duplicate");
-    // Per polygon: its MFs (consecutive, in polygon order) are no more than its triangles.
+    // Per polygon: its MFs are no more than its triangles (in any order: in Morton order
+    // (TriangleOrder) the MFs are not in polygon order).
     const std::size_t nf = triangle_polygon.size();
     if (nf != brep.mesh.num_triangles()) {
         problem(report, "polygon of " + s(nf) + " triangles known, the mesh has " + s(brep.mesh.num_triangles()));
         return c;
     }
-    for (std::size_t i = 0; i < nf;) {
+    std::vector<std::uint32_t> count(soup.polygons.size(), 0);
+    for (std::size_t i = 0; i < nf; ++i) {
         const PolygonId p = triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i))];
-        std::size_t j = i + 1;
-        while (j < nf && triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(j))] == p) ++j;
-        if (p.value >= soup.polygons.size() ||
-            (i > 0 && !(triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i - 1))] < p))) {
-            problem(report, "MF " + s(i) + " comes from polygon " + s(p.value) + ", out of order or of range");
+        if (p.value >= soup.polygons.size()) {
+            problem(report, "MF " + s(i) + " comes from polygon " + s(p.value) + ", out of range");
             return c;
         }
-        if (j - i > candidates(p.value))
-            problem(report, "polygon " + s(p.value) + " gave " + s(j - i) + " MFs, more than its " + s(candidates(p.value)) +
-                                " triangles");
-        i = j;
+        ++count[p.value];
     }
+    std::uint64_t over = 0;
+    for (std::uint32_t p = 0; p < count.size(); ++p)
+        if (count[p] > candidates(p) && ++over <= 10)
+            problem(report, "polygon " + s(p) + " gave " + s(count[p]) + " MFs, more than its " + s(candidates(p)) + " triangles");
+    if (over > 10) problem(report, s(over) + " polygons in all gave more MFs than their triangles");
     return c;
 }
 

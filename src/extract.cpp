@@ -149,7 +149,10 @@ void conserve(ExtractResult& result, Check check) {
 }  // namespace
 
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options) {
-    ExtractResult result = run(mesh, checked(options), nullptr, nullptr, {});
+    ExtractResult result;
+    if (options.order == TriangleOrder::morton)
+        result.notes.push_back("order: Morton order is for polygon input; a surface mesh keeps its triangles' order");
+    result = run(mesh, checked(options), nullptr, nullptr, std::move(result));
     conserve(result, [&] { return check_conservation(mesh, result.brep, result.verify); });
     return result;
 }
@@ -162,10 +165,30 @@ namespace {
 ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const ExtractOptions& given) {
     const ExtractOptions options = checked(given);
     ExtractResult result;
+    // Morton order: the weld and every stage after it see the reordered soup; ORDER maps its
+    // polygons back to the input's, in the notes and in triangle_polygon.
+    std::vector<PolygonId> order;
+    PolygonSoup reordered;
+    if (options.order == TriangleOrder::morton) {
+        const auto start = std::chrono::steady_clock::now();
+        validate_soup(soup);  // its errors name the input's corners and points
+        order = morton_polygon_order(soup);
+        reordered = reorder_polygons(soup, order, owned ? &owned->points : nullptr);
+        result.timings.push_back({"order", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    }
+    const bool morton = !order.empty();
     const auto start = std::chrono::steady_clock::now();
     WeldOptions weld = options.weld;
     weld.threads = options.threads;
-    SoupResult welded = owned ? surface_from_soup(std::move(*owned), weld) : surface_from_soup(soup, weld);
+    SoupResult welded = morton ? surface_from_soup(std::move(reordered), weld)
+                        : owned ? surface_from_soup(std::move(*owned), weld)
+                                : surface_from_soup(soup, weld);
+    if (morton) {
+        reordered = {};  // its polygons too: the conservation check reads the input's
+        for (PolygonId& p : welded.triangle_polygon) p = order[p.value];
+        for (PolygonId& p : welded.report.nonsimple_polygon_ids) p = order[p.value];
+        std::sort(welded.report.nonsimple_polygon_ids.begin(), welded.report.nonsimple_polygon_ids.end());
+    }
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;
     if (r.welded_points)
@@ -187,6 +210,7 @@ ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const Extra
     }
     result = run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
     conserve(result, [&] { return check_conservation(soup, r, welded.triangle_polygon, result.brep, result.verify); });
+    result.triangle_polygon = std::move(welded.triangle_polygon);
     return result;
 }
 
@@ -207,6 +231,8 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& given
     VolumeBoundary boundary = extract_boundary(mesh, options.threads);
     result.timings.push_back({"boundary", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
+    if (options.order == TriangleOrder::morton)
+        result.notes.push_back("order: Morton order is for polygon input; a volume mesh's boundary keeps its cells' order");
     IdVector<CellId, RegionId> cell_region = std::move(boundary.cell_region);
     result = run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
     result.cell_region = std::move(cell_region);

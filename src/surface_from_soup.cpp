@@ -366,17 +366,7 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
     const auto& pts = soup.points.raw();
     const std::size_t np = pts.size();
     const std::size_t npoly = soup.polygons.size();
-    if (np >= kNone) throw InvalidInput("polygon soup: too many points for 32-bit ids");
-    if (!soup.polygon_tag.empty() && soup.polygon_tag.size() != npoly)
-        throw InvalidInput("polygon soup: " + std::to_string(soup.polygon_tag.size()) + " polygon tags for " +
-                           std::to_string(npoly) + " polygons");
-    for (std::size_t i = 0; i < soup.polygons.items().size(); ++i)
-        if (soup.polygons.items()[i].value >= np)
-            throw InvalidInput("polygon soup: corner " + std::to_string(i) + " refers to point " +
-                               std::to_string(soup.polygons.items()[i].value) + " of " + std::to_string(np));
-    for (std::size_t i = 0; i < np; ++i)
-        if (!std::isfinite(pts[i][0]) || !std::isfinite(pts[i][1]) || !std::isfinite(pts[i][2]))
-            throw InvalidInput("polygon soup: point " + std::to_string(i) + " has a non-finite coordinate");
+    validate_soup(soup);
 
     SoupResult result;
     SoupReport& rep = result.report;
@@ -494,6 +484,23 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
 }
 
 }  // namespace
+
+void validate_soup(const PolygonSoup& soup) {
+    const auto& pts = soup.points.raw();
+    const std::size_t np = pts.size();
+    const std::size_t npoly = soup.polygons.size();
+    if (np >= kNone) throw InvalidInput("polygon soup: too many points for 32-bit ids");
+    if (!soup.polygon_tag.empty() && soup.polygon_tag.size() != npoly)
+        throw InvalidInput("polygon soup: " + std::to_string(soup.polygon_tag.size()) + " polygon tags for " +
+                           std::to_string(npoly) + " polygons");
+    for (std::size_t i = 0; i < soup.polygons.items().size(); ++i)
+        if (soup.polygons.items()[i].value >= np)
+            throw InvalidInput("polygon soup: corner " + std::to_string(i) + " refers to point " +
+                               std::to_string(soup.polygons.items()[i].value) + " of " + std::to_string(np));
+    for (std::size_t i = 0; i < np; ++i)
+        if (!std::isfinite(pts[i][0]) || !std::isfinite(pts[i][1]) || !std::isfinite(pts[i][2]))
+            throw InvalidInput("polygon soup: point " + std::to_string(i) + " has a non-finite coordinate");
+}
 
 SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options) {
     return soup_to_surface(soup, options, nullptr);

@@ -9,22 +9,12 @@
 
 #include "meshbrep/errors.hpp"
 #include "meshbrep/surface_from_soup.hpp"
+#include "soup_builder.hpp"
 
 using namespace meshbrep;
+using meshbrep::test::make_soup;
 
 namespace {
-
-PolygonSoup make_soup(const std::vector<Point>& pts, const std::vector<std::vector<std::uint32_t>>& polys,
-                      const std::vector<Tag>& tags = {}) {
-    PolygonSoup s;
-    for (const auto& p : pts) s.points.push_back(p);
-    for (const auto& poly : polys) {
-        for (auto v : poly) s.polygons.push_item(MeshVertexId(v));
-        s.polygons.close_row();
-    }
-    for (auto t : tags) s.polygon_tag.push_back(t);
-    return s;
-}
 
 double tri_area_z(const SurfaceMesh& m, MeshFaceId f) {  // signed area of the xy projection
     const auto& t = m.triangles[f];

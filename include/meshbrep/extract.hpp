@@ -7,6 +7,7 @@
 #include "meshbrep/brep.hpp"
 #include "meshbrep/conservation.hpp"
 #include "meshbrep/mesh.hpp"
+#include "meshbrep/spatial_order.hpp"
 #include "meshbrep/surface_from_soup.hpp"
 #include "meshbrep/verify.hpp"
 
@@ -19,6 +20,10 @@ struct ExtractOptions {
     bool group_levels = false;      // surface path: one region id per level of the containment tree
     // Threads the stages may use (0: every hardware thread). The BRep is the same for any count.
     unsigned threads = 0;
+    // Polygon soups only: the MFs in the input's order, or sorted along a Morton curve first
+    // (faster on large inputs whose order is not spatially coherent; MF and MV ids, and the
+    // choices that follow them, then follow the new order: triangle_polygon maps back).
+    TriangleOrder order = TriangleOrder::input;
 };
 
 struct StageTime {
@@ -32,6 +37,8 @@ struct ExtractResult {
     std::vector<StageTime> timings;
     std::vector<std::string> notes;  // what was dropped or repaired, and why (never silent)
     IdVector<CellId, RegionId> cell_region;  // volume path: the TR of every cell (empty otherwise)
+    // Soup path: the input polygon of every MF (empty otherwise). In input order it is ascending.
+    IdVector<MeshFaceId, PolygonId> triangle_polygon;
     // What came in, what is on the BRep and what was dropped (its lines are also in notes); a balance
     // that does not hold is a problem in verify.
     Conservation conservation;

@@ -1,5 +1,6 @@
 // BRep JSON of DESIGN.md ("schema_version": 1): summary, options, mesh (coordinates in shortest
-// round-trip form, i.e. full double precision), vertices, edges, loops, faces, shells, regions.
+// round-trip form, i.e. full double precision; for polygon input also triangle_polygon, the input
+// polygon of each triangle), vertices, edges, loops, faces, shells, regions.
 // Ids are positions in their arrays; null stands for "outside" / "no tag". Streams, O(size).
 #pragma once
 
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "meshbrep/brep.hpp"
+#include "meshbrep/spatial_order.hpp"
 
 namespace meshbrep {
 
@@ -15,6 +17,10 @@ struct JsonOptions {
     double crease_deg = 30.0;  // written under "options", as used to build the BRep
     double corner_deg = 45.0;
     std::vector<std::string> notes;  // written under "notes"
+    // Polygon input: the input polygon of every MF, written as mesh.triangle_polygon, and the
+    // order the MFs were built in, as options.order (ExtractResult). Null: neither (volume input).
+    const IdVector<MeshFaceId, PolygonId>* triangle_polygon = nullptr;
+    TriangleOrder order = TriangleOrder::input;
 };
 
 void write_brep_json(std::ostream& out, const Brep& brep, const JsonOptions& options = {});

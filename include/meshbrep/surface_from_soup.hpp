@@ -36,6 +36,10 @@ struct SoupResult {
     IdVector<MeshFaceId, PolygonId> triangle_polygon;
 };
 
+// Throws InvalidInput, naming the place, unless every corner names a point, every point is finite,
+// the tags (if any) are one per polygon and the points fit 32-bit ids. surface_from_soup calls it.
+void validate_soup(const PolygonSoup& soup);
+
 SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options = {});
 // The same, emptying SOUP's points as soon as they are welded (its polygons, tags and names stay):
 // the tables built after the weld take their place, so the peak memory is lower.

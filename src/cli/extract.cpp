@@ -23,6 +23,7 @@ void add_extract_command(CLI::App& app) {
         ReadOptions read;
         ExtractOptions extract;
         bool timings = false;
+        std::string order = "input";
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
@@ -45,8 +46,10 @@ void add_extract_command(CLI::App& app) {
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_option("--weld-tolerance", args->extract.weld.tolerance,
                     "polygon input: merge vertices closer than this fraction of the bounding-box diagonal (default 0: exact)");
+    add_order_option(cmd, args->order);
     cmd->add_flag("--timings", args->timings, "print the time of each stage");
     cmd->callback([args] {
+        args->extract.order = order_of(args->order);
         const auto& o = args->extract;
         if (!(o.crease_deg >= 0 && o.crease_deg <= 180))
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(o.crease_deg));
@@ -69,7 +72,9 @@ void add_extract_command(CLI::App& app) {
         notes.insert(notes.end(), result.notes.begin(), result.notes.end());
         if (!args->json.empty()) {
             const auto start = std::chrono::steady_clock::now();
-            write_brep_json(args->json, result.brep, {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes});
+            write_brep_json(args->json, result.brep,
+                            {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes,
+                             .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = o.order});
             result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
         }
         if (!args->msh.empty() || !args->vtu.empty()) {

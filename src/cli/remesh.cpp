@@ -65,6 +65,7 @@ void add_remesh_command(CLI::App& app) {
         double quality = 0, max_volume = 0;
         ExtractOptions extract;
         ReadOptions read;
+        std::string order = "input";
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "volume mesh with region tags, or a closed surface")->required();
@@ -87,8 +88,10 @@ void add_remesh_command(CLI::App& app) {
                     "threads for reading (ASCII MSH) and the BRep stages (default 0: every core); the result is the same for any count")
         ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
+    add_order_option(cmd, args->order);
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
+        args->extract.order = order_of(args->order);
         const Args& a = *args;
         if (a.output.empty() && a.poly.empty()) throw InvalidInput("remesh: give -o OUTPUT (or --poly F)");
         if (!a.output.empty() && !is_volume_output(a.output))

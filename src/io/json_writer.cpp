@@ -95,7 +95,9 @@ void write_brep_json(std::ostream& out, const Brep& b, const JsonOptions& option
     Writer w(out);
     const Summary sm = summary(b);
     w.raw("{\"schema_version\":1,\"options\":{\"crease_deg\":").num(options.crease_deg);
-    w.raw(",\"corner_deg\":").num(options.corner_deg).raw("},\n");
+    w.raw(",\"corner_deg\":").num(options.corner_deg);
+    if (options.triangle_polygon) w.raw(",\"order\":").str(options.order == TriangleOrder::morton ? "morton" : "input");
+    w.raw("},\n");
     w.raw("\"summary\":{\"tv\":").num(std::uint64_t{sm.tv}).raw(",\"te\":").num(std::uint64_t{sm.te});
     w.raw(",\"tl\":").num(std::uint64_t{sm.tl}).raw(",\"tf\":").num(std::uint64_t{sm.tf});
     w.raw(",\"ts\":").num(std::uint64_t{sm.ts}).raw(",\"tr\":").num(std::uint64_t{sm.tr}).raw("},\n");
@@ -113,7 +115,9 @@ void write_brep_json(std::ostream& out, const Brep& b, const JsonOptions& option
         const auto& t = b.mesh.triangles.raw()[i];
         w.raw(i ? ",\n[" : "\n[").id(t[0]).raw(",").id(t[1]).raw(",").id(t[2]).raw("]");
     }
-    w.raw("],\n\"triangle_face\":").ids(b.mesh_face_face).raw("},\n");
+    w.raw("],\n\"triangle_face\":").ids(b.mesh_face_face);
+    if (options.triangle_polygon) w.raw(",\n\"triangle_polygon\":").ids(*options.triangle_polygon);
+    w.raw("},\n");
 
     w.raw("\"vertices\":[");
     for (std::size_t i = 0; i < b.num_vertices(); ++i)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`meshbrep extract` writes the same bytes for any --threads (issue 8): a surface big enough that
+"""`meshbrep extract` writes the same bytes for any --threads (issue 8), with --order input and morton: a surface big enough that
 every threaded stage really splits (the exact weld from 2 x 65,536 corners, the normals and crease
 test from 2 x 32,768 triangles), as a binary STL soup: a torus (curved, no creases) pierced by
 nothing, and a box cut into a fine grid (creases, corners), 115,200 triangles in all.
@@ -7,6 +7,7 @@ nothing, and a box cut into a fine grid (creases, corners), 115,200 triangles in
 usage: threads_identical.py MESHBREP WORKDIR
 """
 import filecmp
+import json
 import math
 import os
 import struct
@@ -57,32 +58,32 @@ def main():
         f.write(struct.pack("<I", len(tris)))
         for t in tris:
             f.write(struct.pack("<12fH", 0, 0, 0, *t[0], *t[1], *t[2], 0))
-    outputs = {}
-    for threads in (1, 2, 3):
-        base = os.path.join(work, f"t{threads}")
-        cmd = [cli, "extract", stl, "--threads", str(threads), "--json", base + ".json", "--msh", base + ".msh",
-               "--vtu", base + ".vtu"]
-        run = subprocess.run(cmd, capture_output=True, text=True)
-        if run.returncode != 0:
-            sys.exit(f"FAIL: {' '.join(cmd)} exited {run.returncode}: {run.stderr.strip()}")
-        lines = [l for l in run.stdout.splitlines() if not l.startswith("time ")]
-        outputs[threads] = (base, lines)
-    ref, ref_lines = outputs[1]
-    # the torus is one TF and its one TS; the box 6 TFs, 12 TEs, 8 TVs (independent of the output)
-    with open(ref + ".json") as f:
-        import json
-        brep = json.load(f)
-    counts = {k: len(brep[k]) for k in ("faces", "edges", "vertices", "shells")}
-    if counts != {"faces": 7, "edges": 12, "vertices": 8, "shells": 2}:
-        sys.exit(f"FAIL: unexpected BRep counts {counts}")
-    for threads in (2, 3):
-        base, lines = outputs[threads]
-        for ext in (".json", ".msh", ".vtu"):
-            if not filecmp.cmp(ref + ext, base + ext, shallow=False):
-                sys.exit(f"FAIL: --threads {threads} wrote a different {ext} than --threads 1")
-        if lines != ref_lines:
-            sys.exit(f"FAIL: --threads {threads} printed a different report than --threads 1")
-    print(f"ok: {len(tris)} triangles, identical JSON, MSH and VTU for 1, 2 and 3 threads")
+    for order in ("input", "morton"):  # morton: past 2^16 triangles, the radix sort
+        outputs = {}
+        for threads in (1, 2, 3):
+            base = os.path.join(work, f"{order}_t{threads}")
+            cmd = [cli, "extract", stl, "--threads", str(threads), "--order", order, "--json", base + ".json",
+                   "--msh", base + ".msh", "--vtu", base + ".vtu"]
+            run = subprocess.run(cmd, capture_output=True, text=True)
+            if run.returncode != 0:
+                sys.exit(f"FAIL: {' '.join(cmd)} exited {run.returncode}: {run.stderr.strip()}")
+            lines = [l for l in run.stdout.splitlines() if not l.startswith("time ")]
+            outputs[threads] = (base, lines)
+        ref, ref_lines = outputs[1]
+        # the torus is one TF and its one TS; the box 6 TFs, 12 TEs, 8 TVs (independent of the output)
+        with open(ref + ".json") as f:
+            brep = json.load(f)
+        counts = {k: len(brep[k]) for k in ("faces", "edges", "vertices", "shells")}
+        if counts != {"faces": 7, "edges": 12, "vertices": 8, "shells": 2}:
+            sys.exit(f"FAIL: --order {order}: unexpected BRep counts {counts}")
+        for threads in (2, 3):
+            base, lines = outputs[threads]
+            for ext in (".json", ".msh", ".vtu"):
+                if not filecmp.cmp(ref + ext, base + ext, shallow=False):
+                    sys.exit(f"FAIL: --order {order} --threads {threads} wrote a different {ext} than --threads 1")
+            if lines != ref_lines:
+                sys.exit(f"FAIL: --order {order} --threads {threads} printed a different report than --threads 1")
+    print(f"ok: {len(tris)} triangles, identical JSON, MSH and VTU for 1, 2 and 3 threads, in input and Morton order")
 
 
 if __name__ == "__main__":

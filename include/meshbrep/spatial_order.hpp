@@ -1,0 +1,33 @@
+// Spatial order of a polygon soup (issue 8): the polygons sorted along a Morton (Z-order) curve of
+// their centroids, so that the uses of one point lie close together in every table the stages walk
+// (in the order a mesher writes, they drift thousands of triangles apart as the mesh grows, and
+// the stages' per-vertex and per-edge lookups fall out of the caches). Plain tables in and out.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "meshbrep/mesh.hpp"
+
+namespace meshbrep {
+
+// The order of the triangles the BRep is built on: the input's, or Morton order of the polygons'
+// centroids (then MF and MV ids follow that order, and ExtractResult::triangle_polygon maps back).
+enum class TriangleOrder : std::uint8_t { input, morton };
+
+// The Morton code of a point of the unit grid: the 21 low bits of QX, QY, QZ interleaved, x in bit
+// 0, y in bit 1, z in bit 2 of each triple.
+std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
+
+// The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a 2^21
+// grid per axis over the centroids' bounding box, whose longest side sets the scale; ties keep the
+// input order. ORDER[i] = the input polygon at position i. The corners must be valid (validate_soup).
+std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup);
+
+// SOUP with its polygons (and their tags) in ORDER, a permutation of them, and its points
+// renumbered by first use in that order, the points no polygon uses after them in input order.
+// FREE (SOUP itself, or null) has its points emptied once they are copied.
+PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonId>& order,
+                             IdVector<MeshVertexId, Point>* free = nullptr);
+
+}  // namespace meshbrep
