@@ -254,8 +254,15 @@ Options options_from(double crease, double corner, double quality, double max_vo
     return o;
 }
 
-std::shared_ptr<PyBrep> extract_py(py::object mesh, const std::string& tag, double crease, double corner, py::object log) {
+TriangleOrder order_from(const std::string& order) {
+    if (order != "input" && order != "morton") throw InvalidInput("order must be 'input' or 'morton', got '" + order + "'");
+    return order == "morton" ? TriangleOrder::morton : TriangleOrder::input;
+}
+
+std::shared_ptr<PyBrep> extract_py(py::object mesh, const std::string& tag, double crease, double corner,
+                                   const std::string& order, py::object log) {
     Options o = options_from(crease, corner, 0, 0, false, "", log);
+    o.extract.order = order_from(order);
     Input in = mesh_from(mesh, tag);
     auto b = std::make_shared<PyBrep>();
     if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) b->result = extract(*v, o);
@@ -327,6 +334,10 @@ PYBIND11_MODULE(meshbrep, m) {
             const auto& t = self.cast<const PyBrep&>().result.brep.mesh_face_face.raw();
             return view(reinterpret_cast<const std::uint32_t*>(t.data()), {py::ssize_t(t.size())}, self);
         }, "(M,) uint32: the TF of each triangle")
+        .def_property_readonly("triangle_polygon", [](py::object self) {
+            const auto& t = self.cast<const PyBrep&>().result.triangle_polygon.raw();
+            return view(reinterpret_cast<const std::uint32_t*>(t.data()), {py::ssize_t(t.size())}, self);
+        }, "(M,) uint32: polygon input: the input polygon (e.g. STL facet) of each triangle; empty otherwise")
         .def_property_readonly("face_regions", [](const PyBrep& b) {
             std::vector<std::int64_t> v;
             for (const RegionPair& p : b.result.brep.face_regions) v.insert(v.end(), {rid(p.front), rid(p.back)});
@@ -418,10 +429,12 @@ PYBIND11_MODULE(meshbrep, m) {
     m.attr("OUTSIDE") = py::int_(kNoTag);
 
     m.def("extract", &extract_py, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0,
-          py::arg("corner") = 45.0, py::arg("log") = py::none(),
+          py::arg("corner") = 45.0, py::arg("order") = "input", py::arg("log") = py::none(),
           "BRep of a mesh: a path, meshbrep.Mesh or meshio.Mesh (volume cells -> volume path with cell_data tags; "
           "one triangle block -> surface path). tag: cell_data name of the tags (default: tag, region, "
-          "gmsh:physical, medit:ref, ...). log: callable(stage, message). Raises InvalidInput, IoError.");
+          "gmsh:physical, medit:ref, ...). order: 'input' or 'morton' (polygon files: sort the triangles along a "
+          "Morton curve first, as meshbrep extract --order; triangle_polygon maps back). log: callable(stage, "
+          "message). Raises InvalidInput, IoError.");
     m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
                        double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
                        py::object log) {

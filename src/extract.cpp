@@ -165,30 +165,22 @@ namespace {
 ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const ExtractOptions& given) {
     const ExtractOptions options = checked(given);
     ExtractResult result;
-    // Morton order: the weld and every stage after it see the reordered soup; ORDER maps its
-    // polygons back to the input's, in the notes and in triangle_polygon.
+    // Morton order: the weld and every stage after it take the polygons in that order; the weld
+    // reports them, and triangle_polygon maps to them, by their input ids.
     std::vector<PolygonId> order;
-    PolygonSoup reordered;
     if (options.order == TriangleOrder::morton) {
         const auto start = std::chrono::steady_clock::now();
         validate_soup(soup);  // its errors name the input's corners and points
         order = morton_polygon_order(soup);
-        reordered = reorder_polygons(soup, order, owned ? &owned->points : nullptr);
         result.timings.push_back({"order", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     }
-    const bool morton = !order.empty();
     const auto start = std::chrono::steady_clock::now();
     WeldOptions weld = options.weld;
     weld.threads = options.threads;
-    SoupResult welded = morton ? surface_from_soup(std::move(reordered), weld)
-                        : owned ? surface_from_soup(std::move(*owned), weld)
-                                : surface_from_soup(soup, weld);
-    if (morton) {
-        reordered = {};  // its polygons too: the conservation check reads the input's
-        for (PolygonId& p : welded.triangle_polygon) p = order[p.value];
-        for (PolygonId& p : welded.report.nonsimple_polygon_ids) p = order[p.value];
-        std::sort(welded.report.nonsimple_polygon_ids.begin(), welded.report.nonsimple_polygon_ids.end());
-    }
+    SoupResult welded = order.empty() ? (owned ? surface_from_soup(std::move(*owned), weld) : surface_from_soup(soup, weld))
+                        : owned     ? surface_from_soup(std::move(*owned), weld, order)
+                                    : surface_from_soup(soup, weld, order);
+    std::vector<PolygonId>().swap(order);
     result.timings.push_back({"weld", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     const SoupReport& r = welded.report;
     if (r.welded_points)

@@ -1,6 +1,5 @@
 // Morton order of a polygon soup (spatial_order.hpp): codes of the centroids, an LSD radix sort of
-// (code, index) on 16-bit digits (std::sort below 2^16 polygons, where the digit tables would cost
-// more than they save), then the polygons and points gathered in that order. O(n); every pass
+// (code, index), then (reorder_polygons) the polygons and points gathered in that order. O(n); every pass
 // reads or writes in order except the gathers' one side.
 #include "meshbrep/spatial_order.hpp"
 
@@ -32,29 +31,37 @@ struct Keyed {
     std::uint32_t index;
 };
 
-// KEYS sorted by (code, index); TMP is scratch of the same size. The input is in index order, so a
-// stable sort by code alone gives that.
-void sort_keys(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
+// KEYS sorted by code, stably (the input is in index order, so that is (code, index)): an LSD
+// radix sort on BITS-bit digits of the codes (< 2^63), each counted in its own pass (one table of
+// counts for all digits was a quarter slower at 3.3M keys: 1 MB of counters against 256 KB), a digit
+// that every key shares skipped. TMP is scratch of the same size.
+template <int Bits>
+void radix_sort(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
+    constexpr int kDigits = (63 + Bits - 1) / Bits;
+    constexpr std::size_t kBuckets = std::size_t{1} << Bits;
     const std::size_t n = keys.size();
-    if (n < (1u << 16)) {
-        std::sort(keys.begin(), keys.end(),
-                  [](const Keyed& a, const Keyed& b) { return a.code != b.code ? a.code < b.code : a.index < b.index; });
-        return;
-    }
-    std::vector<std::uint32_t> count(1u << 16);
-    for (int shift = 0; shift < 64; shift += 16) {
-        std::fill(count.begin(), count.end(), 0u);
-        for (const Keyed& k : keys) ++count[(k.code >> shift) & 0xffff];
-        if (std::find(count.begin(), count.end(), static_cast<std::uint32_t>(n)) != count.end()) continue;  // one digit: no move
+    std::vector<std::uint32_t> count(kBuckets);
+    for (int d = 0; d < kDigits; ++d) {
+        std::uint32_t* c = count.data();
+        std::fill(c, c + kBuckets, 0u);
+        for (const Keyed& k : keys) ++c[(k.code >> (d * Bits)) & (kBuckets - 1)];
+        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) != c + kBuckets) continue;  // no move
         std::uint32_t sum = 0;
-        for (auto& c : count) {
-            const std::uint32_t x = c;
-            c = sum;
+        for (std::size_t b = 0; b < kBuckets; ++b) {
+            const std::uint32_t x = c[b];
+            c[b] = sum;
             sum += x;
         }
-        for (const Keyed& k : keys) tmp[count[(k.code >> shift) & 0xffff]++] = k;
+        for (const Keyed& k : keys) tmp[c[(k.code >> (d * Bits)) & (kBuckets - 1)]++] = k;
         keys.swap(tmp);
     }
+}
+
+// 16-bit digits (4 passes) when the counts (1 MB) are small beside the keys, 8-bit ones (8
+// passes over a few cache-resident keys) below: a comparison sort cost 5x more at 10k keys.
+void sort_keys(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
+    if (keys.size() < (1u << 16)) radix_sort<8>(keys, tmp);
+    else radix_sort<16>(keys, tmp);
 }
 
 }  // namespace
@@ -106,6 +113,16 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
     return order;
 }
 
+bool has_stl_layout(const PolygonSoup& soup) {
+    const std::size_t n = soup.polygons.size();
+    const auto& off = soup.polygons.offsets();
+    const auto& items = soup.polygons.items();
+    bool stl = items.size() == 3 * n && soup.points.size() == 3 * n;
+    for (std::size_t i = 0; stl && i <= n; ++i) stl = off[i] == 3 * i;
+    for (std::size_t i = 0; stl && i < items.size(); ++i) stl = items[i].value == i;
+    return stl;
+}
+
 PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonId>& order,
                              IdVector<MeshVertexId, Point>* free) {
     const std::size_t n = order.size(), np = soup.points.size();
@@ -120,12 +137,7 @@ PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonI
     io::reserve_huge(off, n + 1);
     io::reserve_huge(items, in_items.size());
     io::reserve_huge(pts, np);
-    // An STL's layout (triangles with their own corners, in order: corner i is point i): the
-    // points move with their triangle and the corners stay 0, 1, 2, ...
-    bool stl = in_items.size() == 3 * n && np == 3 * n;
-    for (std::size_t i = 0; stl && i <= n; ++i) stl = in_off[i] == 3 * i;
-    for (std::size_t i = 0; stl && i < in_items.size(); ++i) stl = in_items[i].value == i;
-    if (stl) {
+    if (has_stl_layout(soup)) {  // the points move with their triangle, the corners stay 0, 1, 2, ...
         pts.resize(np);
         off.resize(n + 1);
         items.resize(3 * n);

@@ -20,6 +20,7 @@
 #include "small_sort.hpp"
 #include "tagged_hash_table.hpp"
 #include "meshbrep/errors.hpp"
+#include "meshbrep/spatial_order.hpp"
 
 namespace meshbrep {
 
@@ -52,9 +53,20 @@ using io::big_vector;  // a vector of N copies on huge pages where they help
 
 constexpr std::size_t kWeldChunk = 1 << 16;  // points per thread at least (same chunks in every pass)
 
+// The points of a soup with STL's layout (polygon p is points 3p, 3p + 1, 3p + 2) as the weld
+// visits them in Morton order: the corners of polygon order[0], then of order[1], ... Reading
+// them through the order costs less than copying them into that order (fresh memory).
+struct PointsInOrder {
+    const std::vector<Point>& pts;
+    const std::vector<PolygonId>& order;
+    std::size_t size() const { return pts.size(); }
+    const Point& operator[](std::size_t i) const { return pts[3 * std::size_t{order[i / 3].value} + i % 3]; }
+};
+
 // Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i;
 // rep[w] = the coordinates of welded point w (kept compact: cache-friendly comparisons).
-std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
+template <class Points>
+std::uint32_t weld_exact(const Points& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
     constexpr std::size_t kAhead = 16;
     std::uint64_t ahead[kAhead];
     for (std::size_t i = 0; i < kAhead && i < pts.size(); ++i) ahead[i] = hash_point(pts[i]);
@@ -67,6 +79,7 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
         // The lookups miss the cache (the table is larger than it): the slot of the point
         // kAhead places on is prefetched, so that several misses are in flight at once.
         const std::uint64_t h = ahead[i % kAhead];
+        if (i + 2 * kAhead < pts.size()) __builtin_prefetch(&pts[i + 2 * kAhead]);  // in Morton order a random read
         if (i + kAhead < pts.size()) {
             const std::uint64_t later = hash_point(pts[i + kAhead]);
             ahead[i % kAhead] = later;
@@ -83,14 +96,18 @@ std::uint32_t weld_exact(const std::vector<Point>& pts, std::vector<std::uint32_
 // is t mod THREADS, and each scans all points, looking its own up in its own table, which
 // records the input index of each distinct point's first occurrence. The welded ids are then the
 // ranks of the first occurrences, in input order (prefix counts over chunks).
-std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned threads, std::vector<std::uint32_t>& map,
+template <class Points>
+std::uint32_t weld_exact_parallel(const Points& pts, unsigned threads, std::vector<std::uint32_t>& map,
                                   std::vector<Point>& rep) {
     const std::size_t n = pts.size();
     std::vector<std::uint64_t> hash;
     io::reserve_huge(hash, n);
     hash.resize(n);
     detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) hash[i] = hash_point(pts[i]);
+        for (std::size_t i = b; i < e; ++i) {
+            if (i + 32 < e) __builtin_prefetch(&pts[i + 32]);  // in Morton order a random read
+            hash[i] = hash_point(pts[i]);
+        }
     });
     std::vector<std::uint32_t> first;  // the input index of each point's first occurrence
     io::reserve_huge(first, n);
@@ -124,8 +141,10 @@ std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned thread
     rep.resize(nw);
     detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
         std::uint32_t next = count[c];
-        for (std::size_t i = b; i < e; ++i)
+        for (std::size_t i = b; i < e; ++i) {
+            if (i + 32 < e && first[i + 32] == i + 32) __builtin_prefetch(&pts[i + 32]);
             if (first[i] == i) rep[next] = pts[i], map[i] = next++;
+        }
     });
     detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i)
@@ -136,7 +155,8 @@ std::uint32_t weld_exact_parallel(const std::vector<Point>& pts, unsigned thread
 
 // Tolerance weld: a point joins the earliest representative within eps (Euclidean), looked up in
 // its grid cell (size eps) and the 26 neighbours; otherwise it becomes a representative.
-std::uint32_t weld_tolerance(const std::vector<Point>& pts, const Point& lo, double eps,
+template <class Points>
+std::uint32_t weld_tolerance(const Points& pts, const Point& lo, double eps,
                              std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
     struct Cell {
         std::int64_t k[3];
@@ -362,7 +382,9 @@ std::size_t drop_duplicate_triangles(Triangles& tris, std::vector<PolygonId>& tr
 }
 
 // surface_from_soup; FREE_POINTS (the soup's own points, or null) is emptied once they are welded.
-SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, IdVector<MeshVertexId, Point>* free_points) {
+// ORDER (null: the input's): the polygons are visited in that order; the soup has STL's layout.
+SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, IdVector<MeshVertexId, Point>* free_points,
+                           const std::vector<PolygonId>* order = nullptr) {
     const auto& pts = soup.points.raw();
     const std::size_t np = pts.size();
     const std::size_t npoly = soup.polygons.size();
@@ -393,9 +415,13 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
     }
     // each thread scans every point: more threads than chunks of points would only add scans
     const auto threads = static_cast<unsigned>(std::clamp<std::size_t>(np / kWeldChunk, 1, std::max(1u, options.threads)));
-    nw = eps > 0         ? weld_tolerance(pts, lo, eps, map, wpts)
-         : threads > 1 ? weld_exact_parallel(pts, threads, map, wpts)
-                       : weld_exact(pts, map, wpts);
+    auto weld = [&](const auto& points) {
+        return eps > 0         ? weld_tolerance(points, lo, eps, map, wpts)
+               : threads > 1 ? weld_exact_parallel(points, threads, map, wpts)
+                             : weld_exact(points, map, wpts);
+    };
+    // map is indexed by the visit: with an order, map[3k + c] is corner c of polygon order[k]
+    nw = order ? weld(PointsInOrder{pts, *order}) : weld(pts);
     rep.welded_points = np - nw;
     // The unwelded points are not needed any more: the tables that follow take their place.
     if (free_points) *free_points = {};
@@ -408,6 +434,7 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
     io::reserve_huge(tris, soup.polygons.items().size() / 3 + 1);
     io::reserve_huge(tri_poly, tris.capacity());
     PolygonTriangulator triangulator(wpts);
+    std::size_t npoly_left = npoly;  // the polygons still to triangulate in the input's order
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
         const Point &a = wpts[t[0]], &b = wpts[t[1]], &c = wpts[t[2]];
@@ -418,7 +445,11 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         tris.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
         tri_poly.push_back(PolygonId(pid));
     };
-    for (std::uint32_t p = 0; p < npoly; ++p) {
+    if (order) {  // triangles only (STL's layout)
+        for (std::uint32_t k = 0; k < npoly; ++k) emit({map[3 * k], map[3 * k + 1], map[3 * k + 2]}, (*order)[k].value);
+        npoly_left = 0;
+    }
+    for (std::uint32_t p = 0; p < npoly_left; ++p) {
         auto corners = soup.polygons[PolygonId(p)];
         if (corners.size() == 3) {
             emit({map[corners[0].value], map[corners[1].value], map[corners[2].value]}, p);
@@ -508,6 +539,38 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
 
 SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options) {
     return soup_to_surface(soup, options, &soup.points);
+}
+
+namespace {
+
+SoupResult ordered(const PolygonSoup& soup, const WeldOptions& options, const std::vector<PolygonId>& order,
+                   IdVector<MeshVertexId, Point>* free_points) {
+    if (order.size() != soup.polygons.size())
+        throw InvalidInput("polygon order of " + std::to_string(order.size()) + " for " +
+                           std::to_string(soup.polygons.size()) + " polygons");
+    {
+        std::vector<std::uint8_t> seen(order.size(), 0);
+        for (PolygonId p : order)
+            if (p.value >= order.size() || seen[p.value]++) throw InvalidInput("polygon order is not a permutation");
+    }
+    if (has_stl_layout(soup)) return soup_to_surface(soup, options, free_points, &order);
+    // Shared corners: the soup in that order (points renumbered by first use), then its ids mapped back.
+    PolygonSoup copy = reorder_polygons(soup, order, free_points);
+    SoupResult r = soup_to_surface(copy, options, &copy.points);
+    for (PolygonId& p : r.triangle_polygon) p = order[p.value];
+    for (PolygonId& p : r.report.nonsimple_polygon_ids) p = order[p.value];
+    std::sort(r.report.nonsimple_polygon_ids.begin(), r.report.nonsimple_polygon_ids.end());
+    return r;
+}
+
+}  // namespace
+
+SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options, const std::vector<PolygonId>& order) {
+    return ordered(soup, options, order, nullptr);
+}
+
+SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options, const std::vector<PolygonId>& order) {
+    return ordered(soup, options, order, &soup.points);
 }
 
 }  // namespace meshbrep

@@ -216,3 +216,47 @@ TEST_CASE("Morton order on a surface or volume mesh is noted, not silently ignor
                      "order: Morton order is for polygon input; a volume mesh's boundary keeps its cells' order") == 1);
     CHECK(v.brep.mesh.triangles == extract_volume(m).brep.mesh.triangles);
 }
+
+TEST_CASE("surface_from_soup in an order: the mesh of the reordered soup, with the input's polygon ids", "[order][soup]") {
+    // STL layout (welded through the order, on 1 and 2 threads: 450k corners split) and a soup
+    // with shared corners and a bow tie (welded from a reordered copy)
+    std::mt19937 rng(3);
+    PolygonSoup stl;
+    for (int i = 0; i < 150000; ++i) add_facet(stl, {double(rng() % 97), double(rng() % 97), double(rng() % 5)});
+    REQUIRE(has_stl_layout(stl));
+    const PolygonSoup shared = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 1}, {3, 3, 3}},
+                                         {{0, 1, 4}, {0, 1, 2, 3}, {1, 3, 4}}, {5, 6, 7});
+    CHECK_FALSE(has_stl_layout(shared));
+    for (const PolygonSoup* s : {static_cast<const PolygonSoup*>(&stl), &shared}) {
+        const std::vector<PolygonId> order = morton_polygon_order(*s);
+        for (unsigned threads : {1u, 2u}) {
+            const SoupResult want = surface_from_soup(reorder_polygons(*s, order), {.threads = threads});
+            const SoupResult got = surface_from_soup(*s, {.threads = threads}, order);
+            CHECK(got.mesh.points == want.mesh.points);
+            CHECK(got.mesh.triangles == want.mesh.triangles);
+            CHECK(got.mesh.surface_tag == want.mesh.surface_tag);
+            REQUIRE(got.triangle_polygon.size() == want.triangle_polygon.size());
+            bool mapped = true;
+            for (std::size_t i = 0; i < got.triangle_polygon.size(); ++i) {
+                const MeshFaceId f(static_cast<std::uint32_t>(i));
+                mapped = mapped && got.triangle_polygon[f] == order[want.triangle_polygon[f].value];
+            }
+            CHECK(mapped);
+            CHECK(got.report.welded_points == want.report.welded_points);
+            CHECK(got.report.unused_points == want.report.unused_points);
+            CHECK(got.report.nonsimple_polygons == want.report.nonsimple_polygons);
+            PolygonSoup owned = *s;
+            const SoupResult moved = surface_from_soup(std::move(owned), {.threads = threads}, order);
+            CHECK(owned.points.empty());
+            CHECK(moved.mesh.triangles == got.mesh.triangles);
+        }
+    }
+    // the bow tie (input polygon 1) is reported by its input id
+    const SoupResult b = surface_from_soup(shared, {}, morton_polygon_order(shared));
+    REQUIRE(b.report.nonsimple_polygon_ids.size() == 1);
+    CHECK(b.report.nonsimple_polygon_ids[0] == PolygonId(1));
+    // an order that is not a permutation of the polygons
+    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(0), PolygonId(1)}), InvalidInput);
+    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(1)}), InvalidInput);
+    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(1), PolygonId(3)}), InvalidInput);
+}

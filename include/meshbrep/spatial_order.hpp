@@ -24,6 +24,10 @@ std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
 // input order. ORDER[i] = the input polygon at position i. The corners must be valid (validate_soup).
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup);
 
+// Whether SOUP has STL's layout: every polygon a triangle with its own three points, polygon p being
+// points 3p, 3p + 1, 3p + 2.
+bool has_stl_layout(const PolygonSoup& soup);
+
 // SOUP with its polygons (and their tags) in ORDER, a permutation of them, and its points
 // renumbered by first use in that order, the points no polygon uses after them in input order.
 // FREE (SOUP itself, or null) has its points emptied once they are copied.

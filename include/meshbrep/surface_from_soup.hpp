@@ -45,4 +45,11 @@ SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options
 // the tables built after the weld take their place, so the peak memory is lower.
 SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options = {});
 
+// The polygons taken in ORDER (a permutation; e.g. morton_polygon_order): the same mesh as from the
+// soup with its polygons in that order (reorder_polygons), but triangle_polygon and the report's
+// polygon ids are the input's. A soup with STL's layout (every polygon a triangle with its own
+// three points, in order) is welded through the order, without a reordered copy of its points.
+SoupResult surface_from_soup(const PolygonSoup& soup, const WeldOptions& options, const std::vector<PolygonId>& order);
+SoupResult surface_from_soup(PolygonSoup&& soup, const WeldOptions& options, const std::vector<PolygonId>& order);
+
 }  // namespace meshbrep

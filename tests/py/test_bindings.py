@@ -21,9 +21,9 @@ def truth(case):
         return json.load(f)
 
 
-def cli_json(path, tmp_path, crease=30):
+def cli_json(path, tmp_path, crease=30, extra=()):
     out = tmp_path / "brep.json"
-    subprocess.run([CLI, "extract", path, "--json", str(out), "--crease", str(crease)], check=True,
+    subprocess.run([CLI, "extract", path, "--json", str(out), "--crease", str(crease), *extra], check=True,
                    capture_output=True)
     with open(out) as f:
         return json.load(f)
@@ -75,6 +75,22 @@ def test_cad_truth_surface_matches_cli(case, tmp_path):
     assert brep.summary["tr"] == t["surface_counts"]["tr"]
     assert brep.summary["ts"] == t["surface_counts"]["ts"]
     same_as_cli(brep, cli_json(path, tmp_path, t["crease_deg"]))
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_order_morton_matches_cli(case, tmp_path):
+    path = os.path.join(DATA, "cad-truth", case, "surface.stl")
+    t = truth(case)
+    brep = meshbrep.extract(path, crease=t["crease_deg"], order="morton")
+    js = cli_json(path, tmp_path, t["crease_deg"], ("--order", "morton"))
+    same_as_cli(brep, js)
+    np.testing.assert_array_equal(brep.triangle_polygon, np.array(js["mesh"]["triangle_polygon"]))
+    plain = meshbrep.extract(path, crease=t["crease_deg"])
+    np.testing.assert_array_equal(plain.triangle_polygon, np.arange(len(plain.triangles)))
+    assert sorted(brep.triangle_polygon) == list(range(len(brep.triangles)))
+    assert brep.summary == plain.summary
+    with pytest.raises(meshbrep.InvalidInput):
+        meshbrep.extract(path, order="hilbert")
 
 
 def test_arrays_are_views_of_the_brep():
