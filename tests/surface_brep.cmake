@@ -45,3 +45,5 @@ foreach(input brep/fandisk.off brep/kleine.ply brep/truck_pinched_slits.obj robu
   add_test(NAME cli_order_morton_${name} COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/order_morton.py
     ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/${input} ${CMAKE_CURRENT_BINARY_DIR}/order_morton)
 endforeach()
+add_test(NAME cli_order_morton_duplicates COMMAND ${MESHBREP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/order_morton.py
+  ${MESHBREP_CLI_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/data/remesh/hinge.stl ${CMAKE_CURRENT_BINARY_DIR}/order_morton --duplicates 40)

@@ -1,16 +1,22 @@
 #!/usr/bin/env python3
 """`meshbrep extract --order morton` against `--order input` on one polygon file.
 
-order_morton.py MESHBREP_CLI INPUT WORK_DIR [--same-brep]
+order_morton.py MESHBREP_CLI INPUT WORK_DIR [--same-brep] [--duplicates N]
+
+--duplicates N (STL input): the run is on a binary STL copy with, in front, N facets that repeat
+facets of the file with their corners rotated and their orientation reversed (merged by the weld).
 
 Both runs must pass verification. Then, from the two JSONs:
 - with --order input, mesh.triangle_polygon is ascending (the input's order, dropped ones left out);
-- each input polygon gave the same triangles (as sets of corner coordinates, either orientation)
-  in both runs, so triangle_polygon maps every triangle back to where it came from;
+- the same triangles (as sets of corner coordinates, either orientation), and each input polygon
+  gave the same ones in both runs, so triangle_polygon maps every triangle back to where it came
+  from; except that of two duplicate triangles (merged) the first in each order is kept, so a
+  merged triangle may be credited to its twin's polygon (no more of them than were merged);
 - the TF partition of the triangles is the same (a bijection between the two runs' TF ids), and
-  so are the counts, the shell checks and the region volumes (--same-brep; without it only for an
-  orientable surface: the TEs forced where a non-orientable piece's flood meets itself depend on
-  the order it visits its triangles);
+  so are the counts, the shell checks and the region volumes (--same-brep; without it only where
+  the input leaves nothing to the ids: an orientable surface (the TEs forced where a
+  non-orientable piece's flood meets itself depend on the order it visits its triangles) without
+  overlapping triangles at an edge (their radial order is then a guess, noted));
 - for an STL, triangle_polygon of the Morton run is the order worked out here from the file: the
   facets sorted by the Morton code of their centroid on a 2^21 grid over the centroids' box (bit
   by bit, not the library's magic-number spreading), ties in file order.
@@ -82,10 +88,25 @@ def shell_key(s):
     return (s['closed'], s['orientable'], s['euler'], s['boundary_loops'], s['genus'], len(s['uses']))
 
 
+def with_duplicates(path, n, out):
+    """OUT: the STL at PATH as binary, after N facets that repeat every 7th of its facets (corners
+    rotated, orientation reversed)."""
+    facets = read_stl_facets(path)
+    dup = [[f[2], f[1], f[0]] for f in facets[::7][:n]]
+    with open(out, 'wb') as f:
+        f.write(b'order_morton duplicates'.ljust(80, b' ') + struct.pack('<I', len(dup) + len(facets)))
+        for t in dup + facets:
+            f.write(struct.pack('<12fH', 0, 0, 0, *t[0], *t[1], *t[2], 0))
+    return out
+
+
 def main():
     cli, path, work = sys.argv[1:4]
     same_brep = '--same-brep' in sys.argv[4:]
     os.makedirs(work, exist_ok=True)
+    if '--duplicates' in sys.argv[4:]:
+        n = int(sys.argv[sys.argv.index('--duplicates') + 1])
+        path = with_duplicates(path, n, os.path.join(work, os.path.basename(path).replace('.', '_') + f'_dup{n}.stl'))
     stem = os.path.join(work, os.path.basename(path).replace('.', '_'))
     a = run(cli, path, 'input', stem + '_input.json')
     b = run(cli, path, 'morton', stem + '_morton.json')
@@ -99,22 +120,23 @@ def main():
     check(a['options']['order'] == 'input' and b['options']['order'] == 'morton', 'options.order')
     check(len(ta) == len(a['mesh']['triangles']) and len(tb) == len(b['mesh']['triangles']), 'one polygon per triangle')
     check(all(x <= y for x, y in zip(ta, ta[1:])), 'input order ascending')
-    check(polygon_triangles(a) == polygon_triangles(b), 'each polygon gave the same triangles in both orders')
-
-    # The TF partition, through the input polygons (a polygon of several triangles could straddle
-    # TFs: pair triangles by polygon and corner set instead of by position).
+    # After the duplicate merge the triangles are distinct as corner sets: that is their key.
     def face_of(brep):
         pts = brep['mesh']['vertices']
-        return {(p, frozenset(tuple(pts[i]) for i in t)): f for t, p, f in
-                zip(brep['mesh']['triangles'], brep['mesh']['triangle_polygon'], brep['mesh']['triangle_face'])}
+        return {frozenset(tuple(pts[i]) for i in t): f for t, f in zip(brep['mesh']['triangles'], brep['mesh']['triangle_face'])}
     fa, fb = face_of(a), face_of(b)
+    check(len(fa) == len(a['mesh']['triangles']) and set(fa) == set(fb), 'the same triangles in both orders')
+    merged = [int(n.split(' dropped as duplicates')[0].split(' + ')[-1]) for n in a['notes'] if n.startswith('balance:')]
+    pa, pb = polygon_triangles(a), polygon_triangles(b)
+    moved = sum(len(set(pa.get(p, [])) ^ set(pb.get(p, []))) for p in set(pa) | set(pb)) // 2
+    check(moved <= (merged[0] if merged else 0), f'{moved} triangles credited to another polygon, {merged} merged')
     pairs = {(fa[k], fb[k]) for k in fa if k in fb}
-    check(len(fa) == len(fb) == len(a['mesh']['triangles']), 'triangles keyed by polygon and corners')
     check(len({x for x, _ in pairs}) == len(pairs) == len({y for _, y in pairs}), 'the same TF partition')
 
     orientable = a['orientable'] and b['orientable']
+    guess = any('radial order is a guess' in n for n in a['notes'] + b['notes'])
     check(a['orientable'] == b['orientable'], 'orientable')
-    if same_brep or orientable:
+    if same_brep or (orientable and not guess):
         check(a['summary'] == b['summary'], f"summary {a['summary']} against {b['summary']}")
         check(sorted(map(shell_key, a['shells'])) == sorted(map(shell_key, b['shells'])), 'shell checks')
         va = sorted(r['volume'] for r in a['regions'])
