@@ -170,8 +170,7 @@ ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const Extra
     std::vector<PolygonId> order;
     if (options.order == TriangleOrder::morton) {
         const auto start = std::chrono::steady_clock::now();
-        validate_soup(soup);  // its errors name the input's corners and points
-        order = morton_polygon_order(soup);
+        order = morton_polygon_order(soup);  // validates the soup: errors name the input's corners
         result.timings.push_back({"order", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     }
     const auto start = std::chrono::steady_clock::now();

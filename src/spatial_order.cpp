@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "io/huge_pages.hpp"
+#include "meshbrep/errors.hpp"
+#include "meshbrep/surface_from_soup.hpp"
 
 namespace meshbrep {
 
@@ -57,8 +60,8 @@ void radix_sort(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
     }
 }
 
-// 16-bit digits (4 passes) when the counts (1 MB) are small beside the keys, 8-bit ones (8
-// passes over a few cache-resident keys) below: a comparison sort cost 5x more at 10k keys.
+// 16-bit digits (4 passes) when the counts (256 KB) are small beside the keys, 8-bit ones (8
+// passes over a few cache-resident keys) below: a comparison sort cost twice as much at 10k keys.
 void sort_keys(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
     if (keys.size() < (1u << 16)) radix_sort<8>(keys, tmp);
     else radix_sort<16>(keys, tmp);
@@ -71,6 +74,7 @@ std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz) 
 }
 
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
+    validate_soup(soup);
     const std::size_t n = soup.polygons.size();
     const auto& offsets = soup.polygons.offsets();
     const auto& items = soup.polygons.items();
@@ -123,8 +127,22 @@ bool has_stl_layout(const PolygonSoup& soup) {
     return stl;
 }
 
+void check_polygon_order(const std::vector<PolygonId>& order, std::size_t polygons) {
+    if (order.size() != polygons)
+        throw InvalidInput("polygon order of " + std::to_string(order.size()) + " for " + std::to_string(polygons) + " polygons");
+    std::vector<std::uint8_t> seen(polygons, 0);
+    for (std::size_t i = 0; i < polygons; ++i) {
+        const std::uint32_t p = order[i].value;
+        if (p >= polygons || seen[p]++)
+            throw InvalidInput("polygon order: position " + std::to_string(i) + " names polygon " + std::to_string(p) +
+                               (p >= polygons ? " of " + std::to_string(polygons) : ", named before"));
+    }
+}
+
 PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonId>& order,
                              IdVector<MeshVertexId, Point>* free) {
+    validate_soup(soup);
+    check_polygon_order(order, soup.polygons.size());
     const std::size_t n = order.size(), np = soup.points.size();
     const auto& in_off = soup.polygons.offsets();
     const auto& in_items = soup.polygons.items();

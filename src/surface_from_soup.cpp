@@ -1,7 +1,8 @@
 // Polygon model -> raw triangulation (paper §2): weld coincident corners (flat open-addressing hash of
 // exact coordinate bits, or a tolerance grid), triangulate polygons (exact-predicate diagonal test
 // for quads, CGAL constrained Delaunay in the Newell plane for n-gons), drop degenerate and
-// duplicate triangles, remove unused points. O(n) expected, deterministic: output follows input.
+// duplicate triangles, remove unused points. O(n) expected, deterministic: output follows input,
+// or a given polygon order (Morton order: an STL's points are welded through it, not copied).
 #include "meshbrep/surface_from_soup.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -545,16 +546,10 @@ namespace {
 
 SoupResult ordered(const PolygonSoup& soup, const WeldOptions& options, const std::vector<PolygonId>& order,
                    IdVector<MeshVertexId, Point>* free_points) {
-    if (order.size() != soup.polygons.size())
-        throw InvalidInput("polygon order of " + std::to_string(order.size()) + " for " +
-                           std::to_string(soup.polygons.size()) + " polygons");
-    {
-        std::vector<std::uint8_t> seen(order.size(), 0);
-        for (PolygonId p : order)
-            if (p.value >= order.size() || seen[p.value]++) throw InvalidInput("polygon order is not a permutation");
-    }
+    check_polygon_order(order, soup.polygons.size());
     if (has_stl_layout(soup)) return soup_to_surface(soup, options, free_points, &order);
-    // Shared corners: the soup in that order (points renumbered by first use), then its ids mapped back.
+    // Shared corners: the soup in that order (points renumbered by first use; its errors name the
+    // input's corners), then its ids mapped back.
     PolygonSoup copy = reorder_polygons(soup, order, free_points);
     SoupResult r = soup_to_surface(copy, options, &copy.points);
     for (PolygonId& p : r.triangle_polygon) p = order[p.value];

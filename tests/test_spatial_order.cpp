@@ -255,8 +255,20 @@ TEST_CASE("surface_from_soup in an order: the mesh of the reordered soup, with t
     const SoupResult b = surface_from_soup(shared, {}, morton_polygon_order(shared));
     REQUIRE(b.report.nonsimple_polygon_ids.size() == 1);
     CHECK(b.report.nonsimple_polygon_ids[0] == PolygonId(1));
-    // an order that is not a permutation of the polygons
-    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(0), PolygonId(1)}), InvalidInput);
-    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(1)}), InvalidInput);
-    CHECK_THROWS_AS(surface_from_soup(shared, {}, {PolygonId(0), PolygonId(1), PolygonId(3)}), InvalidInput);
+    // an order that is not a permutation of the polygons, named by its position
+    auto error = [](auto f) {
+        try { f(); } catch (const InvalidInput& e) { return std::string(e.what()); }
+        return std::string("no error");
+    };
+    CHECK(error([&] { surface_from_soup(shared, {}, {PolygonId(0), PolygonId(0), PolygonId(1)}); }) ==
+          "polygon order: position 1 names polygon 0, named before");
+    CHECK(error([&] { surface_from_soup(shared, {}, {PolygonId(0), PolygonId(1)}); }) == "polygon order of 2 for 3 polygons");
+    CHECK(error([&] { reorder_polygons(shared, {PolygonId(0), PolygonId(1), PolygonId(3)}); }) ==
+          "polygon order: position 2 names polygon 3 of 3");
+    // a bad corner: the input's corner named before anything is reordered
+    const PolygonSoup bad = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {2, 1, 3}});
+    const std::string want = "polygon soup: corner 5 refers to point 3 of 3";
+    CHECK(error([&] { morton_polygon_order(bad); }) == want);
+    CHECK(error([&] { reorder_polygons(bad, {PolygonId(1), PolygonId(0)}); }) == want);
+    CHECK(error([&] { surface_from_soup(bad, {}, {PolygonId(1), PolygonId(0)}); }) == want);
 }

@@ -4,6 +4,7 @@
 // the stages' per-vertex and per-edge lookups fall out of the caches). Plain tables in and out.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +22,11 @@ std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
 
 // The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a 2^21
 // grid per axis over the centroids' bounding box, whose longest side sets the scale; ties keep the
-// input order. ORDER[i] = the input polygon at position i. The corners must be valid (validate_soup).
+// input order. ORDER[i] = the input polygon at position i. Throws InvalidInput as validate_soup.
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup);
+
+// Throws InvalidInput, naming the position, unless ORDER is a permutation of 0 .. POLYGONS - 1.
+void check_polygon_order(const std::vector<PolygonId>& order, std::size_t polygons);
 
 // Whether SOUP has STL's layout: every polygon a triangle with its own three points, polygon p being
 // points 3p, 3p + 1, 3p + 2.
@@ -30,7 +34,8 @@ bool has_stl_layout(const PolygonSoup& soup);
 
 // SOUP with its polygons (and their tags) in ORDER, a permutation of them, and its points
 // renumbered by first use in that order, the points no polygon uses after them in input order.
-// FREE (SOUP itself, or null) has its points emptied once they are copied.
+// FREE (SOUP itself, or null) has its points emptied once they are copied. Throws InvalidInput as
+// validate_soup and check_polygon_order.
 PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonId>& order,
                              IdVector<MeshVertexId, Point>* free = nullptr);
 
