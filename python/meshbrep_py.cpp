@@ -254,15 +254,10 @@ Options options_from(double crease, double corner, double quality, double max_vo
     return o;
 }
 
-TriangleOrder order_from(const std::string& order) {
-    if (order != "input" && order != "morton") throw InvalidInput("order must be 'input' or 'morton', got '" + order + "'");
-    return order == "morton" ? TriangleOrder::morton : TriangleOrder::input;
-}
-
 std::shared_ptr<PyBrep> extract_py(py::object mesh, const std::string& tag, double crease, double corner,
                                    const std::string& order, py::object log) {
     Options o = options_from(crease, corner, 0, 0, false, "", log);
-    o.extract.order = order_from(order);
+    o.extract.order = triangle_order(order);
     Input in = mesh_from(mesh, tag);
     auto b = std::make_shared<PyBrep>();
     if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) b->result = extract(*v, o);

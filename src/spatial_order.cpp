@@ -1,5 +1,5 @@
 // Morton order of a polygon soup (spatial_order.hpp): codes of the centroids, an LSD radix sort of
-// (code, index), then (reorder_polygons) the polygons and points gathered in that order. O(n); every pass
+// (code, index); reorder_polygons gathers the polygons and points in that order. O(n); every pass
 // reads or writes in order except the gathers' one side.
 #include "meshbrep/spatial_order.hpp"
 
@@ -68,6 +68,14 @@ void sort_keys(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
 }
 
 }  // namespace
+
+const char* order_name(TriangleOrder order) { return order == TriangleOrder::morton ? "morton" : "input"; }
+
+TriangleOrder triangle_order(std::string_view name) {
+    if (name == "input") return TriangleOrder::input;
+    if (name == "morton") return TriangleOrder::morton;
+    throw InvalidInput("order must be 'input' or 'morton', got '" + std::string(name) + "'");
+}
 
 std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz) {
     return spread3(qx) | spread3(qy) << 1 | spread3(qz) << 2;
@@ -155,50 +163,32 @@ PolygonSoup reorder_polygons(const PolygonSoup& soup, const std::vector<PolygonI
     io::reserve_huge(off, n + 1);
     io::reserve_huge(items, in_items.size());
     io::reserve_huge(pts, np);
-    if (has_stl_layout(soup)) {  // the points move with their triangle, the corners stay 0, 1, 2, ...
-        pts.resize(np);
-        off.resize(n + 1);
-        items.resize(3 * n);
-        for (std::size_t k = 0; k < n; ++k) {
-            if (k + 16 < n) {  // the reads are random: 16 triangles ahead
-                const Point* q = in_pts.data() + 3 * std::size_t{order[k + 16].value};
-                __builtin_prefetch(q);
-                __builtin_prefetch(q + 2);
+    // One pass in the new order copies each point at its first use, so every write is in order
+    // (an STL's points too; surface_from_soup in an order welds those through it instead). The
+    // reads are random: the rows, their corners and the points are prefetched 48, 32 and 16
+    // polygons ahead, so that many misses are in flight.
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> renum = io::big_vector(np, kNone);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (k + 48 < n) __builtin_prefetch(in_off.data() + order[k + 48].value);
+        if (k + 32 < n) __builtin_prefetch(in_items.data() + in_off[order[k + 32].value]);
+        if (k + 16 < n) {
+            const std::uint32_t b = in_off[order[k + 16].value];
+            if (b < in_items.size()) {
+                __builtin_prefetch(in_pts.data() + in_items[b].value);
+                __builtin_prefetch(renum.data() + in_items[b].value);
             }
-            const std::size_t p = order[k].value;
-            for (std::size_t c = 0; c < 3; ++c) {
-                pts[3 * k + c] = in_pts[3 * p + c];
-                items[3 * k + c] = MeshVertexId(static_cast<std::uint32_t>(3 * k + c));
-            }
-            off[k + 1] = static_cast<std::uint32_t>(3 * (k + 1));
         }
-    } else {
-        // Any other layout: one pass in the new order copies each point at its first use, so
-        // every write is in order. The reads are random: the rows, their corners and the points
-        // are prefetched 48, 32 and 16 polygons ahead, so that many misses are in flight.
-        constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-        std::vector<std::uint32_t> renum = io::big_vector(np, kNone);
-        for (std::size_t k = 0; k < n; ++k) {
-            if (k + 48 < n) __builtin_prefetch(in_off.data() + order[k + 48].value);
-            if (k + 32 < n) __builtin_prefetch(in_items.data() + in_off[order[k + 32].value]);
-            if (k + 16 < n) {
-                const std::uint32_t b = in_off[order[k + 16].value];
-                if (b < in_items.size()) {
-                    __builtin_prefetch(in_pts.data() + in_items[b].value);
-                    __builtin_prefetch(renum.data() + in_items[b].value);
-                }
-            }
-            const PolygonId p = order[k];
-            for (std::uint32_t i = in_off[p.value], e = in_off[p.value + 1]; i < e; ++i) {
-                const std::uint32_t c = in_items[i].value;
-                if (renum[c] == kNone) renum[c] = static_cast<std::uint32_t>(pts.size()), pts.push_back(in_pts[c]);
-                items.push_back(MeshVertexId(renum[c]));
-            }
-            off.push_back(static_cast<std::uint32_t>(items.size()));
+        const PolygonId p = order[k];
+        for (std::uint32_t i = in_off[p.value], e = in_off[p.value + 1]; i < e; ++i) {
+            const std::uint32_t c = in_items[i].value;
+            if (renum[c] == kNone) renum[c] = static_cast<std::uint32_t>(pts.size()), pts.push_back(in_pts[c]);
+            items.push_back(MeshVertexId(renum[c]));
         }
-        for (std::size_t i = 0; i < np; ++i)
-            if (renum[i] == kNone) pts.push_back(in_pts[i]);
+        off.push_back(static_cast<std::uint32_t>(items.size()));
     }
+    for (std::size_t i = 0; i < np; ++i)
+        if (renum[i] == kNone) pts.push_back(in_pts[i]);
     if (free) *free = {};
     if (!soup.polygon_tag.empty()) {
         out.polygon_tag.reserve(n);

@@ -272,3 +272,11 @@ TEST_CASE("surface_from_soup in an order: the mesh of the reordered soup, with t
     CHECK(error([&] { reorder_polygons(bad, {PolygonId(1), PolygonId(0)}); }) == want);
     CHECK(error([&] { surface_from_soup(bad, {}, {PolygonId(1), PolygonId(0)}); }) == want);
 }
+
+TEST_CASE("order names: input and morton, anything else an error", "[order]") {
+    CHECK(triangle_order("input") == TriangleOrder::input);
+    CHECK(triangle_order("morton") == TriangleOrder::morton);
+    CHECK(std::string(order_name(TriangleOrder::morton)) == "morton");
+    CHECK(std::string(order_name(TriangleOrder::input)) == "input");
+    CHECK_THROWS_AS(triangle_order("hilbert"), InvalidInput);
+}

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "meshbrep/mesh.hpp"
@@ -15,6 +16,11 @@ namespace meshbrep {
 // The order of the triangles the BRep is built on: the input's, or Morton order of the polygons'
 // centroids (then MF and MV ids follow that order, and ExtractResult::triangle_polygon maps back).
 enum class TriangleOrder : std::uint8_t { input, morton };
+
+// "input" / "morton" (the CLI's --order, the JSON's options.order, Python's order=); triangle_order
+// throws InvalidInput for any other name.
+const char* order_name(TriangleOrder order);
+TriangleOrder triangle_order(std::string_view name);
 
 // The Morton code of a point of the unit grid: the 21 low bits of QX, QY, QZ interleaved, x in bit
 // 0, y in bit 1, z in bit 2 of each triple.

@@ -15,7 +15,7 @@ void add_extract_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 
 // --order input|morton (ExtractOptions::order) into NAME, the same on every command that builds a
-// BRep; order_of(NAME) is the option (CLI11 has checked the name).
+// BRep; triangle_order(NAME) is the option (CLI11 has checked the name).
 inline void add_order_option(CLI::App* cmd, std::string& name) {
     cmd->add_option("--order", name,
                     "polygon input: build the BRep on the triangles in the input's order (input, the default), or "
@@ -23,9 +23,6 @@ inline void add_order_option(CLI::App* cmd, std::string& name) {
                     "triangles are not in a spatially coherent order; MF and MV ids then follow the new order, and "
                     "the JSON's mesh.triangle_polygon maps each triangle back to its input polygon)")
         ->check(CLI::IsMember({"input", "morton"}));
-}
-inline TriangleOrder order_of(const std::string& name) {
-    return name == "morton" ? TriangleOrder::morton : TriangleOrder::input;
 }
 
 }  // namespace meshbrep::cli

@@ -49,7 +49,7 @@ void add_extract_command(CLI::App& app) {
     add_order_option(cmd, args->order);
     cmd->add_flag("--timings", args->timings, "print the time of each stage");
     cmd->callback([args] {
-        args->extract.order = order_of(args->order);
+        args->extract.order = triangle_order(args->order);
         const auto& o = args->extract;
         if (!(o.crease_deg >= 0 && o.crease_deg <= 180))
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(o.crease_deg));

@@ -91,7 +91,7 @@ void add_remesh_command(CLI::App& app) {
     add_order_option(cmd, args->order);
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
-        args->extract.order = order_of(args->order);
+        args->extract.order = triangle_order(args->order);
         const Args& a = *args;
         if (a.output.empty() && a.poly.empty()) throw InvalidInput("remesh: give -o OUTPUT (or --poly F)");
         if (!a.output.empty() && !is_volume_output(a.output))
