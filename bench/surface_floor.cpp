@@ -1,7 +1,11 @@
 // Floor of the surface front end (issue 8): the project's reader, a weld of exactly coincident
 // corners (open-addressing hash of the coordinate bits) and one sort of the (edge key, triangle)
 // pairs: the least any extractor does before it knows an edge's triangles. O(n) + O(n log n).
-// Usage: meshbrep_bench_surface MESH [--default-heap] (bench/floor_input.hpp). Prints
+// With --naive, the naive program of issue 8's surface target instead ("read it, weld it with a
+// hash table and std::sort its edge keys"): glibc's default heap, the weld a std::unordered_map
+// from the point to its welded id, and std::sort of the bare edge keys, three per triangle side
+// (the project's reader still: a naive one would only make the program slower).
+// Usage: meshbrep_bench_surface MESH [--default-heap | --naive] (bench/floor_input.hpp). Prints
 // `time read|weld|adjacency|total S s` and the counts.
 #include <algorithm>
 #include <bit>
@@ -9,6 +13,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "floor_input.hpp"
@@ -44,10 +50,48 @@ static std::uint32_t weld(const PolygonSoup& soup, std::vector<std::uint32_t>& i
     return welded;
 }
 
+// The naive weld: a std::unordered_map from the point (its coordinates' bits, -0 as +0) to its
+// welded id.
+static std::uint32_t weld_naive(const PolygonSoup& soup, std::vector<std::uint32_t>& index) {
+    struct Hash {
+        std::size_t operator()(const Point& p) const {
+            std::size_t h = 0;
+            for (double c : p) h = h * 1000003u ^ std::hash<double>{}(c + 0.0);
+            return h;
+        }
+    };
+    struct Equal {
+        bool operator()(const Point& a, const Point& b) const { return a == b; }  // == holds for -0 and +0
+    };
+    std::unordered_map<Point, std::uint32_t, Hash, Equal> ids;
+    ids.reserve(soup.points.size());
+    index.resize(soup.points.size());
+    for (std::uint32_t i = 0; i < soup.points.size(); ++i)
+        index[i] = ids.try_emplace(soup.points[MeshVertexId(i)], static_cast<std::uint32_t>(ids.size())).first->second;
+    return static_cast<std::uint32_t>(ids.size());
+}
+
+// The naive adjacency: every polygon side's key, std::sort, distinct keys counted.
+static std::size_t sort_edge_keys_naive(const PolygonSoup& soup, const std::vector<std::uint32_t>& index) {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(soup.polygons.items().size());
+    for (std::uint32_t f = 0; f < soup.polygons.size(); ++f) {
+        auto corners = soup.polygons[PolygonId(f)];
+        for (std::size_t k = 0; k < corners.size(); ++k) {
+            std::uint64_t a = index[corners[k].value], b = index[corners[(k + 1) % corners.size()].value];
+            keys.push_back(std::min(a, b) << 32 | std::max(a, b));
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+    return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+
 int main(int argc, char** argv) {
-    const bool default_heap = bench::take_default_heap(argc, argv);
+    const bool naive = argc == 3 && std::string_view(argv[2]) == "--naive";
+    if (naive) --argc;
+    const bool default_heap = naive || bench::take_default_heap(argc, argv);
     if (argc != 2) {
-        std::fprintf(stderr, "usage: %s SURFACE_MESH [--default-heap]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s SURFACE_MESH [--default-heap | --naive]\n", argv[0]);
         return 2;
     }
     try {
@@ -62,8 +106,18 @@ int main(int argc, char** argv) {
 
         auto t0 = Clock::now();
         std::vector<std::uint32_t> index;
-        const std::uint32_t vertices = weld(soup, index);
+        const std::uint32_t vertices = naive ? weld_naive(soup, index) : weld(soup, index);
         const double weld_s = since(t0);
+        if (naive) {
+            t0 = Clock::now();
+            const std::size_t edges = sort_edge_keys_naive(soup, index);
+            const double adjacency = since(t0);
+            std::printf("%s: %zu points, %zu polygons; %u welded vertices, %zu edges (naive)\n", argv[1],
+                        soup.points.size(), soup.polygons.size(), vertices, edges);
+            std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
+                        read, weld_s, adjacency, read + weld_s + adjacency);
+            return 0;
+        }
 
         t0 = Clock::now();
         struct EdgeUse {

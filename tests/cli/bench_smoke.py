@@ -48,7 +48,7 @@ for r in results:
     check(r["floor"]["total"] and r["floor"]["total"] > 0 and r["floor"]["peak_mb"] > 0, f"{name}: floor {r['floor']}")
     check(r.get("ratio_to_floor", 0) > 0, f"{name}: ratio to the floor")
     nf = r["naive_floor"]
-    check(nf["total"] and nf["total"] > 0 and nf["program"].endswith("--default-heap"), f"{name}: naive floor {nf}")
+    check(nf["total"] and nf["total"] > 0 and nf["program"].endswith("--naive" if r["kind"] == "surface" else "--default-heap"), f"{name}: naive floor {nf}")
     check(r.get("ratio_to_naive_floor", 0) > 0, f"{name}: ratio to the naive floor")
     check("gmsh" not in r, f"{name}: Gmsh ran under --no-gmsh")
 # The Morton copy: the same records in another order, so the same BRep counts (ids follow the
