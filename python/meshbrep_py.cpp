@@ -432,9 +432,10 @@ PYBIND11_MODULE(meshbrep, m) {
           "message). Raises InvalidInput, IoError.");
     m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
                        double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
-                       py::object log) {
+                       const std::string& order, py::object log) {
         Options o = options_from(crease, corner, quality, max_volume, refine_surface, tetgen, log);
         o.carry_surface_tags = carry_surface_tags;
+        o.extract.order = triangle_order(order);
         if (py::isinstance<PyBrep>(mesh)) return remesh_out(remesh_brep(mesh.cast<const PyBrep&>().result.brep, o));
         Input in = mesh_from(mesh, tag);
         if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) return remesh_out(remesh_volume(*v, o));
@@ -443,8 +444,9 @@ PYBIND11_MODULE(meshbrep, m) {
         return remesh_out(remesh_brep(std::move(e.brep), o));
     }, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
        py::arg("quality") = 0.0, py::arg("max_volume") = 0.0, py::arg("refine_surface") = false,
-       py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("log") = py::none(),
+       py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("order") = "input",
+       py::arg("log") = py::none(),
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
-       "tets). Raises InvalidInput, TetgenError.");
+       "tets). order: as for extract (a Brep given keeps its own). Raises InvalidInput, TetgenError.");
 }

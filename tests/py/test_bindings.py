@@ -93,6 +93,27 @@ def test_order_morton_matches_cli(case, tmp_path):
         meshbrep.extract(path, order="hilbert")
 
 
+def test_remesh_order_matches_cli(tmp_path):
+    # remesh(order=...) builds the BRep in that order, as meshbrep remesh --order does: the same
+    # TetGen input, so the same counts; either order keeps both cubes' volumes
+    path = os.path.join(DATA, "cad-truth", "two_cubes", "surface.stl")
+    t = truth("two_cubes")
+    counts = {}
+    for order in ("input", "morton"):
+        out = meshbrep.remesh(path, crease=t["crease_deg"], quality=2.0, order=order)
+        p = subprocess.run([CLI, "remesh", path, "-o", str(tmp_path / f"{order}.msh"), "--crease", str(t["crease_deg"]),
+                            "--quality", "2", "--order", order], check=True, capture_output=True, text=True)
+        line = next(x for x in p.stdout.splitlines() if x.startswith("output: "))
+        tets, tris = len(out.cells[0][1]), len(out.cells[1][1])
+        assert f" {tets} tets, {tris} triangles" in line, line
+        vols = volumes_by_tag(out.points, out.cells[0][1], out.cell_data["tag"][0])
+        counts[order] = sorted(vols.values())
+    for a, b in zip(counts["input"], counts["morton"]):
+        assert a == pytest.approx(b, rel=1e-9)
+    with pytest.raises(meshbrep.InvalidInput):
+        meshbrep.remesh(path, order="hilbert")
+
+
 def test_arrays_are_views_of_the_brep():
     brep = meshbrep.extract(os.path.join(DATA, "cad-truth", "cube", "volume.mesh"))
     pts = brep.points
