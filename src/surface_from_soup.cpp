@@ -64,18 +64,29 @@ struct PointsInOrder {
     const Point& operator[](std::size_t i) const { return pts[3 * std::size_t{order[i / 3].value} + i % 3]; }
 };
 
-// Exact weld: map[i] = dense index (first-occurrence order) of the first point equal to point i;
-// rep[w] = the coordinates of welded point w (kept compact: cache-friendly comparisons).
+// Points BEGIN .. END of another sequence of points (a chunk of the parallel weld).
 template <class Points>
-std::uint32_t weld_exact(const Points& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
+struct PointRange {
+    const Points& pts;
+    std::size_t begin, end;
+    std::size_t size() const { return end - begin; }
+    const Point& operator[](std::size_t i) const { return pts[begin + i]; }
+};
+
+inline auto rep_hash(const std::vector<Point>& rep) {
+    return [&rep](std::uint32_t w) { return hash_point(rep[w]); };
+}
+template <class Rep>
+using WeldTable = detail::TaggedHashTable<decltype(rep_hash(std::declval<const Rep&>()))>;
+
+// Exact weld of PTS into TABLE (over REP): map[i] = dense index (first-occurrence order, after
+// REP's points) of the first point equal to point i; rep[w] = the coordinates of welded point w
+// (kept compact: cache-friendly comparisons).
+template <class Points, class Table>
+void weld_exact_into(const Points& pts, Table& table, std::uint32_t* map, std::vector<Point>& rep) {
     constexpr std::size_t kAhead = 16;
     std::uint64_t ahead[kAhead];
     for (std::size_t i = 0; i < kAhead && i < pts.size(); ++i) ahead[i] = hash_point(pts[i]);
-    auto hash_of = [&rep](std::uint32_t w) { return hash_point(rep[w]); };
-    detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(pts.size() / 6, 1024), hash_of);
-    io::reserve_huge(map, pts.size());
-    io::reserve_huge(rep, pts.size());
-    map.resize(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
         // The lookups miss the cache (the table is larger than it): the slot of the point
         // kAhead places on is prefetched, so that several misses are in flight at once.
@@ -90,68 +101,67 @@ std::uint32_t weld_exact(const Points& pts, std::vector<std::uint32_t>& map, std
         map[i] = table.find_or_insert(h, next, [&](std::uint32_t w) { return same_point(rep[w], pts[i]); });
         if (map[i] == next) rep.push_back(pts[i]);
     }
+}
+
+template <class Points>
+std::uint32_t weld_exact(const Points& pts, std::vector<std::uint32_t>& map, std::vector<Point>& rep) {
+    WeldTable<std::vector<Point>> table(std::max<std::size_t>(pts.size() / 6, 1024), rep_hash(rep));
+    io::reserve_huge(map, pts.size());
+    io::reserve_huge(rep, pts.size());
+    map.resize(pts.size());
+    weld_exact_into(pts, table, map.data(), rep);
     return static_cast<std::uint32_t>(rep.size());
 }
 
-// The exact weld on THREADS threads, with weld_exact's result: thread t owns the points whose hash
-// is t mod THREADS, and each scans all points, looking its own up in its own table, which
-// records the input index of each distinct point's first occurrence. The welded ids are then the
-// ranks of the first occurrences, in input order (prefix counts over chunks).
+// The exact weld on THREADS threads, with weld_exact's result: chunk c of the points (in the
+// visit's order) is welded on its own, into its own table; then, in chunk order, each later
+// chunk's distinct points are looked up in (and, when new, added to) the first chunk's table,
+// which gives them their ids in first-occurrence order; then each chunk renumbers its own map.
+// The serial merge looks up a chunk's distinct points only (a sixth of its points on a closed
+// triangulation). Every thread writes its own range of MAP. (The weld before this one split the
+// points by hash, every thread scanning all of them: on two threads it took 1.2-1.5x one
+// thread's time on the 827k and 3.3M-triangle parts.)
 template <class Points>
 std::uint32_t weld_exact_parallel(const Points& pts, unsigned threads, std::vector<std::uint32_t>& map,
                                   std::vector<Point>& rep) {
     const std::size_t n = pts.size();
-    std::vector<std::uint64_t> hash;
-    io::reserve_huge(hash, n);
-    hash.resize(n);
-    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i) {
-            if (i + 32 < e) __builtin_prefetch(&pts[i + 32]);  // in Morton order a random read
-            hash[i] = hash_point(pts[i]);
-        }
-    });
-    std::vector<std::uint32_t> first;  // the input index of each point's first occurrence
-    io::reserve_huge(first, n);
-    first.resize(n);
-    detail::for_chunks(threads, threads, 1, [&](unsigned, std::size_t t0, std::size_t t1) {
-        for (std::size_t t = t0; t < t1; ++t) {
-            auto hash_of = [&hash](std::uint32_t f) { return hash[f]; };
-            detail::TaggedHashTable<decltype(hash_of)> table(std::max<std::size_t>(n / 6 / threads, 1024), hash_of);
-            for (std::size_t i = 0; i < n; ++i) {
-                const std::uint64_t h = hash[i];
-                if ((h >> 40) % threads != t) continue;
-                first[i] = table.find_or_insert(h, static_cast<std::uint32_t>(i),
-                                                [&](std::uint32_t f) { return same_point(pts[f], pts[i]); });
-            }
-        }
-    });
-    std::vector<std::uint64_t>().swap(hash);
-    // Ranks of the first occurrences in input order: counts per chunk, then each chunk numbers its
-    // own; then every other point takes its first occurrence's rank (written in the pass before).
-    std::vector<std::uint32_t> count(threads + 1, 0);
-    const unsigned chunks = detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
-        std::uint32_t k = 0;
-        for (std::size_t i = b; i < e; ++i) k += first[i] == i;
-        count[c + 1] = k;
-    });
-    for (unsigned c = 0; c < chunks; ++c) count[c + 1] += count[c];
-    const std::uint32_t nw = count[chunks];
     io::reserve_huge(map, n);
     map.resize(n);
-    io::reserve_huge(rep, nw);
-    rep.resize(nw);
-    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
-        std::uint32_t next = count[c];
-        for (std::size_t i = b; i < e; ++i) {
-            if (i + 32 < e && first[i + 32] == i + 32) __builtin_prefetch(&pts[i + 32]);
-            if (first[i] == i) rep[next] = pts[i], map[i] = next++;
+    io::reserve_huge(rep, n);
+    WeldTable<std::vector<Point>> table(std::max<std::size_t>(n / 6, 1024), rep_hash(rep));
+    std::vector<std::vector<Point>> chunk_rep(threads);  // chunk 0 welds into REP itself
+    const unsigned chunks = detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        const PointRange<Points> range{pts, b, e};
+        if (c == 0) return weld_exact_into(range, table, map.data(), rep);
+        std::vector<Point>& own = chunk_rep[c];
+        WeldTable<std::vector<Point>> own_table(std::max<std::size_t>((e - b) / 6, 1024), rep_hash(own));
+        weld_exact_into(range, own_table, map.data() + b, own);
+    });
+    std::vector<std::vector<std::uint32_t>> renumber(chunks);
+    for (unsigned c = 1; c < chunks; ++c) {
+        const std::vector<Point>& own = chunk_rep[c];
+        renumber[c].resize(own.size());
+        constexpr std::size_t kAhead = 16;  // as in weld_exact_into: several lookups in flight
+        std::uint64_t ahead[kAhead];
+        for (std::size_t w = 0; w < kAhead && w < own.size(); ++w) ahead[w] = hash_point(own[w]);
+        for (std::size_t w = 0; w < own.size(); ++w) {
+            const std::uint64_t h = ahead[w % kAhead];
+            if (w + kAhead < own.size()) {
+                ahead[w % kAhead] = hash_point(own[w + kAhead]);
+                table.prefetch(ahead[w % kAhead]);
+            }
+            const auto next = static_cast<std::uint32_t>(rep.size());
+            const std::uint32_t id = table.find_or_insert(h, next, [&](std::uint32_t v) { return same_point(rep[v], own[w]); });
+            if (id == next) rep.push_back(own[w]);
+            renumber[c][w] = id;
         }
+        std::vector<Point>().swap(chunk_rep[c]);
+    }
+    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        if (c == 0) return;
+        for (std::size_t i = b; i < e; ++i) map[i] = renumber[c][map[i]];
     });
-    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned, std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i)
-            if (first[i] != i) map[i] = map[first[i]];
-    });
-    return nw;
+    return static_cast<std::uint32_t>(rep.size());
 }
 
 // Tolerance weld: a point joins the earliest representative within eps (Euclidean), looked up in
@@ -382,6 +392,41 @@ std::size_t drop_duplicate_triangles(Triangles& tris, std::vector<PolygonId>& tr
     return dropped;
 }
 
+// The triangles of a soup with STL's layout: triangle k of the visit has the welded corners
+// map[3k .. 3k + 2] and comes from polygon POLYGON_OF(k); the degenerate ones (a repeated corner,
+// or collinear) are dropped and counted, the others appended to TRIS and TRI_POLY in the visit's
+// order. On THREADS threads: one pass marks and counts the kept triangles per chunk, a second
+// writes each chunk's at its offset.
+template <class PolygonOf>
+void emit_triangles(const std::vector<std::uint32_t>& map, std::size_t n, PolygonOf polygon_of, unsigned threads,
+                    const std::vector<Point>& wpts, Triangles& tris, std::vector<PolygonId>& tri_poly, SoupReport& rep) {
+    std::vector<std::uint8_t> keep(n);
+    std::vector<std::size_t> count(threads + 1, 0);
+    const unsigned chunks = detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        std::size_t kept = 0;
+        for (std::size_t k = b; k < e; ++k) {
+            const std::uint32_t* t = &map[3 * k];
+            const bool ok = t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && !collinear(wpts[t[0]], wpts[t[1]], wpts[t[2]]);
+            keep[k] = ok;
+            kept += ok;
+        }
+        count[c + 1] = kept;
+    });
+    for (unsigned c = 0; c < chunks; ++c) count[c + 1] += count[c];
+    const std::size_t first = tris.size();
+    tris.resize(first + count[chunks]);
+    tri_poly.resize(first + count[chunks]);
+    detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
+        std::size_t at = first + count[c];
+        for (std::size_t k = b; k < e; ++k) {
+            if (!keep[k]) continue;
+            tris[at] = {MeshVertexId(map[3 * k]), MeshVertexId(map[3 * k + 1]), MeshVertexId(map[3 * k + 2])};
+            tri_poly[at++] = polygon_of(k);
+        }
+    });
+    rep.degenerate_dropped += n - count[chunks];
+}
+
 // surface_from_soup; FREE_POINTS (the soup's own points, or null) is emptied once they are welded.
 // ORDER (null: the input's): the polygons are visited in that order; the soup has STL's layout.
 SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, IdVector<MeshVertexId, Point>* free_points,
@@ -414,7 +459,7 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         eps = options.tolerance * diag;
         if (!(diag / eps < 1e15)) eps = 0;  // finer than the coordinates' resolution: exact
     }
-    // each thread scans every point: more threads than chunks of points would only add scans
+    // chunks of at least kWeldChunk points: below that a thread's start costs more than it saves
     const auto threads = static_cast<unsigned>(std::clamp<std::size_t>(np / kWeldChunk, 1, std::max(1u, options.threads)));
     auto weld = [&](const auto& points) {
         return eps > 0         ? weld_tolerance(points, lo, eps, map, wpts)
@@ -446,8 +491,14 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         tris.push_back({MeshVertexId(t[0]), MeshVertexId(t[1]), MeshVertexId(t[2])});
         tri_poly.push_back(PolygonId(pid));
     };
-    if (order) {  // triangles only (STL's layout)
-        for (std::uint32_t k = 0; k < npoly; ++k) emit({map[3 * k], map[3 * k + 1], map[3 * k + 2]}, (*order)[k].value);
+    // Triangles only (STL's layout): in Morton order always, in the input's on more threads (on one,
+    // the general loop below does the same at no cost for the layout test)
+    if (order) {
+        emit_triangles(map, npoly, [&](std::size_t k) { return (*order)[k]; }, threads, wpts, tris, tri_poly, rep);
+        npoly_left = 0;
+    } else if (threads > 1 && has_stl_layout(soup)) {
+        emit_triangles(map, npoly, [](std::size_t k) { return PolygonId(static_cast<std::uint32_t>(k)); }, threads, wpts,
+                       tris, tri_poly, rep);
         npoly_left = 0;
     }
     for (std::uint32_t p = 0; p < npoly_left; ++p) {
@@ -499,12 +550,16 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         if (renum[w] == 0) renum[w] = nv++;
     rep.unused_points = nw - nv;
     SurfaceMesh& mesh = result.mesh;
-    io::reserve_huge(mesh.points.raw(), nv);
-    mesh.points.resize(nv);
-    for (std::uint32_t w = 0; w < nw; ++w)
-        if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
-    for (auto& t : tris)
-        for (auto& v : t) v = MeshVertexId(renum[v.value]);
+    if (nv == nw) {  // every welded point used (renum is the identity): the points as they are
+        mesh.points.raw() = std::move(wpts);
+    } else {
+        io::reserve_huge(mesh.points.raw(), nv);
+        mesh.points.resize(nv);
+        for (std::uint32_t w = 0; w < nw; ++w)
+            if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
+        for (auto& t : tris)
+            for (auto& v : t) v = MeshVertexId(renum[v.value]);
+    }
     rep.triangles = tris.size();
     if (!soup.polygon_tag.empty()) {
         mesh.surface_tag.resize(tris.size());

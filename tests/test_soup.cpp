@@ -286,22 +286,35 @@ TEST_CASE("exact weld of a large grid soup is fast and exact", "[soup][speed]") 
 }
 
 TEST_CASE("the exact weld on 2..4 threads gives the one-thread result", "[soup]") {
-    // 300,000 corners drawn from 40,000 grid points (so about 7 copies each, in random order),
-    // some with -0.0 for 0.0: big enough that the threaded weld runs (2 x 65,536 corners).
+    // 600,000 corners drawn from 40,000 grid points (so about 15 copies each, in random order),
+    // some with -0.0 for 0.0: big enough that the threaded weld runs in 3 chunks of corners (at
+    // least 65,536 each) and its triangle pass in 3 chunks of triangles. Every 1000th triangle
+    // repeats a corner (degenerate), every 997th repeats one 500 before it, reversed (a duplicate):
+    // both in every chunk.
     PolygonSoup soup;
     std::uint64_t x = 88172645463325252ULL;
     auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17, x; };
-    for (int i = 0; i < 300'000; ++i) {
+    constexpr std::uint32_t n = 600'000;
+    for (std::uint32_t i = 0; i < n; ++i) {
         const auto k = next() % 40'000;
         double p[3] = {double(k % 40), double(k / 40 % 40), double(k / 1600)};
         for (double& c : p)
             if (c == 0 && next() % 2) c = -0.0;
         soup.points.push_back({p[0], p[1], p[2]});
     }
-    for (std::uint32_t i = 0; i + 2 < 300'000; i += 3)
+    auto& pts = soup.points;
+    auto at = [](std::uint32_t i) { return MeshVertexId(i); };
+    for (std::uint32_t t = 0; t < n / 3; ++t) {
+        if (t % 1000 == 999) pts[at(3 * t + 1)] = pts[at(3 * t)];
+        if (t % 997 == 996)
+            for (std::uint32_t c = 0; c < 3; ++c) pts[at(3 * t + c)] = pts[at(3 * (t - 500) + 2 - c)];
+    }
+    for (std::uint32_t i = 0; i + 2 < n; i += 3)
         soup.polygons.push_row(std::vector<MeshVertexId>{MeshVertexId(i), MeshVertexId(i + 1), MeshVertexId(i + 2)});
     const SoupResult one = surface_from_soup(soup, {.tolerance = 0, .threads = 1});
-    CHECK(one.report.welded_points > 250'000);
+    CHECK(one.report.welded_points > 550'000);
+    CHECK(one.report.degenerate_dropped >= 200);
+    CHECK(one.report.duplicate_merged >= 200);
     for (unsigned threads : {2u, 3u, 4u}) {
         const SoupResult many = surface_from_soup(soup, {.tolerance = 0, .threads = threads});
         CHECK(many.mesh.points == one.mesh.points);
