@@ -69,7 +69,7 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     brep.mesh = std::move(mesh);
     Stopwatch clock(result.timings);
 
-    brep.mesh_edges = build_mesh_edges(brep.mesh);
+    brep.mesh_edges = build_mesh_edges(brep.mesh, threads);
     clock.lap("adjacency");
 
     const bool sides = brep.mesh.has_sides();

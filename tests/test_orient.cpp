@@ -52,6 +52,43 @@ TEST_CASE("mesh edges: bad triangles are rejected, not crashed on", "[mesh_edges
     CHECK(build_mesh_edges(SurfaceMesh{}).size() == 0);
 }
 
+TEST_CASE("mesh edges: the same on 1..4 threads, errors naming the first bad MF", "[mesh_edges]") {
+    // A shuffled torus of 140,000 MVs and 280,000 MFs (so the MFs split into up to 4 chunks and
+    // the buckets into 2 ranges), with 3 more MFs on one ME of the first MF and of the last (a
+    // non-manifold ME in each range of buckets, its MFs from different chunks).
+    SurfaceMesh m = test::scramble(test::torus(700, 200), 5).mesh;
+    const std::uint32_t nf0 = static_cast<std::uint32_t>(m.num_triangles());
+    for (const MeshFaceId f : {MeshFaceId(0), MeshFaceId(nf0 - 1)}) {
+        const auto t = m.triangles[f];
+        for (int page = 0; page < 3; ++page) {
+            m.points.push_back({double(page), 7.0, double(f.value)});
+            m.triangles.push_back({t[0], t[1], MeshVertexId(static_cast<std::uint32_t>(m.num_vertices() - 1))});
+        }
+    }
+    const MeshEdges one = build_mesh_edges(m, 1);
+    REQUIRE(one.size() == 3 * 280'000 / 2 + 2 * 3 * 2);  // the torus' MEs, 2 new per page
+    std::size_t book = 0;
+    for (std::uint32_t i = 0; i < one.size(); ++i) book += one.face_count(MeshEdgeId(i)) == 5;
+    CHECK(book == 2);
+    for (unsigned threads : {2u, 3u, 4u}) {
+        const MeshEdges many = build_mesh_edges(m, threads);
+        CHECK(many.ends == one.ends);
+        CHECK(many.faces == one.faces);
+        CHECK(many.face_edges == one.face_edges);
+    }
+    // a repeated vertex in MF 200,000 (the third chunk on 4 threads), a missing one in MF 250,000
+    m.triangles[MeshFaceId(250'000)][2] = MeshVertexId(1'000'000);
+    m.triangles[MeshFaceId(200'000)][1] = m.triangles[MeshFaceId(200'000)][0];
+    for (unsigned threads : {1u, 2u, 4u}) {
+        try {
+            build_mesh_edges(m, threads);
+            FAIL("no error");
+        } catch (const InvalidInput& e) {
+            CHECK(std::string(e.what()).rfind("triangle 200000 repeats vertex", 0) == 0);
+        }
+    }
+}
+
 TEST_CASE("orient: randomly flipped closed surfaces come out consistent", "[orient]") {
     const auto seed = GENERATE(1u, 2u, 3u, 4u);
     for (const SurfaceMesh& shape : {test::box(3, 2, 4), test::cylinder(16, 3), test::torus(12, 8), test::sphere(6, 10)}) {

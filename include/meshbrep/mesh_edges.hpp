@@ -18,7 +18,9 @@ struct MeshEdges {
     std::size_t face_count(MeshEdgeId e) const { return faces.row_size(e); }
 };
 
-// Edge ids follow the sorted (min MV, max MV) key order, so they are deterministic.
-MeshEdges build_mesh_edges(const SurfaceMesh& mesh);
+// Edge ids follow the sorted (min MV, max MV) key order, so they are deterministic: the same for
+// any THREADS (the threads that count, scatter and sort the sides). Throws InvalidInput naming the
+// first triangle that refers to a missing vertex or repeats one.
+MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads = 1);
 
 }  // namespace meshbrep
