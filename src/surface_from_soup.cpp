@@ -550,16 +550,15 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
         if (renum[w] == 0) renum[w] = nv++;
     rep.unused_points = nw - nv;
     SurfaceMesh& mesh = result.mesh;
-    if (nv == nw) {  // every welded point used (renum is the identity): the points as they are
-        mesh.points.raw() = std::move(wpts);
-    } else {
-        io::reserve_huge(mesh.points.raw(), nv);
-        mesh.points.resize(nv);
-        for (std::uint32_t w = 0; w < nw; ++w)
-            if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
+    // (A copy, not a move of WPTS even when every point is used: the move saved 0.02 s at 3.3M
+    // triangles but raised the peak memory of the 827k-triangle part by 8 MB, 6%.)
+    io::reserve_huge(mesh.points.raw(), nv);
+    mesh.points.resize(nv);
+    for (std::uint32_t w = 0; w < nw; ++w)
+        if (renum[w] != kNone) mesh.points[MeshVertexId(renum[w])] = wpts[w];
+    if (nv != nw)  // otherwise renum is the identity
         for (auto& t : tris)
             for (auto& v : t) v = MeshVertexId(renum[v.value]);
-    }
     rep.triangles = tris.size();
     if (!soup.polygon_tag.empty()) {
         mesh.surface_tag.resize(tris.size());
