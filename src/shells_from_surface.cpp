@@ -37,8 +37,14 @@ SurfaceShells make_shells_from_surface(const Brep& brep) {
     };
     std::vector<MeshFaceId> order;
     std::vector<char> forward;
+    // An ME inside a TF (no TE classifies it: MAKE_TF joined its two compatible MFs) joins each side
+    // of the TF to itself, so it is skipped without reading its MFs: most MEs are such, and reading
+    // their two triangles at random was most of this stage's time (0.16 s of 0.41 at 3.3M triangles).
+    // A BRep without TEs yet (mesh_edge_edge not filled) has every ME looked at.
+    const bool classified = brep.mesh_edge_edge.size() == edges.size();
     for (std::uint32_t ei = 0; ei < edges.size(); ++ei) {
         const MeshEdgeId e(ei);
+        if (classified && !brep.mesh_edge_edge[e].valid()) continue;
         auto faces = edges.faces[e];
         if (faces.empty()) continue;
         if (faces.size() == 2) {

@@ -5,6 +5,8 @@
 
 #include <map>
 
+#include "meshbrep/edges.hpp"
+#include "meshbrep/faces.hpp"
 #include "meshbrep/regions.hpp"
 #include "meshbrep/shell_checks.hpp"
 #include "meshbrep/surface_shells.hpp"
@@ -227,6 +229,30 @@ TEST_CASE("a fin standing inside a box joins the box's shell (used on both sides
     CHECK(b.region_volume[RegionId(0)] == Approx(27.0));
     CHECK_FALSE(b.shell_checks[ShellId(0)].closed);
     CHECK(b.shell_uses.row_size(ShellId(0)) == b.num_faces() + 1);
+}
+
+TEST_CASE("MAKE_TS_G skips the MEs inside a TF once TEs classify them, with the same shells", "[shells]") {
+    // TFs by the crease test and TEs as the pipeline makes them; then the shells with
+    // mesh_edge_edge (most MEs skipped) and without it (every ME looked at) must agree.
+    Soup fin = box(0, 0, 0, 3, 3, 3);
+    fin.points.push_back({1.5, 1.5, 2});
+    fin.tris.push_back({0, 3, 8});
+    int skipped_somewhere = 0;
+    for (const Soup& soup : {box(0, 0, 0, 1, 1, 1), two_cubes(), box_in_box(), sheet_in_box(), fan_prisms(), fin}) {
+        Brep b = brep_of(soup);
+        make_faces(b);
+        make_edges(b);
+        REQUIRE(b.mesh_edge_edge.size() == b.mesh_edges.size());
+        for (EdgeId te : b.mesh_edge_edge) skipped_somewhere += !te.valid();
+        const SurfaceShells with = make_shells_from_surface(b);
+        b.mesh_edge_edge.clear();
+        const SurfaceShells without = make_shells_from_surface(b);
+        CHECK(with.uses == without.uses);
+        CHECK(with.coplanar_edges == without.coplanar_edges);
+        CHECK(with.incompatible_edges == without.incompatible_edges);
+        require_partition(b, with);
+    }
+    CHECK(skipped_somewhere > 0);
 }
 
 TEST_CASE("prisms around an axis with pages 1e-12 rad apart: four regions", "[shells][radial]") {

@@ -31,8 +31,9 @@ namespace meshbrep {
 // MAKE_TS_G (§7.2.1) on the TF sides: every side of every TF is used by exactly one shell. Shells are
 // the groups of TF sides that face one wedge of space across each ME (radial order, radial_order.hpp);
 // ids follow the smallest (TF, side) they contain, with side 0 = back (use `same`), 1 = front
-// (use `reversed`). Uses are sorted by (TF, reversed). Reads mesh, mesh_edges, mesh_face_face and
-// the number of TFs of BREP. O(#ME + sum k log k over non-manifold MEs with k MFs).
+// (use `reversed`). Uses are sorted by (TF, reversed). Reads mesh, mesh_edges, mesh_face_face,
+// mesh_edge_edge when filled (an ME on no TE is inside a TF and is skipped) and the number of TFs
+// of BREP. O(#ME + sum k log k over non-manifold MEs with k MFs).
 struct SurfaceShells {
     CsrList<ShellId, FaceUse> uses;
     std::vector<MeshEdgeId> coplanar_edges;      // two MFs in one half-plane: order is a guess
