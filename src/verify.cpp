@@ -63,6 +63,38 @@ bool shell_table_sizes(const Brep& b, Problems& bad) {
     return size_is.ok();
 }
 
+// True when the MEs and the MFs' sides agree, all of what check_complex's loop over the sides
+// tests: every side names an ME, lists its MF and has its ends. Checked in ME order instead (the
+// MEs' rows read in order, each listed MF's sides and corners at random, where the loop over the
+// sides reads each side's ME row at random: 3 scattered reads per side instead of 2 per listed
+// MF): every listed MF has a side on its ME with the ME's ends, no ME lists an MF twice, and the
+// MEs list as many MFs as there are sides. Each listed (ME, MF) is then the side of that MF on that
+// ME, distinct listings are distinct sides, and as many as the sides: every side is listed.
+bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E) {
+    const std::size_t nf = mesh.num_triangles(), ne = E.size();
+    for (std::uint32_t f = 0; f < nf; ++f)
+        for (const MeshEdgeId e : E.face_edges[MeshFaceId(f)])
+            if (e.value >= ne) return false;
+    std::size_t listed = 0;
+    for (std::uint32_t i = 0; i < ne; ++i) {
+        const MeshEdgeId e(i);
+        const auto& ends = E.ends[e];
+        const auto fs = E.faces[e];
+        listed += fs.size();
+        for (std::size_t j = 0; j < fs.size(); ++j) {
+            const MeshFaceId f = fs[j];
+            if (f.value >= nf || (j > 0 && !(fs[j - 1] < f))) return false;
+            const auto& fe = E.face_edges[f];
+            const int k = fe[0] == e ? 0 : fe[1] == e ? 1 : fe[2] == e ? 2 : -1;
+            if (k < 0) return false;
+            const auto& t = mesh.triangles[f];
+            const MeshVertexId a = t[k], c = t[(k + 1) % 3];
+            if (!((ends[0] == a && ends[1] == c) || (ends[0] == c && ends[1] == a))) return false;
+        }
+    }
+    return listed == 3 * nf;
+}
+
 // Everything up to the loops; reads no shell or region table, nor face_regions (not even its size,
 // which is num_faces(): the TF count here is face_mesh_faces'), so that it can run beside the
 // stage that fills them. False when the rest cannot be checked safely.
@@ -88,19 +120,22 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
     const bool shell_sizes = !with_shell_sizes || shell_table_sizes(b, bad);
     if (!size_is.ok() || !shell_sizes) return false;
 
-    // Mesh edges against the triangles.
-    for (std::uint32_t f = 0; f < nf; ++f) {
-        const auto& t = mesh.triangles[MeshFaceId(f)];
-        for (int k = 0; k < 3; ++k) {
-            const MeshEdgeId e = E.face_edges[MeshFaceId(f)][k];
-            if (e.value >= ne) { bad.add("mesh edges", "MF " + s(f) + " side " + std::to_string(k) + " has no ME"); continue; }
-            const auto& ends = E.ends[e];
-            const MeshVertexId a = t[k], c = t[(k + 1) % 3];
-            if (!((ends[0] == a && ends[1] == c) || (ends[0] == c && ends[1] == a)))
-                bad.add("mesh edges", "MF " + s(f) + " side " + std::to_string(k) + " is not ME " + s(e.value));
-            const auto fs = E.faces[e];
-            if (std::find(fs.begin(), fs.end(), MeshFaceId(f)) == fs.end())
-                bad.add("mesh edges", "ME " + s(e.value) + " does not list its MF " + s(f));
+    // Mesh edges against the triangles: when the check in ME order finds them agreeing, the loop
+    // over the MFs' sides would find nothing; only otherwise does it run, to name the problems.
+    if (!mesh_edges_agree(mesh, E)) {
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const auto& t = mesh.triangles[MeshFaceId(f)];
+            for (int k = 0; k < 3; ++k) {
+                const MeshEdgeId e = E.face_edges[MeshFaceId(f)][k];
+                if (e.value >= ne) { bad.add("mesh edges", "MF " + s(f) + " side " + std::to_string(k) + " has no ME"); continue; }
+                const auto& ends = E.ends[e];
+                const MeshVertexId a = t[k], c = t[(k + 1) % 3];
+                if (!((ends[0] == a && ends[1] == c) || (ends[0] == c && ends[1] == a)))
+                    bad.add("mesh edges", "MF " + s(f) + " side " + std::to_string(k) + " is not ME " + s(e.value));
+                const auto fs = E.faces[e];
+                if (std::find(fs.begin(), fs.end(), MeshFaceId(f)) == fs.end())
+                    bad.add("mesh edges", "ME " + s(e.value) + " does not list its MF " + s(f));
+            }
         }
     }
 

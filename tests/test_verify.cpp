@@ -31,6 +31,51 @@ TEST_CASE("verify: an MF moved to another TF is caught", "[verify]") {
     CHECK(mentions(r, "faces"));
 }
 
+TEST_CASE("verify: mesh edges that disagree with the triangles are caught and named", "[verify]") {
+    // each corruption of the ME table, with the problem the verifier must name (the MF-order
+    // report, which runs whenever the ME-order check finds a disagreement)
+    const Brep good = good_cube();
+    CHECK_FALSE(mentions(verify(good), "mesh edges"));
+    const MeshEdgeId e0 = good.mesh_edges.face_edges[MeshFaceId(0)][0];
+    const MeshFaceId f0 = good.mesh_edges.faces[e0][0], g0 = good.mesh_edges.faces[e0][1];
+    REQUIRE(f0 == MeshFaceId(0));
+    {  // a side names a missing ME
+        Brep b = good;
+        b.mesh_edges.face_edges[MeshFaceId(0)][1] = MeshEdgeId(static_cast<std::uint32_t>(b.mesh_edges.size() + 5));
+        CHECK(mentions(verify(b), "MF 0 side 1 has no ME"));
+    }
+    {  // a side names the wrong ME (two sides on one ME)
+        Brep b = good;
+        b.mesh_edges.face_edges[MeshFaceId(0)][1] = e0;
+        CHECK(mentions(verify(b), "MF 0 side 1 is not ME " + std::to_string(e0.value)));
+    }
+    {  // an ME lists another MF instead of one of its own
+        Brep b = good;
+        const MeshFaceId other(f0.value + 2 == g0.value ? 3 : 2);
+        b.mesh_edges.faces[e0][1] = std::max(other, f0);
+        b.mesh_edges.faces[e0][0] = std::min(other, f0);
+        CHECK(mentions(verify(b), "ME " + std::to_string(e0.value) + " does not list its MF " + std::to_string(g0.value)));
+    }
+    {  // an ME lists one of its MFs twice, the other not
+        Brep b = good;
+        b.mesh_edges.faces[e0][1] = f0;
+        CHECK(mentions(verify(b), "ME " + std::to_string(e0.value) + " does not list its MF " + std::to_string(g0.value)));
+    }
+    {  // an ME that lost one of its MFs from its row (every MF it still lists is right)
+        Brep b = good;
+        auto& off = b.mesh_edges.faces.offsets();
+        auto& items = b.mesh_edges.faces.items();
+        items.erase(items.begin() + off[e0.value] + 1);
+        for (std::size_t i = e0.value + 1; i < off.size(); ++i) --off[i];
+        CHECK(mentions(verify(b), "ME " + std::to_string(e0.value) + " does not list its MF " + std::to_string(g0.value)));
+    }
+    {  // an ME whose ends are not its MFs' side
+        Brep b = good;
+        std::swap(b.mesh_edges.ends[e0], b.mesh_edges.ends[MeshEdgeId(e0.value + 1)]);
+        CHECK(mentions(verify(b), "is not ME " + std::to_string(e0.value)));
+    }
+}
+
 TEST_CASE("verify: a TF that lost a bounding ME is caught", "[verify]") {
     Brep b = good_cube();
     // drop the last bounding ME of TF 0 from its row (rows are CSR: shift the rest down)
