@@ -392,6 +392,11 @@ std::size_t drop_duplicate_triangles(Triangles& tris, std::vector<PolygonId>& tr
     return dropped;
 }
 
+// A triangle of welded corners T[0..2] (ids into WPTS) with a repeated corner, or collinear ones.
+inline bool degenerate(const std::uint32_t* t, const std::vector<Point>& wpts) {
+    return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear(wpts[t[0]], wpts[t[1]], wpts[t[2]]);
+}
+
 // The triangles of a soup with STL's layout: triangle k of the visit has the welded corners
 // map[3k .. 3k + 2] and comes from polygon POLYGON_OF(k); the degenerate ones (a repeated corner,
 // or collinear) are dropped and counted, the others appended to TRIS and TRI_POLY in the visit's
@@ -405,8 +410,7 @@ void emit_triangles(const std::vector<std::uint32_t>& map, std::size_t n, Polygo
     const unsigned chunks = detail::for_chunks(threads, n, kWeldChunk, [&](unsigned c, std::size_t b, std::size_t e) {
         std::size_t kept = 0;
         for (std::size_t k = b; k < e; ++k) {
-            const std::uint32_t* t = &map[3 * k];
-            const bool ok = t[0] != t[1] && t[1] != t[2] && t[0] != t[2] && !collinear(wpts[t[0]], wpts[t[1]], wpts[t[2]]);
+            const bool ok = !degenerate(&map[3 * k], wpts);
             keep[k] = ok;
             kept += ok;
         }
@@ -483,8 +487,7 @@ SoupResult soup_to_surface(const PolygonSoup& soup, const WeldOptions& options, 
     std::size_t npoly_left = npoly;  // the polygons still to triangulate in the input's order
     std::vector<std::uint32_t> poly;
     auto emit = [&](const std::array<std::uint32_t, 3>& t, std::uint32_t pid) {
-        const Point &a = wpts[t[0]], &b = wpts[t[1]], &c = wpts[t[2]];
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || collinear(a, b, c)) {
+        if (degenerate(t.data(), wpts)) {
             ++rep.degenerate_dropped;
             return;
         }
