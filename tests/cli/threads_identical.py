@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """`meshbrep extract` writes the same bytes for any --threads (issue 8), with --order input and morton: a surface big enough that
-every threaded stage really splits (the exact weld from 2 x 65,536 corners, the normals and crease
-test from 2 x 32,768 triangles), as a binary STL soup: a torus (curved, no creases) pierced by
-nothing, and a box cut into a fine grid (creases, corners), 115,200 triangles in all.
+every threaded stage really splits on 2 and 3 threads (the exact weld from 2 x 65,536 corners, the
+STL's triangles after it and the mesh edges' chunks of triangles from 2 x 65,536 triangles, their
+ranges of vertices from 2 x 65,536 vertices, the normals and crease test from 2 x 32,768
+triangles), as a binary STL soup: a torus (curved, no creases) pierced by nothing, and a box cut
+into a fine grid (creases, corners), 288,000 triangles and 144,002 vertices in all.
 
 usage: threads_identical.py MESHBREP WORKDIR
 """
@@ -50,8 +52,8 @@ def box(n, size, origin):
 def main():
     cli, work = sys.argv[1], sys.argv[2]
     os.makedirs(work, exist_ok=True)
-    tris = list(torus(240, 120, 3.0, 1.0, (0, 0, 0))) + list(box(40, 2.0, (6.0, -1.0, -1.0)))
-    assert len(tris) == 240 * 120 * 2 + 6 * 40 * 40 * 2 == 76_800
+    tris = list(torus(480, 280, 3.0, 1.0, (0, 0, 0))) + list(box(40, 2.0, (6.0, -1.0, -1.0)))
+    assert len(tris) == 480 * 280 * 2 + 6 * 40 * 40 * 2 == 288_000  # 3 chunks of 65,536 on 3 threads
     stl = os.path.join(work, "threads.stl")
     with open(stl, "wb") as f:
         f.write(b"meshbrep threads test".ljust(80, b" "))
