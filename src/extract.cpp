@@ -69,12 +69,15 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     brep.mesh = std::move(mesh);
     Stopwatch clock(result.timings);
 
-    brep.mesh_edges = build_mesh_edges(brep.mesh, threads);
+    // which way each MF runs each of its MEs: for orient and faces, which read it instead of the
+    // triangles; dropped after them (verify reads the triangles themselves)
+    EdgeRuns runs;
+    brep.mesh_edges = build_mesh_edges(brep.mesh, threads, &runs);
     clock.lap("adjacency");
 
     const bool sides = brep.mesh.has_sides();
     const OrientResult orient = sides ? check_orientation(brep.mesh, brep.mesh_edges)
-                                      : orient_triangulation(brep.mesh, brep.mesh_edges);
+                                      : orient_triangulation(brep.mesh, brep.mesh_edges, &runs);
     brep.orientable = orient.orientable();
     clock.lap("orient");
     if (orient.flipped)
@@ -90,7 +93,8 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
                                (sides ? " as given (neighbouring triangles disagree)"
                                       : "; TEs are forced where oriented neighbours disagree"));
 
-    make_faces(brep, {.threads = threads, .crease_deg = options.crease_deg});
+    make_faces(brep, {.threads = threads, .crease_deg = options.crease_deg}, &runs);
+    EdgeRuns().swap(runs);
     clock.lap("faces");
     make_edges(brep, {.corner_deg = options.corner_deg});
     clock.lap("edges");

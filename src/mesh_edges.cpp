@@ -22,19 +22,23 @@ namespace {
 
 struct Side {
     std::uint32_t hi;      // the larger MV of the side
-    std::uint32_t corner;  // 3 * MF + k: side k joins corners k and k+1
+    std::uint32_t corner;  // 3 * MF + k: side k joins corners k and k+1; with runs, times 2 plus
+                           // 1 when the side runs from the smaller MV to the larger
 };
 
 constexpr std::size_t kMinChunk = 1 << 16;  // MFs (or MVs) per thread at least: below, one thread
 
 }  // namespace
 
-MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads) {
+MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads, EdgeRuns* runs) {
     const std::size_t nf = mesh.num_triangles();
     const std::size_t nv = mesh.num_vertices();
     if (nf * 3 >= std::size_t{std::numeric_limits<std::uint32_t>::max()})
         throw InvalidInput("too many triangles: " + std::to_string(nf));
     threads = std::max(1u, threads);
+    // the runs ride in the corners' low bit while 6 * nf fits them
+    const unsigned shift = runs && nf * 6 < std::size_t{std::numeric_limits<std::uint32_t>::max()} ? 1 : 0;
+    if (runs) runs->clear();
 
     // count[c][v + 1]: the sides of chunk c of the MFs whose smaller MV is v. A bad triangle throws
     // in its chunk; the first chunk's error is rethrown, so the message names the first bad MF.
@@ -76,7 +80,7 @@ MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads) {
             const auto& t = mesh.triangles[MeshFaceId(f)];
             for (std::uint32_t k = 0; k < 3; ++k) {
                 const std::uint32_t a = t[k].value, z = t[(k + 1) % 3].value;
-                sides[pos[std::min(a, z)]++] = {std::max(a, z), 3 * f + k};
+                sides[pos[std::min(a, z)]++] = {std::max(a, z), (3 * f + k) << shift | (a < z ? shift : 0u)};
             }
         }
     });
@@ -107,6 +111,7 @@ MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads) {
     offsets.resize(std::size_t(ne) + 1);
     items.resize(sides.size());
     offsets[ne] = static_cast<std::uint32_t>(sides.size());
+    if (shift) runs->resize(sides.size());
     detail::for_chunks(threads, nv, kMinChunk, [&](unsigned r, std::size_t b, std::size_t e) {
         std::uint32_t id = first_edge[r];  // the ME of the side at hand, after the first
         for (std::size_t lo = b; lo < e; ++lo) {
@@ -118,7 +123,8 @@ MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads) {
                     edges.ends[MeshEdgeId(id)] = {MeshVertexId(static_cast<std::uint32_t>(lo)), MeshVertexId(s->hi)};
                     offsets[id++] = slot;
                 }
-                const std::uint32_t f = s->corner / 3, k = s->corner % 3;
+                const std::uint32_t corner = s->corner >> shift, f = corner / 3, k = corner % 3;
+                if (shift) (*runs)[slot] = static_cast<std::uint8_t>(s->corner & 1u);
                 items[slot] = MeshFaceId(f);
                 edges.face_edges[MeshFaceId(f)][k] = MeshEdgeId(id - 1);
             }

@@ -129,15 +129,20 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
 // The fast path of orient_triangulation: for each MF its parity relative to the smallest MF of its
 // piece (1 = to be flipped), from a union-find over the manifold MEs whose roots are the smallest
 // members. Returns false, changing nothing, when some piece is not orientable.
-bool orient_by_parity(SurfaceMesh& mesh, MeshEdges& edges, OrientResult& result, std::vector<std::uint32_t>& piece) {
+// RUNS (null, or build_mesh_edges' runs of MESH) is read instead of the triangles and updated.
+bool orient_by_parity(SurfaceMesh& mesh, MeshEdges& edges, OrientResult& result, std::vector<std::uint32_t>& piece,
+                      EdgeRuns* runs) {
     const std::size_t nf = mesh.num_triangles();
+    const auto& off = edges.faces.offsets();
     ParityUnionFind sets(nf);
     for (std::uint32_t i = 0; i < edges.size(); ++i) {
         const MeshEdgeId e(i);
         if (edges.face_count(e) != 2) continue;
         const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
-        if (!sets.relate(a.value, b.value, compatibly_oriented(mesh, edges, e, a, b) ? 0 : 1)) return false;
+        const bool compatible = runs ? (*runs)[off[i]] != (*runs)[off[i] + 1] : compatibly_oriented(mesh, edges, e, a, b);
+        if (!sets.relate(a.value, b.value, compatible ? 0 : 1)) return false;
     }
+    std::vector<std::uint8_t> flipped(runs ? nf : 0, 0);
     for (std::uint32_t f = 0; f < nf; ++f) {
         std::uint32_t p;
         const std::uint32_t r = sets.find(f, p);
@@ -148,6 +153,13 @@ bool orient_by_parity(SurfaceMesh& mesh, MeshEdges& edges, OrientResult& result,
         auto& fe = edges.face_edges[MeshFaceId(f)];
         std::swap(fe[0], fe[2]);
         ++result.flipped;
+        if (runs) flipped[f] = 1;
+    }
+    // a flipped MF runs each of its MEs the other way (the rows in order, the flags at random:
+    // a byte per MF, which the cache holds far better than the triangles)
+    if (runs && result.flipped) {
+        const auto& items = edges.faces.items();
+        for (std::size_t i = 0; i < items.size(); ++i) (*runs)[i] ^= flipped[items[i].value];
     }
     return true;
 }
@@ -159,10 +171,17 @@ bool compatibly_oriented(const SurfaceMesh& mesh, const MeshEdges& edges, MeshEd
     return detail::traverses(mesh, a, ends[0], ends[1]) * detail::traverses(mesh, b, ends[0], ends[1]) == -1;
 }
 
-OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges) {
+OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges, EdgeRuns* runs) {
     OrientResult result;
     std::vector<std::uint32_t> piece(mesh.num_triangles());
-    if (!orient_by_parity(mesh, edges, result, piece)) return flood(mesh, edges);
+    if (runs && runs->size() != edges.faces.items().size()) {  // none (or not for these MEs)
+        runs->clear();
+        runs = nullptr;
+    }
+    if (!orient_by_parity(mesh, edges, result, piece, runs)) {  // nothing flipped yet
+        if (runs) runs->clear();  // the flood flips one MF at a time
+        return flood(mesh, edges);
+    }
     result.non_orientable_through_crossings = crossing_check(mesh, edges, piece, result.pieces);
     return result;
 }

@@ -3,9 +3,34 @@
 
 #include "meshbrep/extract.hpp"
 #include "meshbrep/faces.hpp"
+#include "meshbrep/mesh_edges.hpp"
+#include "meshbrep/orient.hpp"
 #include "test_support.hpp"
 
 using namespace meshbrep;
+
+TEST_CASE("faces: the runs from orient give the TFs the triangles give", "[faces]") {
+    // make_faces with EdgeRuns (current after orient) and without them, on shapes with creases,
+    // a non-manifold fin and a shuffled torus: the same TF tables
+    SurfaceMesh fin = test::box(3, 3, 3);
+    fin.points.push_back({0.5, 0.5, 3.0});
+    fin.triangles.push_back({fin.triangles[MeshFaceId(0)][0], fin.triangles[MeshFaceId(0)][1],
+                             MeshVertexId(static_cast<std::uint32_t>(fin.num_vertices() - 1))});
+    for (const SurfaceMesh& shape : {test::box(4, 3, 2), test::cylinder(16, 3), fin,
+                                     test::scramble(test::torus(300, 100), 3).mesh}) {
+        Brep with, without;
+        for (Brep* b : {&with, &without}) {
+            b->mesh = test::scramble(shape, 11).mesh;
+            EdgeRuns runs;
+            b->mesh_edges = build_mesh_edges(b->mesh, 1, &runs);
+            orient_triangulation(b->mesh, b->mesh_edges, &runs);
+            make_faces(*b, {.crease_deg = 30}, b == &with ? &runs : nullptr);
+        }
+        CHECK(with.mesh_face_face == without.mesh_face_face);
+        CHECK(with.face_mesh_faces == without.face_mesh_faces);
+        CHECK(with.face_bounding_edges == without.face_bounding_edges);
+    }
+}
 
 TEST_CASE("faces: a subdivided box has its 6 sides as TFs, whatever the crease below 90", "[faces]") {
     const double crease = GENERATE(1.0, 30.0, 89.0);

@@ -89,6 +89,65 @@ TEST_CASE("mesh edges: the same on 1..4 threads, errors naming the first bad MF"
     }
 }
 
+namespace {
+// Which way each listed MF runs its ME, from the triangles themselves (what EdgeRuns caches).
+EdgeRuns runs_from_triangles(const SurfaceMesh& m, const MeshEdges& e) {
+    EdgeRuns runs;
+    for (std::uint32_t i = 0; i < e.size(); ++i)
+        for (MeshFaceId f : e.faces[MeshEdgeId(i)]) {
+            const auto& t = m.triangles[f];
+            const auto& ends = e.ends[MeshEdgeId(i)];
+            bool forward = false;
+            for (int k = 0; k < 3; ++k) forward |= t[k] == ends[0] && t[(k + 1) % 3] == ends[1];
+            runs.push_back(forward ? 1 : 0);
+        }
+    return runs;
+}
+}  // namespace
+
+TEST_CASE("mesh edges: the runs of each MF along its MEs, on 1..4 threads", "[mesh_edges]") {
+    SurfaceMesh m = test::scramble(test::torus(700, 200), 6).mesh;  // 280,000 MFs, shuffled and flipped
+    const EdgeRuns want = runs_from_triangles(m, build_mesh_edges(m));
+    for (unsigned threads : {1u, 2u, 3u, 4u}) {
+        EdgeRuns runs{9, 9};  // replaced
+        const MeshEdges e = build_mesh_edges(m, threads, &runs);
+        CHECK(runs == want);
+        CHECK(runs == runs_from_triangles(m, e));
+    }
+}
+
+TEST_CASE("orient: with the runs it flips the same MFs and keeps the runs current", "[orient]") {
+    const auto seed = GENERATE(1u, 2u, 3u);
+    for (const SurfaceMesh& shape : {test::box(3, 2, 4), test::torus(12, 8), test::sphere(6, 10),
+                                     test::scramble(test::torus(400, 200), 7).mesh}) {
+        auto s = test::scramble(shape, seed);
+        SurfaceMesh plain_mesh = s.mesh;
+        MeshEdges plain_edges = build_mesh_edges(plain_mesh);
+        const OrientResult plain = orient_triangulation(plain_mesh, plain_edges);
+        EdgeRuns runs;
+        MeshEdges e = build_mesh_edges(s.mesh, 2, &runs);
+        const OrientResult r = orient_triangulation(s.mesh, e, &runs);
+        CHECK(r.flipped == plain.flipped);
+        CHECK(r.pieces == plain.pieces);
+        CHECK(s.mesh.triangles == plain_mesh.triangles);
+        CHECK(e.face_edges == plain_edges.face_edges);
+        CHECK(runs == runs_from_triangles(s.mesh, e));
+    }
+    // a Moebius strip is not orientable: the flood flips instead, and the runs are emptied
+    SurfaceMesh strip = test::moebius(24, 3);
+    EdgeRuns runs;
+    MeshEdges e = build_mesh_edges(strip, 1, &runs);
+    REQUIRE_FALSE(runs.empty());
+    CHECK_FALSE(orient_triangulation(strip, e, &runs).orientable());
+    CHECK(runs.empty());
+    // runs of other MEs are not used, and emptied
+    EdgeRuns wrong{1, 0, 1};
+    SurfaceMesh box = test::box(2, 2, 2);
+    MeshEdges be = build_mesh_edges(box);
+    orient_triangulation(box, be, &wrong);
+    CHECK(wrong.empty());
+}
+
 TEST_CASE("orient: randomly flipped closed surfaces come out consistent", "[orient]") {
     const auto seed = GENERATE(1u, 2u, 3u, 4u);
     for (const SurfaceMesh& shape : {test::box(3, 2, 4), test::cylinder(16, 3), test::torus(12, 8), test::sphere(6, 10)}) {
