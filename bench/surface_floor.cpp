@@ -71,16 +71,25 @@ static std::uint32_t weld_naive(const PolygonSoup& soup, std::vector<std::uint32
     return static_cast<std::uint32_t>(ids.size());
 }
 
+// The key (low vertex << 32) | high vertex of side K of a polygon with CORNERS, by welded ids.
+template <class Corners>
+static std::uint64_t side_key(const std::vector<std::uint32_t>& index, const Corners& corners, std::size_t k) {
+    const std::uint64_t a = index[corners[k].value], b = index[corners[(k + 1) % corners.size()].value];
+    return std::min(a, b) << 32 | std::max(a, b);
+}
+
+static void print_times(double read, double weld, double adjacency) {
+    std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
+                read, weld, adjacency, read + weld + adjacency);
+}
+
 // The naive adjacency: every polygon side's key, std::sort, distinct keys counted.
 static std::size_t sort_edge_keys_naive(const PolygonSoup& soup, const std::vector<std::uint32_t>& index) {
     std::vector<std::uint64_t> keys;
     keys.reserve(soup.polygons.items().size());
     for (std::uint32_t f = 0; f < soup.polygons.size(); ++f) {
         auto corners = soup.polygons[PolygonId(f)];
-        for (std::size_t k = 0; k < corners.size(); ++k) {
-            std::uint64_t a = index[corners[k].value], b = index[corners[(k + 1) % corners.size()].value];
-            keys.push_back(std::min(a, b) << 32 | std::max(a, b));
-        }
+        for (std::size_t k = 0; k < corners.size(); ++k) keys.push_back(side_key(index, corners, k));
     }
     std::sort(keys.begin(), keys.end());
     return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
@@ -114,8 +123,7 @@ int main(int argc, char** argv) {
             const double adjacency = since(t0);
             std::printf("%s: %zu points, %zu polygons; %u welded vertices, %zu edges (naive)\n", argv[1],
                         soup.points.size(), soup.polygons.size(), vertices, edges);
-            std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
-                        read, weld_s, adjacency, read + weld_s + adjacency);
+            print_times(read, weld_s, adjacency);
             return 0;
         }
 
@@ -130,11 +138,7 @@ int main(int argc, char** argv) {
         for (std::uint32_t f = 0; f < soup.polygons.size(); ++f) {
             auto corners = soup.polygons[PolygonId(f)];  // a polygon's outline: the edges of its fan
             triangles += static_cast<std::uint32_t>(corners.size() - 2);
-            for (std::size_t k = 0; k < corners.size(); ++k) {
-                std::uint64_t a = index[corners[k].value], b = index[corners[(k + 1) % corners.size()].value];
-                if (a > b) std::swap(a, b);
-                uses.push_back({a << 32 | b, f});
-            }
+            for (std::size_t k = 0; k < corners.size(); ++k) uses.push_back({side_key(index, corners, k), f});
         }
         std::sort(uses.begin(), uses.end(),
                   [](const EdgeUse& x, const EdgeUse& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
@@ -152,8 +156,7 @@ int main(int argc, char** argv) {
         std::printf("%s: %zu points, %zu polygons (%u triangles); %u welded vertices, %zu edges (%zu open, %zu "
                     "non-manifold)\n",
                     argv[1], soup.points.size(), soup.polygons.size(), triangles, vertices, edges, open, nonmanifold);
-        std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
-                    read, weld_s, adjacency, read + weld_s + adjacency);
+        print_times(read, weld_s, adjacency);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "meshbrep_bench_surface: error: %s\n", e.what());
         return 1;

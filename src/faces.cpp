@@ -91,8 +91,7 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeRuns* runs) {
     const SurfaceMesh& mesh = brep.mesh;
     const MeshEdges& edges = brep.mesh_edges;
     const std::size_t nf = mesh.num_triangles(), ne = edges.size();
-    if (runs && runs->size() != edges.faces.items().size()) runs = nullptr;
-    const auto& off = edges.faces.offsets();
+    runs = detail::runs_of(edges, runs);
 
     // Which MEs join their two MFs into one TF.
     const std::vector<Point> normal = unit_normals(mesh, edges, options.threads);
@@ -103,7 +102,7 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeRuns* runs) {
             const MeshEdgeId e(i);
             if (edges.face_count(e) != 2) continue;
             const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
-            if (!(runs ? (*runs)[off[i]] != (*runs)[off[i] + 1] : compatibly_oriented(mesh, edges, e, a, b))) continue;
+            if (!(runs ? detail::runs_opposite(edges, *runs, e) : compatibly_oriented(mesh, edges, e, a, b))) continue;
             if (mesh.has_sides() && !(mesh.sides[a] == mesh.sides[b])) continue;
             if (mesh.has_surface_tags() && mesh.surface_tag[a] != mesh.surface_tag[b]) continue;
             const Point& na = normal[a.value];

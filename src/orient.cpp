@@ -133,13 +133,12 @@ OrientResult flood(Mesh& mesh, Edges& edges) {
 bool orient_by_parity(SurfaceMesh& mesh, MeshEdges& edges, OrientResult& result, std::vector<std::uint32_t>& piece,
                       EdgeRuns* runs) {
     const std::size_t nf = mesh.num_triangles();
-    const auto& off = edges.faces.offsets();
     ParityUnionFind sets(nf);
     for (std::uint32_t i = 0; i < edges.size(); ++i) {
         const MeshEdgeId e(i);
         if (edges.face_count(e) != 2) continue;
         const MeshFaceId a = edges.faces[e][0], b = edges.faces[e][1];
-        const bool compatible = runs ? (*runs)[off[i]] != (*runs)[off[i] + 1] : compatibly_oriented(mesh, edges, e, a, b);
+        const bool compatible = runs ? detail::runs_opposite(edges, *runs, e) : compatibly_oriented(mesh, edges, e, a, b);
         if (!sets.relate(a.value, b.value, compatible ? 0 : 1)) return false;
     }
     std::vector<std::uint8_t> flipped(runs ? nf : 0, 0);
@@ -174,7 +173,7 @@ bool compatibly_oriented(const SurfaceMesh& mesh, const MeshEdges& edges, MeshEd
 OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges, EdgeRuns* runs) {
     OrientResult result;
     std::vector<std::uint32_t> piece(mesh.num_triangles());
-    if (runs && runs->size() != edges.faces.items().size()) {  // none (or not for these MEs)
+    if (runs && !detail::runs_of(edges, runs)) {  // not for these MEs
         runs->clear();
         runs = nullptr;
     }

@@ -34,6 +34,18 @@ inline MeshFaceId across(const MeshEdges& edges, MeshEdgeId e, MeshFaceId f) {
     return fs[0] == f ? fs[1] : fs[0];
 }
 
+// RUNS when it describes EDGES' rows (build_mesh_edges' EdgeRuns), else null.
+template <class Runs>
+inline Runs* runs_of(const MeshEdges& edges, Runs* runs) {
+    return runs && runs->size() == edges.faces.items().size() ? runs : nullptr;
+}
+
+// The two MFs of manifold ME e run it in opposite directions (compatible), by RUNS.
+inline bool runs_opposite(const MeshEdges& edges, const EdgeRuns& runs, MeshEdgeId e) {
+    const std::uint32_t first = edges.faces.offsets()[e.value];
+    return runs[first] != runs[first + 1];
+}
+
 inline Point sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline Point cross(const Point& a, const Point& b) {
