@@ -56,7 +56,7 @@ include(src/remesh.cmake)
 include(src/outputs.cmake)
 include(bench/bench.cmake)
 
-add_executable(meshbrep_cli src/cli/main.cpp src/cli/memory.cpp src/cli/info.cpp src/cli/extract.cpp src/cli/remesh.cpp)
+add_executable(meshbrep_cli src/cli/main.cpp src/cli/memory.cpp src/cli/signals.cpp src/cli/info.cpp src/cli/extract.cpp src/cli/remesh.cpp)
 set_target_properties(meshbrep_cli PROPERTIES OUTPUT_NAME meshbrep)
 target_include_directories(meshbrep_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meshbrep_cli PRIVATE meshbrep meshbrep_build_flags CLI11::CLI11 nlohmann_json::nlohmann_json)

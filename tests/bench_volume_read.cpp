@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
     std::size_t bytes = 0, cells = 0;
     for (int r = 0; r < repeats; ++r) {
         double w0 = wall_now(), c0 = cpu_now();
-        std::string data = io::load_file(path);
+        const io::FileBytes loaded = io::load_file(path);
+        const std::string_view data = loaded.view();
         double w1 = wall_now(), c1 = cpu_now();
         MeshInput in = reader(path, data, {});
         double w2 = wall_now(), c2 = cpu_now();

@@ -18,6 +18,10 @@ struct ReadOptions {
     // Threads for parsing big ASCII tables (0: every hardware thread); the result is the same for
     // any count. Used by the MSH reader's ASCII tables (2.2 nodes and elements, 4.1 node and cell blocks).
     unsigned threads = 0;
+    // Map large uncompressed files (read-only, private) instead of copying them into memory:
+    // faster and no fresh memory for the bytes. A file truncated by another program while it is
+    // read then raises SIGBUS (the CLI reports it as an error naming the file); false reads a copy.
+    bool map_files = true;
 };
 
 // What a reader saw, for `meshbrep info` and for reporting anything that was dropped.

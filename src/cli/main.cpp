@@ -7,10 +7,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/memory.hpp"
+#include "cli/signals.hpp"
 #include "meshbrep/errors.hpp"
 
 int main(int argc, char** argv) {
     meshbrep::cli::configure_heap();
+    meshbrep::cli::install_mapped_file_guard();
     CLI::App app{"meshbrep: boundary representation (BRep) of meshes after Krysl & Ortiz, handed to TetGen "
                  "for remeshing"};
     app.require_subcommand(1);

@@ -128,7 +128,8 @@ const std::vector<std::string>& format_names() {
 
 MeshInput read_mesh(const std::string& path, const ReadOptions& options) {
     auto t0 = std::chrono::steady_clock::now();
-    std::string data = io::load_file(path);
+    const io::FileBytes bytes = io::load_file(path, options.map_files);
+    const std::string_view data = bytes.view();
     std::string name = options.format;
     if (name.empty()) name = format_from_extension(io::extension_of(path), data);
     if (name.empty()) name = format_from_content(data);

@@ -51,21 +51,24 @@ Tag tag_from_real(Scanner& sc, double v, const char* what) {
 
 }  // namespace
 
-MeshInput read_tetgen(const std::string& file, std::string_view data, const ReadOptions&) {
+MeshInput read_tetgen(const std::string& file, std::string_view data, const ReadOptions& options) {
     std::string base = tetgen_base(file);
     std::string ext = extension_of(file);
     std::string node_path = ext == "node" ? file : sibling(base, "node");
     if (node_path.empty()) throw IoError(file, 0, "TetGen mesh needs its .node file (" + base + ".node not found)");
     std::string ele_path = ext == "ele" ? file : sibling(base, "ele");
     std::string face_path = ext == "face" ? file : sibling(base, "face");
-    auto load = [&](const std::string& p) { return p == file ? std::string(data) : load_file(p); };
+    // the file given is DATA; its siblings are loaded here (the bytes live for the block reading them)
+    auto load = [&](const std::string& p) { return p == file ? FileBytes() : load_file(p, options.map_files); };
+    auto text_of = [&](const std::string& p, const FileBytes& bytes) { return p == file ? data : bytes.view(); };
 
     VolumeBuilder b;
     std::vector<std::string> notes;
     std::int64_t first = 0;
     std::uint64_t n = 0;
     {
-        std::string text = load(node_path);
+        const FileBytes bytes = load(node_path);
+        const std::string_view text = text_of(node_path, bytes);
         Scanner sc(node_path, text);
         sc.set_comment('#');
         if (sc.at_end()) sc.fail("empty .node file");
@@ -102,7 +105,8 @@ MeshInput read_tetgen(const std::string& file, std::string_view data, const Read
     };
     std::uint32_t nodes[10];
     if (!ele_path.empty()) {
-        std::string text = load(ele_path);
+        const FileBytes bytes = load(ele_path);
+        const std::string_view text = text_of(ele_path, bytes);
         Scanner sc(ele_path, text);
         sc.set_comment('#');
         if (sc.at_end()) sc.fail("empty .ele file");
@@ -133,7 +137,8 @@ MeshInput read_tetgen(const std::string& file, std::string_view data, const Read
         notes.push_back("no .ele file: points" + std::string(face_path.empty() ? " only" : " and faces only"));
     }
     if (!face_path.empty()) {
-        std::string text = load(face_path);
+        const FileBytes bytes = load(face_path);
+        const std::string_view text = text_of(face_path, bytes);
         Scanner sc(face_path, text);
         sc.set_comment('#');
         if (sc.at_end()) sc.fail("empty .face file");
