@@ -14,29 +14,31 @@
 namespace meshbrep {
 namespace {
 
-// One MF of a shell and whether the shell's use runs it reversed.
-struct ShellTriangle {
-    MeshFaceId mf;
-    bool reversed;
-};
-
-// The MFs of the shell, each once, with the orientation its use gives it (a reversed use flips it).
-// A TF used twice (a sheet) contributes its MFs once, in the orientation of its first use.
-std::vector<ShellTriangle> shell_triangles(const Brep& brep, ShellId shell, bool& closed) {
+// The TFs of the shell, each once, in TF order, with the orientation of its first use (a reversed
+// use flips its MFs); CLOSED is false when a TF is used twice (a sheet). The shell's MFs are those
+// of these TFs, read from face_mesh_faces as they are visited (no per-MF copy).
+std::vector<FaceUse> shell_faces(const Brep& brep, ShellId shell, bool& closed) {
     auto uses = brep.shell_uses[shell];
     std::vector<FaceUse> sorted(uses.begin(), uses.end());
     std::stable_sort(sorted.begin(), sorted.end(),
                      [](const FaceUse& a, const FaceUse& b) { return a.face < b.face; });
     closed = true;
-    std::vector<ShellTriangle> tris;
+    std::size_t n = 0;
     for (std::size_t i = 0; i < sorted.size(); ++i) {
         if (i > 0 && sorted[i].face == sorted[i - 1].face) {
             closed = false;
             continue;
         }
-        for (MeshFaceId mf : brep.face_mesh_faces[sorted[i].face]) tris.push_back({mf, sorted[i].reversed});
+        sorted[n++] = sorted[i];
     }
-    return tris;
+    sorted.resize(n);
+    return sorted;
+}
+
+std::size_t mesh_face_count(const Brep& brep, const std::vector<FaceUse>& faces) {
+    std::size_t n = 0;
+    for (const FaceUse& u : faces) n += brep.face_mesh_faces.row_size(u.face);
+    return n;
 }
 
 // Per mesh edge and mesh vertex, what the shell being checked has seen of it; a stamp tells whether
@@ -71,8 +73,8 @@ struct Scratch {
 
 ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Scratch& s) {
     ShellCheck check;
-    const auto tris = shell_triangles(brep, shell, check.closed);
-    const auto nt = static_cast<std::uint32_t>(tris.size());
+    const auto faces = shell_faces(brep, shell, check.closed);
+    const auto nt = static_cast<std::uint32_t>(mesh_face_count(brep, faces));
     check.mesh_faces = nt;
     if (nt == 0) return check;
     const std::uint32_t stamp = s.next_stamp();
@@ -80,24 +82,28 @@ ShellCheck check_one(const Brep& brep, const MeshEdges& edges, ShellId shell, Sc
     UnionFind triangles(nt);
     std::uint32_t nverts = 0;
     s.touched.clear();
-    for (std::uint32_t t = 0; t < nt; ++t) {
-        const auto& corners = brep.mesh.triangles[tris[t].mf];
-        const auto& sides = edges.face_edges[tris[t].mf];
-        for (int k = 0; k < 3; ++k) {
-            Scratch::Vertex& v = s.vertex[corners[k].value];
-            if (v.stamp != stamp) v = {stamp, nverts++};
-            // side k runs corner k -> k+1; a reversed use runs it the other way
-            const bool forward = (corners[k] < corners[(k + 1) % 3]) != tris[t].reversed;
-            Scratch::Edge& e = s.edge[sides[k].value];
-            if (e.key >> 4 != stamp) {
-                e = {stamp << 4 | 1u << 2 | std::uint32_t(forward), t};
-                s.touched.push_back(sides[k]);
-            } else {
-                const std::uint32_t uses = (e.key >> 2) & 3u;
-                if (uses == 1) e.key |= std::uint32_t(forward) << 1;
-                if (uses < 3) e.key += 1u << 2;
-                triangles.unite(e.first, t);
+    std::uint32_t t = 0;  // the MF's local index in the shell
+    for (const FaceUse& use : faces) {
+        for (const MeshFaceId mf : brep.face_mesh_faces[use.face]) {
+            const auto& corners = brep.mesh.triangles[mf];
+            const auto& sides = edges.face_edges[mf];
+            for (int k = 0; k < 3; ++k) {
+                Scratch::Vertex& v = s.vertex[corners[k].value];
+                if (v.stamp != stamp) v = {stamp, nverts++};
+                // side k runs corner k -> k+1; a reversed use runs it the other way
+                const bool forward = (corners[k] < corners[(k + 1) % 3]) != use.reversed;
+                Scratch::Edge& e = s.edge[sides[k].value];
+                if (e.key >> 4 != stamp) {
+                    e = {stamp << 4 | 1u << 2 | std::uint32_t(forward), t};
+                    s.touched.push_back(sides[k]);
+                } else {
+                    const std::uint32_t uses = (e.key >> 2) & 3u;
+                    if (uses == 1) e.key |= std::uint32_t(forward) << 1;
+                    if (uses < 3) e.key += 1u << 2;
+                    triangles.unite(e.first, t);
+                }
             }
+            ++t;
         }
     }
     check.mesh_vertices = nverts;
@@ -162,35 +168,37 @@ void check_shells(Brep& brep) {
 
 double shell_volume(const Brep& brep, ShellId shell) {
     bool closed = true;
-    auto tris = shell_triangles(brep, shell, closed);
-    if (tris.empty()) return 0.0;
-    // A sheet used twice encloses nothing: its two uses cancel, so it is left out.
+    auto faces = shell_faces(brep, shell, closed);
+    // A sheet used twice encloses nothing: its two uses cancel, so it is left out (the others are
+    // summed in the order of the uses).
     if (!closed) {
         auto uses = brep.shell_uses[shell];
-        std::vector<FaceId> faces;
-        for (const auto& u : uses) faces.push_back(u.face);
-        std::sort(faces.begin(), faces.end());
-        tris.clear();
-        for (const auto& u : uses) {
-            auto range = std::equal_range(faces.begin(), faces.end(), u.face);
-            if (range.second - range.first > 1) continue;
-            for (MeshFaceId mf : brep.face_mesh_faces[u.face]) tris.push_back({mf, u.reversed});
+        std::vector<FaceId> used(uses.size());
+        for (std::size_t i = 0; i < uses.size(); ++i) used[i] = uses[i].face;
+        std::sort(used.begin(), used.end());
+        faces.clear();
+        for (const FaceUse& u : uses) {
+            const auto range = std::equal_range(used.begin(), used.end(), u.face);
+            if (range.second - range.first == 1) faces.push_back(u);
         }
-        if (tris.empty()) return 0.0;
     }
+    const auto first = std::find_if(faces.begin(), faces.end(), [&](const FaceUse& u) { return brep.face_mesh_faces.row_size(u.face) > 0; });
+    if (first == faces.end()) return 0.0;
     // Tets from a point of the shell (not the origin) keep the terms small: less cancellation.
-    const Point& o = brep.mesh.points[brep.mesh.triangles[tris[0].mf][0]];
+    const Point o = brep.mesh.points[brep.mesh.triangles[brep.face_mesh_faces[first->face][0]][0]];
     double six = 0.0;
-    for (const ShellTriangle& st : tris) {
-        auto t = brep.mesh.triangles[st.mf];
-        if (st.reversed) std::swap(t[1], t[2]);
-        const Point& a = brep.mesh.points[t[0]];
-        const Point& b = brep.mesh.points[t[1]];
-        const Point& c = brep.mesh.points[t[2]];
-        double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
-        double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
-        double cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
-        six += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+    for (const FaceUse& use : faces) {
+        for (const MeshFaceId mf : brep.face_mesh_faces[use.face]) {
+            auto t = brep.mesh.triangles[mf];
+            if (use.reversed) std::swap(t[1], t[2]);
+            const Point& a = brep.mesh.points[t[0]];
+            const Point& b = brep.mesh.points[t[1]];
+            const Point& c = brep.mesh.points[t[2]];
+            double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
+            double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
+            double cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
+            six += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+        }
     }
     return six / 6.0;
 }

@@ -70,7 +70,9 @@ bool shell_table_sizes(const Brep& b, Problems& bad) {
 // MF): every listed MF has a side on its ME with the ME's ends, no ME lists an MF twice, and the
 // MEs list as many MFs as there are sides. Each listed (ME, MF) is then the side of that MF on that
 // ME, distinct listings are distinct sides, and as many as the sides: every side is listed.
-bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E) {
+// On the way, OPPOSITE[e] (ne entries) = 1 when ME e lists two MFs and they run it in opposite
+// directions (compatibly_oriented, from the same corners): only meaningful when true is returned.
+bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E, std::vector<std::uint8_t>& opposite) {
     const std::size_t nf = mesh.num_triangles(), ne = E.size();
     for (std::uint32_t f = 0; f < nf; ++f)
         for (const MeshEdgeId e : E.face_edges[MeshFaceId(f)])
@@ -81,6 +83,7 @@ bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E) {
         const auto& ends = E.ends[e];
         const auto fs = E.faces[e];
         listed += fs.size();
+        unsigned forward = 0;  // bit j: listed MF j runs the ME from ends[0]
         for (std::size_t j = 0; j < fs.size(); ++j) {
             const MeshFaceId f = fs[j];
             if (f.value >= nf || (j > 0 && !(fs[j - 1] < f))) return false;
@@ -89,8 +92,10 @@ bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E) {
             if (k < 0) return false;
             const auto& t = mesh.triangles[f];
             const MeshVertexId a = t[k], c = t[(k + 1) % 3];
-            if (!((ends[0] == a && ends[1] == c) || (ends[0] == c && ends[1] == a))) return false;
+            if (ends[0] == a && ends[1] == c) forward |= j < 2 ? 1u << j : 0u;
+            else if (!(ends[0] == c && ends[1] == a)) return false;
         }
+        opposite[i] = fs.size() == 2 && (forward == 1u || forward == 2u);
     }
     return listed == 3 * nf;
 }
@@ -122,7 +127,9 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
 
     // Mesh edges against the triangles: when the check in ME order finds them agreeing, the loop
     // over the MFs' sides would find nothing; only otherwise does it run, to name the problems.
-    if (!mesh_edges_agree(mesh, E)) {
+    std::vector<std::uint8_t> opposite(ne, 0);
+    const bool agree = mesh_edges_agree(mesh, E, opposite);
+    if (!agree) {
         for (std::uint32_t f = 0; f < nf; ++f) {
             const auto& t = mesh.triangles[MeshFaceId(f)];
             for (int k = 0; k < 3; ++k) {
@@ -175,7 +182,7 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
         const MeshEdgeId e(i);
         const auto fs = E.faces[e];
         const bool inner = fs.size() == 2 && b.mesh_face_face[fs[0]] == b.mesh_face_face[fs[1]] &&
-                           compatibly_oriented(mesh, E, e, fs[0], fs[1]);
+                           (agree ? opposite[i] != 0 : compatibly_oriented(mesh, E, e, fs[0], fs[1]));
         if (!bounding[i]) {
             if (!inner) bad.add("faces", "ME " + s(i) + " separates MFs of different TFs (or incompatible ones) but bounds no TF");
             continue;
