@@ -2,6 +2,7 @@
 // a crease, same region pair and surface tag); every other ME bounds the TFs it touches. O(#MF + #ME).
 #include "meshbrep/faces.hpp"
 
+#include <array>
 #include <cmath>
 #include <algorithm>
 #include <limits>
@@ -19,38 +20,87 @@ namespace {
 
 constexpr std::size_t kMinChunk = 1 << 15;  // MFs or MEs per thread at least: below, one thread
 
-// Unit normal of every MF. A degenerate MF (area ~ 0 relative to its longest side squared) has no
-// plane of its own: it borrows the normal of the MF across its longest side (of equally long ones,
-// the one whose plane its own tiny normal is closest to), so that a sliver on a
-// crease joins one side instead of gluing both sides together; if that fails its normal is zero
-// and its MEs are never creases.
-std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threads) {
+// MF f's own unit normal and (in L2MAX, LONGEST) its longest side squared and which side that
+// is; LEN is the raw normal's length. The one place it is computed: the crease test's exact
+// fallback must get the same bits as the first pass.
+Point own_unit_normal(const SurfaceMesh& mesh, MeshFaceId f, double& len, double& l2max, std::uint8_t& longest) {
+    const auto& t = mesh.triangles[f];
+    l2max = 0;
+    longest = 0;
+    for (int k = 0; k < 3; ++k) {
+        const Point d = detail::sub(mesh.points[t[(k + 1) % 3]], mesh.points[t[k]]);
+        const double l2 = detail::dot(d, d);
+        if (l2 > l2max) l2max = l2, longest = static_cast<std::uint8_t>(k);
+    }
+    const Point n = detail::raw_normal(mesh, f);
+    len = detail::norm(n);
+    return {n[0] / len, n[1] / len, n[2] / len};
+}
+
+bool is_degenerate(double len, double l2max) { return !(len > 1e-12 * l2max) || !std::isfinite(len); }
+
+// The MFs' unit normals for the crease test. A degenerate MF (area ~ 0 relative to its longest
+// side squared) has no plane of its own: it borrows the normal of the MF across its longest side
+// (of equally long ones, the one whose plane its own tiny normal is closest to), so that a sliver
+// on a crease joins one side instead of gluing both sides together; if that fails its normal is
+// zero and its MEs are never creases.
+//
+// Kept rounded to float: the crease test reads two normals at random per ME (in ME order), and 12
+// bytes a normal instead of 24 keep twice as many of them in cache (faces stage of the 827k-triangle
+// part about 0.8x). A unit normal's components round by at most 2^-24 of themselves, so the dot
+// product of two rounded normals (in double: the products are exact) is within 2^-23 (1.2e-7) of
+// the exact one's; a test that close to the threshold is
+// decided again from exact() (the double normals, recomputed), so the decisions are those of
+// double normals, bit for bit.
+class Normals {
+public:
+    Normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threads);
+    const std::array<float, 3>& rounded(MeshFaceId f) const { return rounded_[f.value]; }
+    Point exact(MeshFaceId f) const;
+
+private:
+    struct Borrow {
+        std::uint32_t mf, from;
+        double sign;
+    };
+    const SurfaceMesh& mesh_;
+    std::vector<std::array<float, 3>> rounded_;
+    std::vector<std::uint8_t> degenerate_;
+    std::vector<Borrow> borrowed_;  // by mf, ascending: the degenerate MFs that borrow a normal
+};
+
+Point Normals::exact(MeshFaceId f) const {
+    if (!degenerate_[f.value]) {
+        double len, l2max;
+        std::uint8_t longest;
+        return own_unit_normal(mesh_, f, len, l2max, longest);
+    }
+    const auto it = std::lower_bound(borrowed_.begin(), borrowed_.end(), f.value,
+                                     [](const Borrow& b, std::uint32_t v) { return b.mf < v; });
+    if (it == borrowed_.end() || it->mf != f.value) return {0, 0, 0};
+    const Point n = exact(MeshFaceId(it->from));
+    return {it->sign * n[0], it->sign * n[1], it->sign * n[2]};
+}
+
+Normals::Normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threads) : mesh_(mesh) {
     const std::size_t nf = mesh.num_triangles();
-    std::vector<Point> normal(nf);
-    std::vector<std::uint8_t> degenerate(nf, 0);
+    rounded_.resize(nf);
+    degenerate_.assign(nf, 0);
     std::vector<std::uint8_t> longest(nf, 0);
     detail::for_chunks(threads, nf, kMinChunk, [&](unsigned, std::size_t begin, std::size_t end) {
         for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
-            const MeshFaceId f(i);
-            const auto& t = mesh.triangles[f];
-            double l2max = 0;
-            for (int k = 0; k < 3; ++k) {
-                const Point d = detail::sub(mesh.points[t[(k + 1) % 3]], mesh.points[t[k]]);
-                const double l2 = detail::dot(d, d);
-                if (l2 > l2max) l2max = l2, longest[i] = static_cast<std::uint8_t>(k);
-            }
-            const Point n = detail::raw_normal(mesh, f);
-            const double len = detail::norm(n);
-            if (!(len > 1e-12 * l2max) || !std::isfinite(len)) {
-                degenerate[i] = 1;
-                normal[i] = {0, 0, 0};
+            double len, l2max;
+            const Point n = own_unit_normal(mesh, MeshFaceId(i), len, l2max, longest[i]);
+            if (is_degenerate(len, l2max)) {
+                degenerate_[i] = 1;
+                rounded_[i] = {0, 0, 0};
             } else {
-                normal[i] = {n[0] / len, n[1] / len, n[2] / len};
+                rounded_[i] = {static_cast<float>(n[0]), static_cast<float>(n[1]), static_cast<float>(n[2])};
             }
         }
     });
     for (std::uint32_t i = 0; i < nf; ++i) {
-        if (!degenerate[i]) continue;
+        if (!degenerate_[i]) continue;
         const MeshFaceId f(i);
         // Sides as long as the longest to rounding (a sliver's two long sides often are) are all
         // candidates; of these the one whose neighbour's plane is closest to the sliver's own (tiny
@@ -72,17 +122,18 @@ std::vector<Point> unit_normals(const SurfaceMesh& mesh, const MeshEdges& edges,
             const MeshEdgeId e = edges.face_edges[f][k];
             if (edges.face_count(e) != 2) continue;
             const MeshFaceId o = detail::across(edges, e, f);
-            if (degenerate[o.value]) continue;
-            const double score = own_len > 0 ? std::abs(detail::dot(own, normal[o.value])) / own_len : 0.0;
+            if (degenerate_[o.value]) continue;
+            const double score = own_len > 0 ? std::abs(detail::dot(own, exact(o))) / own_len : 0.0;
             if (score > best_score) best = k, best_score = score;
         }
         if (best < 0) continue;
         const MeshEdgeId e = edges.face_edges[f][best];
         const MeshFaceId o = detail::across(edges, e, f);
-        const double s = compatibly_oriented(mesh, edges, e, f, o) ? 1.0 : -1.0;
-        normal[i] = {s * normal[o.value][0], s * normal[o.value][1], s * normal[o.value][2]};
+        const double sign = compatibly_oriented(mesh, edges, e, f, o) ? 1.0 : -1.0;
+        borrowed_.push_back({i, o.value, sign});
+        const Point n = exact(f);
+        rounded_[i] = {static_cast<float>(n[0]), static_cast<float>(n[1]), static_cast<float>(n[2])};
     }
-    return normal;
 }
 
 }  // namespace
@@ -94,8 +145,9 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeRuns* runs) {
     runs = detail::runs_of(edges, runs);
 
     // Which MEs join their two MFs into one TF.
-    const std::vector<Point> normal = unit_normals(mesh, edges, options.threads);
+    const Normals normals(mesh, edges, options.threads);
     const double cos_crease = std::cos(options.crease_deg * std::numbers::pi / 180.0);
+    constexpr double kRoundedDotError = 1e-6;  // the rounded normals' dot error is below 1.2e-7
     std::vector<std::uint8_t> joins(ne, 0);
     detail::for_chunks(options.threads, ne, kMinChunk, [&](unsigned, std::size_t begin, std::size_t end) {
         for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
@@ -105,10 +157,17 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeRuns* runs) {
             if (!(runs ? detail::runs_opposite(edges, *runs, e) : compatibly_oriented(mesh, edges, e, a, b))) continue;
             if (mesh.has_sides() && !(mesh.sides[a] == mesh.sides[b])) continue;
             if (mesh.has_surface_tags() && mesh.surface_tag[a] != mesh.surface_tag[b]) continue;
-            const Point& na = normal[a.value];
-            const Point& nb = normal[b.value];
-            const bool zero = detail::dot(na, na) == 0 || detail::dot(nb, nb) == 0;
-            if (!zero && detail::dot(na, nb) < cos_crease && options.crease_deg < 180.0) continue;  // crease
+            const auto& ra = normals.rounded(a);
+            const auto& rb = normals.rounded(b);
+            // a zero normal rounds to zero and a unit one never does
+            const bool zero = (ra[0] == 0 && ra[1] == 0 && ra[2] == 0) || (rb[0] == 0 && rb[1] == 0 && rb[2] == 0);
+            if (!zero && options.crease_deg < 180.0) {
+                const double d = double(ra[0]) * rb[0] + double(ra[1]) * rb[1] + double(ra[2]) * rb[2];
+                const bool crease = d < cos_crease - kRoundedDotError   ? true
+                                    : d > cos_crease + kRoundedDotError ? false
+                                                                        : detail::dot(normals.exact(a), normals.exact(b)) < cos_crease;
+                if (crease) continue;
+            }
             joins[i] = 1;
         }
     });

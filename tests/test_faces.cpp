@@ -1,6 +1,9 @@
 // MAKE_TF (§4): creases, region/tag changes, non-manifold and sheet edges, input-order independence.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <numbers>
+
 #include "meshbrep/extract.hpp"
 #include "meshbrep/faces.hpp"
 #include "meshbrep/mesh_edges.hpp"
@@ -161,4 +164,44 @@ TEST_CASE("faces: degenerate triangles neither glue creases nor split faces", "[
     REQUIRE(r.verify.ok());
     CHECK(summary(r.brep).tf == 2);  // A (with the sliver) and B
     CHECK(r.brep.mesh_face_face[MeshFaceId(2)] == r.brep.mesh_face_face[MeshFaceId(0)]);
+}
+
+TEST_CASE("faces: a dihedral a hair from the crease angle is decided as with double normals", "[faces]") {
+    // Two triangles hinged on the x axis, the second turned by PHI. The crease test reads normals
+    // rounded to float and decides again from the double ones when too close to call: with the
+    // crease angle set 1e-7 .. 1e-3 degrees either side of the hinge's, the TF count must follow
+    // the definition (dot of the double unit normals below cos(crease)), computed here.
+    for (const double phi : {0.3, 0.5235987755982988, 0.7, 1.1, 1.9, 2.6}) {
+        SurfaceMesh m;
+        for (const Point& p : {Point{0, 0, 0}, Point{1, 0, 0}, Point{0.37, 1.13, 0}, Point{0.61, -1.07 * std::cos(phi), -1.07 * std::sin(phi)}})
+            m.points.push_back(p);
+        m.triangles.push_back({MeshVertexId(0), MeshVertexId(1), MeshVertexId(2)});
+        m.triangles.push_back({MeshVertexId(1), MeshVertexId(0), MeshVertexId(3)});
+        auto unit = [&](int f) {
+            const auto& t = m.triangles[MeshFaceId(f)];
+            const Point a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]];
+            const Point u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const Point n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            return Point{n[0] / len, n[1] / len, n[2] / len};
+        };
+        const Point na = unit(0), nb = unit(1);
+        const double d = na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2];
+        const double hinge_deg = std::acos(d) * 180.0 / std::numbers::pi;
+        int splits = 0, joins = 0;
+        for (const double delta : {-1e-3, -1e-5, -1e-6, -1e-7, 1e-7, 1e-6, 1e-5, 1e-3}) {
+            const double crease = hinge_deg + delta;
+            const bool expect_crease = d < std::cos(crease * std::numbers::pi / 180.0);
+            Brep b;
+            b.mesh = m;
+            b.mesh_edges = build_mesh_edges(b.mesh);
+            orient_triangulation(b.mesh, b.mesh_edges);
+            make_faces(b, {.crease_deg = crease});
+            INFO("phi " << phi << " delta " << delta);
+            CHECK(b.face_mesh_faces.size() == (expect_crease ? 2u : 1u));
+            (expect_crease ? splits : joins) += 1;
+        }
+        CHECK(splits >= 3);  // both decisions are exercised at each hinge
+        CHECK(joins >= 3);
+    }
 }
