@@ -85,17 +85,28 @@ void check_on_faces(const Brep& brep, Conservation& c, VerifyReport& report) {
 
 }  // namespace
 
+PolygonSizes::PolygonSizes(const PolygonSoup& soup) : count_(soup.polygons.size()) {
+    bool triangles = soup.polygons.items().size() == 3 * count_;
+    for (std::uint32_t p = 0; p < count_ && triangles; ++p) triangles = soup.polygons.row_size(PolygonId(p)) == 3;
+    if (triangles) return;
+    corners_.resize(count_);
+    for (std::uint32_t p = 0; p < count_; ++p) corners_[p] = static_cast<std::uint32_t>(soup.polygons.row_size(PolygonId(p)));
+}
+
 Conservation check_conservation(const PolygonSoup& soup, const SoupReport& r,
+                                const IdVector<MeshFaceId, PolygonId>& triangle_polygon, const Brep& brep,
+                                VerifyReport& report) {
+    return check_conservation(PolygonSizes(soup), r, triangle_polygon, brep, report);
+}
+
+Conservation check_conservation(const PolygonSizes& polygons, const SoupReport& r,
                                 const IdVector<MeshFaceId, PolygonId>& triangle_polygon, const Brep& brep,
                                 VerifyReport& report) {
     Conservation c;
     c.input = Conservation::Input::soup;
-    // n - 2 triangles per n-gon, counted here from the soup itself; fewer than 3 corners: one
-    // degenerate triangle.
-    auto candidates = [&](std::uint32_t p) {
-        return std::max<std::uint64_t>(soup.polygons.row_size(PolygonId(p)), 3) - 2;
-    };
-    for (std::uint32_t p = 0; p < soup.polygons.size(); ++p) c.input_triangles += candidates(p);
+    // n - 2 triangles per n-gon, counted here from the soup's own polygon sizes
+    const std::size_t npoly = polygons.size();
+    for (std::uint32_t p = 0; p < npoly; ++p) c.input_triangles += polygons.triangles(PolygonId(p));
     c.degenerate = r.degenerate_dropped;
     c.duplicate = r.duplicate_merged;
     check_on_faces(brep, c, report);
@@ -109,19 +120,21 @@ Conservation check_conservation(const PolygonSoup& soup, const SoupReport& r,
         problem(report, "polygon of " + s(nf) + " triangles known, the mesh has " + s(brep.mesh.num_triangles()));
         return c;
     }
-    std::vector<std::uint32_t> count(soup.polygons.size(), 0);
+    std::vector<std::uint32_t> count(npoly, 0);
     for (std::size_t i = 0; i < nf; ++i) {
         const PolygonId p = triangle_polygon[MeshFaceId(static_cast<std::uint32_t>(i))];
-        if (p.value >= soup.polygons.size()) {
+        if (p.value >= npoly) {
             problem(report, "MF " + s(i) + " comes from polygon " + s(p.value) + ", out of range");
             return c;
         }
         ++count[p.value];
     }
     std::uint64_t over = 0;
-    for (std::uint32_t p = 0; p < count.size(); ++p)
-        if (count[p] > candidates(p) && ++over <= 10)
-            problem(report, "polygon " + s(p) + " gave " + s(count[p]) + " MFs, more than its " + s(candidates(p)) + " triangles");
+    for (std::uint32_t p = 0; p < count.size(); ++p) {
+        const std::uint64_t most = polygons.triangles(PolygonId(p));
+        if (count[p] > most && ++over <= 10)
+            problem(report, "polygon " + s(p) + " gave " + s(count[p]) + " MFs, more than its " + s(most) + " triangles");
+    }
     if (over > 10) problem(report, s(over) + " polygons in all gave more MFs than their triangles");
     return c;
 }

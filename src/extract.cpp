@@ -163,9 +163,9 @@ ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& opt
 
 namespace {
 
-// The soup path; OWNED (SOUP itself, or null) has its points emptied once they are welded: the rest
-// of the pipeline needs only the polygons' sizes (conservation), and for a large STL the unwelded
-// corners are a third of the peak memory.
+// The soup path; OWNED (SOUP itself, or null) has its points emptied once they are welded, and its
+// polygon table and tags after the weld: the rest of the pipeline needs only the polygons' sizes
+// (conservation), and for a large STL the unwelded corners are a third of the peak memory.
 ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const ExtractOptions& given) {
     const ExtractOptions options = checked(given);
     ExtractResult result;
@@ -203,8 +203,15 @@ ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const Extra
                                "and were triangulated as a fan from their first corner: polygons " + ids +
                                (r.nonsimple_polygons > 10 ? ", ..." : ""));
     }
+    // The balance needs only the polygons' sizes: an owned soup's polygon table goes too (for an
+    // STL a tenth of the peak memory), before the stages that follow allocate their tables.
+    const PolygonSizes polygon_sizes(soup);
+    if (owned) {
+        owned->polygons = {};
+        owned->polygon_tag = {};
+    }
     result = run(std::move(welded.mesh), options, nullptr, nullptr, std::move(result));
-    conserve(result, [&] { return check_conservation(soup, r, welded.triangle_polygon, result.brep, result.verify); });
+    conserve(result, [&] { return check_conservation(polygon_sizes, r, welded.triangle_polygon, result.brep, result.verify); });
     result.triangle_polygon = std::move(welded.triangle_polygon);
     return result;
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "robust_support.hpp"
+#include "soup_builder.hpp"
 #include "test_volume_meshes.hpp"
 
 using namespace meshbrep;
@@ -49,6 +50,36 @@ TEST_CASE("a lost or invented triangle of a soup is a conservation problem", "[r
         check_conservation(soup, welded.report, welded.triangle_polygon, b, v);
         CHECK(has_problem(v, "the TFs hold 11 triangles, the mesh has 12"));
     }
+}
+
+TEST_CASE("the soup's balance from its polygon sizes alone, as extract_soup's rvalue overload keeps them", "[robust][conservation]") {
+    // a quad, a pentagon, a 2-gon (one degenerate triangle) and a triangle: 2 + 3 + 1 + 1 candidates
+    const PolygonSoup mixed = meshbrep::test::make_soup(
+        {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2, 1, 0}, {3, 0.5, 0}},
+        {{0, 1, 2, 3}, {1, 4, 6, 5, 2}, {0, 1}, {4, 6, 5}});
+    const PolygonSizes sizes(mixed);
+    REQUIRE(sizes.size() == 4);
+    CHECK(sizes.triangles(PolygonId(0)) == 2);
+    CHECK(sizes.triangles(PolygonId(1)) == 3);
+    CHECK(sizes.triangles(PolygonId(2)) == 1);
+    CHECK(sizes.triangles(PolygonId(3)) == 1);
+    const PolygonSoup box = meshbrep::test::soup_of(meshbrep::test::box(2, 2, 2));
+    const PolygonSizes triangles(box);
+    REQUIRE(triangles.size() == box.polygons.size());
+    for (std::uint32_t p = 0; p < triangles.size(); ++p) CHECK(triangles.triangles(PolygonId(p)) == 1);
+    // the rvalue overload frees the polygon table and balances as the const one
+    for (const PolygonSoup* soup : {&mixed, &box}) {
+        const ExtractResult kept = extract_soup(*soup);
+        PolygonSoup owned = *soup;
+        const ExtractResult freed = extract_soup(std::move(owned));
+        CHECK(owned.polygons.size() == 0);
+        CHECK(owned.points.size() == 0);
+        CHECK(freed.conservation.input_triangles == kept.conservation.input_triangles);
+        CHECK(freed.conservation.degenerate == kept.conservation.degenerate);
+        CHECK(freed.notes == kept.notes);
+        CHECK(freed.verify.problems == kept.verify.problems);
+    }
+    CHECK(extract_soup(mixed).conservation.input_triangles == 7);
 }
 
 TEST_CASE("a lost cell, face or volume of a volume mesh is a conservation problem", "[robust][conservation]") {

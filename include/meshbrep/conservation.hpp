@@ -5,6 +5,8 @@
 // region volumes add up to the volume of the cells. A failed balance is a verifier problem. O(n).
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,8 +35,28 @@ struct Conservation {
     double cells_volume = 0, regions_volume = 0, volume_tolerance = 0;
 };
 
+// What the soup's balance needs of its polygons: how many, and each one's corner count (n - 2
+// triangles per n-gon, fewer than 3 corners one degenerate triangle). Taken from the soup before
+// its polygon table is freed (extract_soup's rvalue overload); for a triangle soup (an STL) no
+// more than the count.
+class PolygonSizes {
+public:
+    explicit PolygonSizes(const PolygonSoup& soup);
+    std::size_t size() const { return count_; }
+    std::uint64_t triangles(PolygonId p) const {
+        return corners_.empty() ? 1 : std::max<std::uint64_t>(corners_[p.value], 3) - 2;
+    }
+
+private:
+    std::size_t count_ = 0;
+    std::vector<std::uint32_t> corners_;  // per polygon; empty when every polygon has 3
+};
+
 // Each fills the ledger and appends a "conservation: ..." problem to REPORT for every balance that
 // does not hold. TRIANGLE_POLYGON: the polygon of each MF (SoupResult).
+Conservation check_conservation(const PolygonSizes& polygons, const SoupReport& soup_report,
+                                const IdVector<MeshFaceId, PolygonId>& triangle_polygon, const Brep& brep,
+                                VerifyReport& report);
 Conservation check_conservation(const PolygonSoup& soup, const SoupReport& soup_report,
                                 const IdVector<MeshFaceId, PolygonId>& triangle_polygon, const Brep& brep,
                                 VerifyReport& report);

@@ -49,7 +49,8 @@ struct ExtractResult {
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options = {});
 // Polygon soup: weld, triangulate, drop degenerate/duplicate triangles, then the surface path.
 ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options = {});
-// The same, freeing the soup's points once they are welded (lower peak memory); its polygons stay.
+// The same, freeing the soup's points once they are welded and its polygons and polygon tags after
+// the weld (lower peak memory); its tag names stay.
 ExtractResult extract_soup(PolygonSoup&& soup, const ExtractOptions& options = {});
 // Volume path: boundary and interface faces, regions from the cell tags (§2, §7.1).
 ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& options = {});
