@@ -47,11 +47,11 @@ bool is_degenerate(double len, double l2max) { return !(len > 1e-12 * l2max) || 
 //
 // Kept rounded to float: the crease test reads two normals at random per ME (in ME order), and 12
 // bytes a normal instead of 24 keep twice as many of them in cache (faces stage of the 827k-triangle
-// part about 0.8x). A unit normal's components round by at most 2^-24 of themselves, so the dot
-// product of two rounded normals (in double: the products are exact) is within 2^-23 (1.2e-7) of
-// the exact one's; a test that close to the threshold is
-// decided again from exact() (the double normals, recomputed), so the decisions are those of
-// double normals, bit for bit.
+// part 0.067 -> 0.061 s). A unit normal's components round by at most 2^-24 of themselves, so the
+// dot product of two rounded normals (in double: the products are exact) is within 2^-23 (1.2e-7)
+// of the exact one's; a test that close to the threshold is decided again from exact() (the double
+// normals, recomputed by the same function), so the decisions are those of double normals, bit
+// for bit.
 class Normals {
 public:
     Normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threads);
