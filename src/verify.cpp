@@ -70,9 +70,11 @@ bool shell_table_sizes(const Brep& b, Problems& bad) {
 // MF): every listed MF has a side on its ME with the ME's ends, no ME lists an MF twice, and the
 // MEs list as many MFs as there are sides. Each listed (ME, MF) is then the side of that MF on that
 // ME, distinct listings are distinct sides, and as many as the sides: every side is listed.
-// On the way, OPPOSITE[e] (ne entries) = 1 when ME e lists two MFs and they run it in opposite
-// directions (compatibly_oriented, from the same corners): only meaningful when true is returned.
-bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E, std::vector<std::uint8_t>& opposite) {
+// On the way, INNER[e] (ne entries) = 1 when ME e joins two compatible MFs of one TF: it lists two
+// MFs, they run it in opposite directions (compatibly_oriented, from the same corners) and MFF
+// (mesh_face_face, nf entries) puts them on one TF; only meaningful when true is returned.
+bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E, const IdVector<MeshFaceId, FaceId>& mff,
+                      std::vector<std::uint8_t>& inner) {
     const std::size_t nf = mesh.num_triangles(), ne = E.size();
     for (std::uint32_t f = 0; f < nf; ++f)
         for (const MeshEdgeId e : E.face_edges[MeshFaceId(f)])
@@ -95,7 +97,7 @@ bool mesh_edges_agree(const SurfaceMesh& mesh, const MeshEdges& E, std::vector<s
             if (ends[0] == a && ends[1] == c) forward |= j < 2 ? 1u << j : 0u;
             else if (!(ends[0] == c && ends[1] == a)) return false;
         }
-        opposite[i] = fs.size() == 2 && (forward == 1u || forward == 2u);
+        inner[i] = fs.size() == 2 && (forward == 1u || forward == 2u) && mff[fs[0]] == mff[fs[1]];
     }
     return listed == 3 * nf;
 }
@@ -127,8 +129,8 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
 
     // Mesh edges against the triangles: when the check in ME order finds them agreeing, the loop
     // over the MFs' sides would find nothing; only otherwise does it run, to name the problems.
-    std::vector<std::uint8_t> opposite(ne, 0);
-    const bool agree = mesh_edges_agree(mesh, E, opposite);
+    std::vector<std::uint8_t> inner_edge(ne, 0);
+    const bool agree = mesh_edges_agree(mesh, E, b.mesh_face_face, inner_edge);
     if (!agree) {
         for (std::uint32_t f = 0; f < nf; ++f) {
             const auto& t = mesh.triangles[MeshFaceId(f)];
@@ -181,8 +183,9 @@ bool check_complex(const Brep& b, Problems& bad, bool with_shell_sizes) {
     for (std::uint32_t i = 0; i < ne; ++i) {
         const MeshEdgeId e(i);
         const auto fs = E.faces[e];
-        const bool inner = fs.size() == 2 && b.mesh_face_face[fs[0]] == b.mesh_face_face[fs[1]] &&
-                           (agree ? opposite[i] != 0 : compatibly_oriented(mesh, E, e, fs[0], fs[1]));
+        const bool inner = agree ? inner_edge[i] != 0
+                                 : fs.size() == 2 && b.mesh_face_face[fs[0]] == b.mesh_face_face[fs[1]] &&
+                                       compatibly_oriented(mesh, E, e, fs[0], fs[1]);
         if (!bounding[i]) {
             if (!inner) bad.add("faces", "ME " + s(i) + " separates MFs of different TFs (or incompatible ones) but bounds no TF");
             continue;
