@@ -131,8 +131,10 @@ MeshData from_soup(const PolygonSoup& s) {
     return d;
 }
 
+// Python reads a copy of the file, never a mapping (ReadOptions::map_files): a file that another
+// program truncates while it is mapped raises SIGBUS, which would end the interpreter.
 MeshData read_py(const std::string& path, const std::string& format, const std::string& region_array) {
-    MeshInput in = read_mesh(path, {.format = format, .region_array = region_array});
+    MeshInput in = read_mesh(path, {.format = format, .region_array = region_array, .map_files = false});
     MeshData d = in.is_volume() ? from_volume(std::get<VolumeMesh>(in.mesh)) : from_soup(std::get<PolygonSoup>(in.mesh));
     d.format = in.report.format;
     d.notes = in.report.notes;
@@ -176,7 +178,7 @@ struct Input {
 
 Input mesh_from(py::handle obj, const std::string& key) {
     if (py::isinstance<py::str>(obj)) {
-        MeshInput in = read_mesh(obj.cast<std::string>());
+        MeshInput in = read_mesh(obj.cast<std::string>(), {.map_files = false});  // a copy, as read_py
         if (in.is_volume()) return {std::move(std::get<VolumeMesh>(in.mesh))};
         return {std::move(std::get<PolygonSoup>(in.mesh))};
     }
