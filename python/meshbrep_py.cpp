@@ -178,7 +178,9 @@ struct Input {
 
 Input mesh_from(py::handle obj, const std::string& key) {
     if (py::isinstance<py::str>(obj)) {
-        MeshInput in = read_mesh(obj.cast<std::string>(), {.map_files = false});  // a copy, as read_py
+        ReadOptions copy;  // a copy of the file, as read_py
+        copy.map_files = false;
+        MeshInput in = read_mesh(obj.cast<std::string>(), copy);
         if (in.is_volume()) return {std::move(std::get<VolumeMesh>(in.mesh))};
         return {std::move(std::get<PolygonSoup>(in.mesh))};
     }
