@@ -83,6 +83,35 @@ TEST_CASE("load_file inflates a large gzip file from its mapping") {
     std::filesystem::remove(p);
 }
 
+TEST_CASE("load_file reads a pipe to its end (no size to ask), gzip too") {
+    const std::string raw = pseudo_random_bytes(2 * meshbrep::io::kMapMinBytes + 4321);  // several blocks
+    for (const bool gzip : {false, true}) {
+        const std::string fifo = temp_path(gzip ? "fifo.gz" : "fifo");
+        REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+        const pid_t writer = ::fork();
+        REQUIRE(writer >= 0);
+        if (writer == 0) {  // the other end: the bytes, gzip-compressed or not
+            if (gzip) {
+                gzFile gz = gzopen(fifo.c_str(), "wb");
+                const bool ok = gz && gzwrite(gz, raw.data(), static_cast<unsigned>(raw.size())) == static_cast<int>(raw.size());
+                ::_exit(gz && gzclose(gz) == Z_OK && ok ? 0 : 1);
+            }
+            std::ofstream out(fifo, std::ios::binary);
+            out.write(raw.data(), static_cast<std::streamsize>(raw.size()));
+            out.close();
+            ::_exit(out ? 0 : 1);
+        }
+        const FileBytes b = load_file(fifo);
+        int status = 0;
+        REQUIRE(::waitpid(writer, &status, 0) == writer);
+        std::filesystem::remove(fifo);
+        CHECK(WIFEXITED(status));
+        CHECK_FALSE(b.mapped());
+        CHECK(b.size() == raw.size());
+        CHECK(b.view() == raw);
+    }
+}
+
 TEST_CASE("load_file errors name the file") {
     const std::string missing = temp_path("missing");
     CHECK_THROWS_WITH(load_file(missing), Catch::Contains(missing) && Catch::Contains("no such file"));

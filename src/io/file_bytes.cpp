@@ -139,6 +139,20 @@ FileBytes load_file(const std::string& path, bool map, std::size_t max_bytes) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path, 0, "cannot open for reading");
     std::string data;
+    if (!std::filesystem::is_regular_file(status)) {
+        // a pipe, FIFO or device (`<(zcat mesh.msh.gz)`): no size to ask, read to its end
+        constexpr std::size_t kBlock = std::size_t(1) << 20;
+        while (in) {
+            const std::size_t at = data.size();
+            if (at >= max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
+            data.resize(at + std::min(kBlock, max_bytes - at));
+            in.read(data.data() + at, static_cast<std::streamsize>(data.size() - at));
+            data.resize(at + static_cast<std::size_t>(in.gcount()));
+        }
+        if (in.bad()) throw IoError(path, 0, "read error");
+        if (is_gzip(data)) return FileBytes(inflate_gzip(path, data, max_bytes));
+        return FileBytes(std::move(data));
+    }
     in.seekg(0, std::ios::end);
     auto size = in.tellg();
     if (size < 0) throw IoError(path, 0, "cannot determine the file size");
