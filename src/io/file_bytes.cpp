@@ -9,10 +9,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "io/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
@@ -86,22 +86,29 @@ struct Fd {
     }
 };
 
+// FD's bytes to its end into a string: a regular file's SIZE_HINT bytes in one read, past them (or
+// for a pipe, which has no size to ask) a block at a time; more than MAX_BYTES is an error.
+std::string read_all(const std::string& path, int fd, std::size_t size_hint, std::size_t max_bytes) {
+    constexpr std::size_t kBlock = std::size_t(1) << 20;
+    std::string data;
+    reserve_huge(data, size_hint);
+    while (true) {
+        const std::size_t at = data.size();
+        const std::size_t want = at < size_hint ? size_hint - at : kBlock;
+        data.resize(at + (at < max_bytes ? std::min(want, max_bytes - at) : 1));  // at the limit, one byte tells
+        const ssize_t got = ::read(fd, data.data() + at, data.size() - at);
+        if (got < 0 && errno != EINTR) throw IoError(path, 0, std::string("read error (") + std::strerror(errno) + ")");
+        data.resize(at + static_cast<std::size_t>(std::max<ssize_t>(got, 0)));
+        if (got == 0) return data;
+        if (data.size() > max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
+    }
+}
+
 }  // namespace
 
 FileBytes::~FileBytes() {
     if (!map_) return;
     ::munmap(map_, map_len_);
-}
-
-void FileBytes::swap(FileBytes& o) noexcept {
-    // a string's view moves with it only when the string owns the bytes (small strings live inside it)
-    const bool mine = !map_ && view_.data() == bytes_.data(), theirs = !o.map_ && o.view_.data() == o.bytes_.data();
-    std::swap(bytes_, o.bytes_);
-    std::swap(map_, o.map_);
-    std::swap(map_len_, o.map_len_);
-    std::swap(view_, o.view_);
-    if (mine) o.view_ = o.bytes_;
-    if (theirs) view_ = bytes_;
 }
 
 bool FileBytes::map(int fd, std::size_t size) {
@@ -111,7 +118,6 @@ bool FileBytes::map(int fd, std::size_t size) {
     *this = FileBytes();
     map_ = p;
     map_len_ = size;
-    view_ = std::string_view(static_cast<const char*>(p), size);
     return true;
 }
 
@@ -120,49 +126,22 @@ FileBytes load_file(const std::string& path, bool map, std::size_t max_bytes) {
     auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) throw IoError(path, 0, "no such file");
     if (std::filesystem::is_directory(status)) throw IoError(path, 0, "is a directory, not a mesh file");
-    if (map && std::filesystem::is_regular_file(status)) {
-        Fd fd{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-        if (fd.fd < 0) throw IoError(path, 0, std::string("cannot open for reading (") + std::strerror(errno) + ")");
-        struct stat st {};
-        if (::fstat(fd.fd, &st) != 0) throw IoError(path, 0, "cannot determine the file size");
-        const auto size = static_cast<std::uint64_t>(st.st_size);
-        if (size > max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
-        if (S_ISREG(st.st_mode) && size >= kMapMinBytes) {
-            FileBytes bytes;
-            publish_mapped_path(path);  // first: the mapping's first read may already need it
-            if (bytes.map(fd.fd, static_cast<std::size_t>(size))) {
-                if (is_gzip(bytes.view())) return FileBytes(inflate_gzip(path, bytes.view(), max_bytes));
-                return bytes;
-            }
-        }
+    Fd fd{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (fd.fd < 0) throw IoError(path, 0, std::string("cannot open for reading (") + std::strerror(errno) + ")");
+    struct stat st {};
+    if (::fstat(fd.fd, &st) != 0) throw IoError(path, 0, "cannot determine the file size");
+    // a regular file has a size; a pipe, FIFO or device (`<(zcat mesh.msh.gz)`) is read to its end
+    const bool regular = S_ISREG(st.st_mode);
+    const auto size = regular ? static_cast<std::uint64_t>(st.st_size) : 0;
+    if (size > max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
+    FileBytes bytes;
+    if (map && regular && size >= kMapMinBytes) {
+        publish_mapped_path(path);  // first: the mapping's first read may already need it
+        bytes.map(fd.fd, static_cast<std::size_t>(size));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path, 0, "cannot open for reading");
-    std::string data;
-    if (!std::filesystem::is_regular_file(status)) {
-        // a pipe, FIFO or device (`<(zcat mesh.msh.gz)`): no size to ask, read to its end
-        constexpr std::size_t kBlock = std::size_t(1) << 20;
-        while (in) {
-            const std::size_t at = data.size();
-            if (at >= max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
-            data.resize(at + std::min(kBlock, max_bytes - at));
-            in.read(data.data() + at, static_cast<std::streamsize>(data.size() - at));
-            data.resize(at + static_cast<std::size_t>(in.gcount()));
-        }
-        if (in.bad()) throw IoError(path, 0, "read error");
-        if (is_gzip(data)) return FileBytes(inflate_gzip(path, data, max_bytes));
-        return FileBytes(std::move(data));
-    }
-    in.seekg(0, std::ios::end);
-    auto size = in.tellg();
-    if (size < 0) throw IoError(path, 0, "cannot determine the file size");
-    if (static_cast<std::uint64_t>(size) > max_bytes) throw IoError(path, 0, "file larger than the reader's limit");
-    reserve_huge(data, static_cast<std::size_t>(size));
-    data.resize(static_cast<std::size_t>(size));
-    in.seekg(0);
-    if (size > 0 && !in.read(data.data(), size)) throw IoError(path, 0, "read error");
-    if (is_gzip(data)) return FileBytes(inflate_gzip(path, data, max_bytes));
-    return FileBytes(std::move(data));
+    if (!bytes.mapped()) bytes = FileBytes(read_all(path, fd.fd, static_cast<std::size_t>(size), max_bytes));
+    if (is_gzip(bytes.view())) return FileBytes(inflate_gzip(path, bytes.view(), max_bytes));
+    return bytes;
 }
 
 const char* mapped_file_path() { return g_mapped_path.load(); }

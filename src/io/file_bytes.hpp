@@ -19,7 +19,7 @@ namespace meshbrep::io {
 class FileBytes {
 public:
     FileBytes() = default;
-    explicit FileBytes(std::string bytes) : bytes_(std::move(bytes)), view_(bytes_) {}
+    explicit FileBytes(std::string bytes) : bytes_(std::move(bytes)) {}
     FileBytes(FileBytes&& o) noexcept { swap(o); }
     FileBytes& operator=(FileBytes&& o) noexcept {
         FileBytes t(std::move(o));
@@ -30,19 +30,22 @@ public:
     FileBytes& operator=(const FileBytes&) = delete;
     ~FileBytes();
 
-    std::string_view view() const { return view_; }
-    std::size_t size() const { return view_.size(); }
+    std::string_view view() const { return map_ ? std::string_view(static_cast<const char*>(map_), map_len_) : bytes_; }
+    std::size_t size() const { return view().size(); }
     bool mapped() const { return map_ != nullptr; }
 
     // Maps [0, SIZE) of the open file FD; false (and nothing mapped) when mmap fails.
     bool map(int fd, std::size_t size);
 
 private:
-    void swap(FileBytes& o) noexcept;
+    void swap(FileBytes& o) noexcept {
+        std::swap(bytes_, o.bytes_);
+        std::swap(map_, o.map_);
+        std::swap(map_len_, o.map_len_);
+    }
     std::string bytes_;
-    void* map_ = nullptr;
+    void* map_ = nullptr;  // a mapping of map_len_ bytes, or null: the bytes are bytes_
     std::size_t map_len_ = 0;
-    std::string_view view_;
 };
 
 // Reads PATH into memory, inflating it when it starts with the gzip magic; maps it instead (see
