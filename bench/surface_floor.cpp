@@ -79,7 +79,7 @@ static std::uint64_t side_key(const std::vector<std::uint32_t>& index, const Cor
 }
 
 static void print_times(double read, double weld, double adjacency) {
-    std::printf("time read      %9.4f s\ntime weld      %9.4f s\ntime adjacency %9.4f s\ntime total     %9.4f s\n",
+    std::printf("time read      %10.6f s\ntime weld      %10.6f s\ntime adjacency %10.6f s\ntime total     %10.6f s\n",
                 read, weld, adjacency, read + weld + adjacency);
 }
 

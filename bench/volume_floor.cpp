@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     }
     std::printf("%s: %zu nodes, %zu cells, %zu facets\n", argv[1], m.points.size(), m.num_cells(), m.num_facets());
     if (floor_only) {
-        std::printf("time read      %9.4f s\ntime sort      %9.4f s (%zu unshared tet faces)\ntime total     %9.4f s\n",
+        std::printf("time read      %10.6f s\ntime sort      %10.6f s (%zu unshared tet faces)\ntime total     %10.6f s\n",
                     read, floor, single, read + floor);
         return 0;
     }

@@ -428,11 +428,12 @@ PYBIND11_MODULE(meshbrep, m) {
     m.attr("OUTSIDE") = py::int_(kNoTag);
 
     m.def("extract", &extract_py, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0,
-          py::arg("corner") = 45.0, py::arg("order") = "input", py::arg("log") = py::none(),
+          py::arg("corner") = 45.0, py::arg("order") = "auto", py::arg("log") = py::none(),
           "BRep of a mesh: a path, meshbrep.Mesh or meshio.Mesh (volume cells -> volume path with cell_data tags; "
           "one triangle block -> surface path). tag: cell_data name of the tags (default: tag, region, "
-          "gmsh:physical, medit:ref, ...). order: 'input' or 'morton' (polygon files: sort the triangles along a "
-          "Morton curve first, as meshbrep extract --order; triangle_polygon maps back). log: callable(stage, "
+          "gmsh:physical, medit:ref, ...). order: 'auto' (the default: 'morton' for polygon input), "
+          "'morton' (sort the triangles along a Morton curve first, as meshbrep extract --order; "
+          "triangle_polygon maps back) or 'input' (keep the file's order). log: callable(stage, "
           "message). Raises InvalidInput, IoError.");
     m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
                        double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
@@ -448,7 +449,7 @@ PYBIND11_MODULE(meshbrep, m) {
         return remesh_out(remesh_brep(std::move(e.brep), o));
     }, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
        py::arg("quality") = 0.0, py::arg("max_volume") = 0.0, py::arg("refine_surface") = false,
-       py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("order") = "input",
+       py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("order") = "auto",
        py::arg("log") = py::none(),
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "

@@ -172,7 +172,8 @@ ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const Extra
     // Morton order: the weld and every stage after it take the polygons in that order; the weld
     // reports them, and triangle_polygon maps to them, by their input ids.
     std::vector<PolygonId> order;
-    if (options.order == TriangleOrder::morton) {
+    result.order = polygon_order(options.order);
+    if (result.order == TriangleOrder::morton) {
         const auto start = std::chrono::steady_clock::now();
         order = morton_polygon_order(soup);  // validates the soup: errors name the input's corners
         result.timings.push_back({"order", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});

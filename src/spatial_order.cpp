@@ -34,51 +34,69 @@ struct Keyed {
     std::uint32_t index;
 };
 
-// KEYS sorted by code, stably (the input is in index order, so that is (code, index)): an LSD
-// radix sort on BITS-bit digits of the codes (< 2^63), each counted in its own pass (one table of
-// counts for all digits was a quarter slower at 3.3M keys: 1 MB of counters against 256 KB), a digit
-// that every key shares skipped. TMP is scratch of the same size.
-template <int Bits>
-void radix_sort(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
-    constexpr int kDigits = (63 + Bits - 1) / Bits;
-    constexpr std::size_t kBuckets = std::size_t{1} << Bits;
+constexpr int kDigitBits = 12;  // radix digits: 4096 counters (16 KB) each, so the counts stay in L1
+constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
+
+// The order of KEYS by code, stably (the keys are in index order, so that is (code, index)): an LSD
+// radix sort on DIGITS 12-bit digits whose counts COUNT (one table per digit) were taken with the
+// keys; a digit every key shares is skipped. TMP is scratch of the same size. The last pass writes
+// the indices alone, straight into the order.
+std::vector<PolygonId> radix_order(std::vector<Keyed>& keys, std::vector<Keyed>& tmp, int digits,
+                                   std::vector<std::uint32_t>& count) {
     const std::size_t n = keys.size();
-    std::vector<std::uint32_t> count(kBuckets);
-    for (int d = 0; d < kDigits; ++d) {
-        std::uint32_t* c = count.data();
-        std::fill(c, c + kBuckets, 0u);
-        for (const Keyed& k : keys) ++c[(k.code >> (d * Bits)) & (kBuckets - 1)];
-        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) != c + kBuckets) continue;  // no move
+    std::vector<PolygonId> order(n);
+    int last = -1;  // the last digit that moves anything
+    for (int d = 0; d < digits; ++d) {
+        const std::uint32_t* c = count.data() + d * kBuckets;
+        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) == c + kBuckets) last = d;
+    }
+    for (int d = 0; d <= last; ++d) {
+        std::uint32_t* c = count.data() + d * kBuckets;
+        if (d < last && std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) != c + kBuckets) continue;  // no move
         std::uint32_t sum = 0;
         for (std::size_t b = 0; b < kBuckets; ++b) {
             const std::uint32_t x = c[b];
             c[b] = sum;
             sum += x;
         }
-        for (const Keyed& k : keys) tmp[c[(k.code >> (d * Bits)) & (kBuckets - 1)]++] = k;
+        const int shift = d * kDigitBits;
+        if (d == last) {
+            for (const Keyed& k : keys) order[c[(k.code >> shift) & (kBuckets - 1)]++] = PolygonId(k.index);
+            return order;
+        }
+        for (const Keyed& k : keys) tmp[c[(k.code >> shift) & (kBuckets - 1)]++] = k;
         keys.swap(tmp);
     }
-}
-
-// 16-bit digits (4 passes) when the counts (256 KB) are small beside the keys, 8-bit ones (8
-// passes over a few cache-resident keys) below: a comparison sort cost twice as much at 10k keys.
-void sort_keys(std::vector<Keyed>& keys, std::vector<Keyed>& tmp) {
-    if (keys.size() < (1u << 16)) radix_sort<8>(keys, tmp);
-    else radix_sort<16>(keys, tmp);
+    for (std::size_t i = 0; i < n; ++i) order[i] = PolygonId(keys[i].index);  // every code equal
+    return order;
 }
 
 }  // namespace
 
-const char* order_name(TriangleOrder order) { return order == TriangleOrder::morton ? "morton" : "input"; }
+const char* order_name(TriangleOrder order) {
+    switch (order) {
+        case TriangleOrder::input: return "input";
+        case TriangleOrder::morton: return "morton";
+        case TriangleOrder::automatic: break;
+    }
+    return "auto";
+}
 
 TriangleOrder triangle_order(std::string_view name) {
     if (name == "input") return TriangleOrder::input;
     if (name == "morton") return TriangleOrder::morton;
-    throw InvalidInput("order must be 'input' or 'morton', got '" + std::string(name) + "'");
+    if (name == "auto") return TriangleOrder::automatic;
+    throw InvalidInput("order must be 'auto', 'input' or 'morton', got '" + std::string(name) + "'");
 }
 
 std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz) {
     return spread3(qx) | spread3(qy) << 1 | spread3(qz) << 2;
+}
+
+int morton_grid_bits(std::size_t polygons) {
+    int log2 = 0;
+    while (log2 < 63 && (std::size_t{1} << log2) < polygons) ++log2;
+    return std::clamp((log2 + 1) / 2 + 1, 2, 21);
 }
 
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
@@ -87,42 +105,48 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
     const auto& offsets = soup.polygons.offsets();
     const auto& items = soup.polygons.items();
     const auto& pts = soup.points.raw();
-    // Centroids, kept as the keys' doubles for a second pass (the grid needs their box first).
-    std::vector<Point> centroid;
-    io::reserve_huge(centroid, n);
-    centroid.resize(n);
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (std::size_t p = 0; p < n; ++p) {
+    // The centroid of polygon P, computed twice (for the box, then for the code) instead of
+    // stored: a stored copy was 24 bytes per polygon of fresh memory, dearer than the reads.
+    auto centroid = [&](std::size_t p) {
         const std::uint32_t b = offsets[p], e = offsets[p + 1];
         Point c{0, 0, 0};
         for (std::uint32_t i = b; i < e; ++i)
             for (int a = 0; a < 3; ++a) c[a] += pts[items[i].value][a];
         if (e > b)
             for (int a = 0; a < 3; ++a) c[a] /= static_cast<double>(e - b);
-        centroid[p] = c;
+        return c;
+    };
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (std::size_t p = 0; p < n; ++p) {
+        const Point c = centroid(p);
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
     }
+    const int bits = morton_grid_bits(n);
+    const std::uint32_t grid = (1u << bits) - 1;
     double side = 0;
     for (int a = 0; a < 3; ++a) side = std::max(side, hi[a] - lo[a]);
-    const double scale = side > 0 && std::isfinite(side) ? kGrid / side : 0.0;
+    const double scale = side > 0 && std::isfinite(side) ? grid / side : 0.0;
+    const int digits = (3 * bits + kDigitBits - 1) / kDigitBits;
+    std::vector<std::uint32_t> count(std::size_t(digits) * kBuckets, 0);
     std::vector<Keyed> keys, tmp;
     io::reserve_huge(keys, n);
     keys.resize(n);
     for (std::size_t p = 0; p < n; ++p) {
+        const Point c = centroid(p);
         std::uint32_t q[3];
         for (int a = 0; a < 3; ++a) {
-            const double x = (centroid[p][a] - lo[a]) * scale;
-            q[a] = x >= 0 ? static_cast<std::uint32_t>(std::min(x, double(kGrid))) : 0;  // NaN: 0
+            const double x = (c[a] - lo[a]) * scale;
+            q[a] = x >= 0 ? static_cast<std::uint32_t>(std::min(x, double(grid))) : 0;  // NaN: 0
         }
-        keys[p] = {morton_code(q[0], q[1], q[2]), static_cast<std::uint32_t>(p)};
+        const std::uint64_t code = morton_code(q[0], q[1], q[2]);
+        keys[p] = {code, static_cast<std::uint32_t>(p)};
+        for (int d = 0; d < digits; ++d) ++count[d * kBuckets + ((code >> (d * kDigitBits)) & (kBuckets - 1))];
     }
-    std::vector<Point>().swap(centroid);
-    io::reserve_huge(tmp, n);
-    tmp.resize(n);
-    sort_keys(keys, tmp);
-    std::vector<PolygonId> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = PolygonId(keys[i].index);
-    return order;
+    if (digits > 1) {
+        io::reserve_huge(tmp, n);
+        tmp.resize(n);
+    }
+    return radix_order(keys, tmp, digits, count);
 }
 
 bool has_stl_layout(const PolygonSoup& soup) {

@@ -67,10 +67,23 @@ TEST_CASE("morton_polygon_order sorts centroids along the Z curve, ties in input
     // The centroid is the mean of all corners, for any polygon size.
     PolygonSoup q = make_soup({{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}, {3, 0, 0}, {4, 0, 0}, {4, 1, 0}},
                               {{0, 1, 2, 3}, {4, 5, 6}});  // centroids (2, 2) and (11/3, 1/3)
-    // box: x 2..11/3, y 1/3..2 (sides 5/3 each): the square at grid (0, max) has y bits only, the
-    // triangle at (max, 0) x bits only, the smaller code
+    // box: x 2..11/3, y 1/3..2 (sides 5/3 each; two polygons: a 2-bit grid, 0..3): the square at grid (0, 3) has y bits
+    // only, the triangle at (3, 0) (or (2, 0), rounded) x bits only, the smaller code
     CHECK(values(morton_polygon_order(q)) == std::vector<std::uint32_t>{1, 0});
     CHECK(morton_polygon_order(PolygonSoup{}).empty());
+}
+
+TEST_CASE("morton_grid_bits: ceil(log2(n) / 2) + 1 bits per axis, 2 to 21", "[order]") {
+    // n: ceil(log2 n) -> bits
+    CHECK(morton_grid_bits(0) == 2);
+    CHECK(morton_grid_bits(1) == 2);          // 0 -> 1, at least 2
+    CHECK(morton_grid_bits(5) == 3);          // 3 -> 2 + 1
+    CHECK(morton_grid_bits(9444) == 8);       // 14 -> 7 + 1 (the bench's 10k part)
+    CHECK(morton_grid_bits(65536) == 9);      // 16 -> 8 + 1
+    CHECK(morton_grid_bits(65537) == 10);     // 17 -> 9 + 1
+    CHECK(morton_grid_bits(3283410) == 12);   // 22 -> 11 + 1 (the 3.3M part: 36-bit codes, 3 radix passes)
+    CHECK(morton_grid_bits(std::size_t(1) << 40) == 21);  // 40 -> 21, the most a 64-bit code holds
+    CHECK(morton_grid_bits(std::size_t(1) << 62) == 21);
 }
 
 TEST_CASE("morton_polygon_order past 2^16 polygons (radix sort) equals a comparison sort of the codes", "[order]") {
@@ -79,7 +92,9 @@ TEST_CASE("morton_polygon_order past 2^16 polygons (radix sort) equals a compari
     PolygonSoup s;
     for (int i = 0; i < 150000; ++i) add_facet(s, {double(rng() % 23), double(rng() % 23), double(rng() % 23)});
     const std::vector<PolygonId> order = morton_polygon_order(s);
-    // the reference: codes from the centroids as the header defines them, then (code, index)
+    // the reference: codes from the centroids as the header defines them (150,000 polygons: 2^18
+    // is the next power of two, so ceil(18 / 2) + 1 = 10 bits per axis), then (code, index)
+    REQUIRE(morton_grid_bits(150000) == 10);
     const std::size_t n = s.polygons.size();
     std::vector<Point> cen(n);
     Point lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -94,7 +109,7 @@ TEST_CASE("morton_polygon_order past 2^16 polygons (radix sort) equals a compari
     std::vector<std::pair<std::uint64_t, std::uint32_t>> ref(n);
     for (std::uint32_t p = 0; p < n; ++p) {
         std::uint32_t q[3];
-        for (int a = 0; a < 3; ++a) q[a] = static_cast<std::uint32_t>((cen[p][a] - lo[a]) * (((1u << 21) - 1) / side));
+        for (int a = 0; a < 3; ++a) q[a] = static_cast<std::uint32_t>((cen[p][a] - lo[a]) * (((1u << 10) - 1) / side));
         ref[p] = {morton_code(q[0], q[1], q[2]), p};
     }
     std::sort(ref.begin(), ref.end());
@@ -129,10 +144,19 @@ TEST_CASE("extract in Morton order: the same BRep as in input order, ids mapped 
     for (const SurfaceMesh& shape : {meshbrep::test::torus(24, 12), meshbrep::test::box(3, 2, 2)}) {
         const SurfaceMesh mixed = meshbrep::test::scramble(shape, 11, true, true, false).mesh;
         const PolygonSoup soup = meshbrep::test::unwelded_soup_of(mixed);
-        const ExtractResult a = extract_soup(soup);
+        ExtractOptions in;
+        in.order = TriangleOrder::input;
+        const ExtractResult a = extract_soup(soup, in);
         ExtractOptions o;
         o.order = TriangleOrder::morton;
         const ExtractResult b = extract_soup(soup, o);
+        CHECK(a.order == TriangleOrder::input);
+        CHECK(b.order == TriangleOrder::morton);
+        // the default (automatic) is Morton order for a soup
+        const ExtractResult dflt = extract_soup(soup);
+        CHECK(dflt.order == TriangleOrder::morton);
+        CHECK(dflt.triangle_polygon == b.triangle_polygon);
+        CHECK(dflt.brep.mesh.triangles == b.brep.mesh.triangles);
         REQUIRE(a.verify.ok());
         REQUIRE(b.verify.ok());
         CHECK(summary(a.brep) == summary(b.brep));
@@ -195,7 +219,9 @@ TEST_CASE("extract in Morton order: notes and errors name the input's polygons a
     CHECK(morton_error == input_error);
     // dropped triangles are counted the same in both orders
     PolygonSoup dup = make_soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 2, 0}}, {{0, 1, 2}, {0, 2, 1}, {0, 1, 3}, {3, 3, 1}});
-    const ExtractResult di = extract_soup(dup), dm = extract_soup(dup, o);
+    ExtractOptions in;
+    in.order = TriangleOrder::input;
+    const ExtractResult di = extract_soup(dup, in), dm = extract_soup(dup, o);
     CHECK(di.conservation.duplicate == 1);
     CHECK(dm.conservation.duplicate == 1);
     CHECK(di.conservation.degenerate == dm.conservation.degenerate);
@@ -215,6 +241,11 @@ TEST_CASE("Morton order on a surface or volume mesh is noted, not silently ignor
     CHECK(std::count(v.notes.begin(), v.notes.end(),
                      "order: Morton order is for polygon input; a volume mesh's boundary keeps its cells' order") == 1);
     CHECK(v.brep.mesh.triangles == extract_volume(m).brep.mesh.triangles);
+    // the default (automatic) keeps a surface or volume mesh's order without a note
+    for (const ExtractResult& r : {extract_surface(meshbrep::test::cube()), extract_volume(m)}) {
+        CHECK(r.order == TriangleOrder::input);
+        CHECK(std::none_of(r.notes.begin(), r.notes.end(), [](const std::string& n) { return n.starts_with("order:"); }));
+    }
 }
 
 TEST_CASE("surface_from_soup in an order: the mesh of the reordered soup, with the input's polygon ids", "[order][soup]") {
@@ -273,9 +304,14 @@ TEST_CASE("surface_from_soup in an order: the mesh of the reordered soup, with t
     CHECK(error([&] { surface_from_soup(bad, {}, {PolygonId(1), PolygonId(0)}); }) == want);
 }
 
-TEST_CASE("order names: input and morton, anything else an error", "[order]") {
+TEST_CASE("order names: auto, input and morton, anything else an error", "[order]") {
     CHECK(triangle_order("input") == TriangleOrder::input);
     CHECK(triangle_order("morton") == TriangleOrder::morton);
+    CHECK(triangle_order("auto") == TriangleOrder::automatic);
+    CHECK(std::string(order_name(TriangleOrder::automatic)) == "auto");
+    CHECK(polygon_order(TriangleOrder::automatic) == TriangleOrder::morton);
+    CHECK(polygon_order(TriangleOrder::input) == TriangleOrder::input);
+    CHECK(ExtractOptions{}.order == TriangleOrder::automatic);
     CHECK(std::string(order_name(TriangleOrder::morton)) == "morton");
     CHECK(std::string(order_name(TriangleOrder::input)) == "input");
     CHECK_THROWS_AS(triangle_order("hilbert"), InvalidInput);

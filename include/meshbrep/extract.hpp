@@ -22,8 +22,9 @@ struct ExtractOptions {
     unsigned threads = 0;
     // Polygon soups only: the MFs in the input's order, or sorted along a Morton curve first
     // (faster on large inputs whose order is not spatially coherent; MF and MV ids, and the
-    // choices that follow them, then follow the new order: triangle_polygon maps back).
-    TriangleOrder order = TriangleOrder::input;
+    // choices that follow them, then follow the new order: triangle_polygon maps back). The
+    // default, automatic, is morton for a soup; a surface or volume mesh keeps its order.
+    TriangleOrder order = TriangleOrder::automatic;
 };
 
 struct StageTime {
@@ -39,6 +40,8 @@ struct ExtractResult {
     IdVector<CellId, RegionId> cell_region;  // volume path: the TR of every cell (empty otherwise)
     // Soup path: the input polygon of every MF (empty otherwise). In input order it is ascending.
     IdVector<MeshFaceId, PolygonId> triangle_polygon;
+    // The order the MFs are in: input or morton (never automatic); input for a surface or volume mesh.
+    TriangleOrder order = TriangleOrder::input;
     // What came in, what is on the BRep and what was dropped (its lines are also in notes); a balance
     // that does not hold is a problem in verify.
     Conservation conservation;

@@ -18,7 +18,7 @@ struct JsonOptions {
     double corner_deg = 45.0;
     std::vector<std::string> notes;  // written under "notes"
     // Polygon input: the input polygon of every MF, written as mesh.triangle_polygon, and the
-    // order the MFs were built in, as options.order (ExtractResult). Null: neither (volume input).
+    // order the MFs were built in (ExtractResult::order), as options.order. Null: neither (volume input).
     const IdVector<MeshFaceId, PolygonId>* triangle_polygon = nullptr;
     TriangleOrder order = TriangleOrder::input;
 };

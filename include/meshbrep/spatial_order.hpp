@@ -15,10 +15,20 @@ namespace meshbrep {
 
 // The order of the triangles the BRep is built on: the input's, or Morton order of the polygons'
 // centroids (then MF and MV ids follow that order, and ExtractResult::triangle_polygon maps back).
-enum class TriangleOrder : std::uint8_t { input, morton };
+// automatic, the default: Morton order for polygon input, whose file order is often scattered (a
+// mesher's order puts the triangles around one point thousands apart at millions of triangles, and
+// every stage's lookups then miss the caches: issue 8), and the input's order for a surface or
+// volume mesh given as such, without a note. Like Gmsh's Mesh.Renumber and TetGen's point sort,
+// the fast order is the default; `input` keeps the file's.
+enum class TriangleOrder : std::uint8_t { input, morton, automatic };
 
-// "input" / "morton" (the CLI's --order, the JSON's options.order, Python's order=); triangle_order
-// throws InvalidInput for any other name.
+// The order polygon input is built in under ORDER: automatic is morton.
+constexpr TriangleOrder polygon_order(TriangleOrder order) {
+    return order == TriangleOrder::automatic ? TriangleOrder::morton : order;
+}
+
+// "input" / "morton" / "auto" (the CLI's --order, Python's order=; the JSON's options.order is the
+// order the MFs are in, never auto); triangle_order throws InvalidInput for any other name.
 const char* order_name(TriangleOrder order);
 TriangleOrder triangle_order(std::string_view name);
 
@@ -26,9 +36,16 @@ TriangleOrder triangle_order(std::string_view name);
 // 0, y in bit 1, z in bit 2 of each triple.
 std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
 
-// The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a 2^21
-// grid per axis over the centroids' bounding box, whose longest side sets the scale; ties keep the
-// input order. ORDER[i] = the input polygon at position i. Throws InvalidInput as validate_soup.
+// The bits per axis of the Morton grid for POLYGONS polygons: ceil(log2(POLYGONS) / 2) + 1, 2 to
+// 21. A surface of n triangles crosses about n cells of a 2^b grid when 4^b is about n, so this
+// grid has about 4 cells per triangle along the surface, and no finer one orders the triangles
+// better for the caches; fewer bits are fewer radix passes (3 at 3.3M triangles, against 4-6).
+int morton_grid_bits(std::size_t polygons);
+
+// The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a grid of
+// 2^morton_grid_bits(n) cells per axis over the centroids' bounding box, whose longest side sets
+// the scale; ties keep the input order. ORDER[i] = the input polygon at position i. Throws
+// InvalidInput as validate_soup.
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup);
 
 // Throws InvalidInput, naming the position, unless ORDER is a permutation of 0 .. POLYGONS - 1.

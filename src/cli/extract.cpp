@@ -23,7 +23,7 @@ void add_extract_command(CLI::App& app) {
         ReadOptions read;
         ExtractOptions extract;
         bool timings = false;
-        std::string order = "input";
+        std::string order = "auto";
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
@@ -74,7 +74,7 @@ void add_extract_command(CLI::App& app) {
             const auto start = std::chrono::steady_clock::now();
             write_brep_json(args->json, result.brep,
                             {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes,
-                             .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = o.order});
+                             .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = result.order});
             result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
         }
         if (!args->msh.empty() || !args->vtu.empty()) {
@@ -109,10 +109,10 @@ void add_extract_command(CLI::App& app) {
         if (args->timings) {
             double total = 0;
             for (const auto& t : result.timings) {
-                std::printf("time %-10s %9.4f s\n", t.stage.c_str(), t.seconds);
+                std::printf("time %-10s %10.6f s\n", t.stage.c_str(), t.seconds);
                 total += t.seconds;
             }
-            std::printf("time %-10s %9.4f s\n", "total", total);
+            std::printf("time %-10s %10.6f s\n", "total", total);
         }
         std::cout.flush();
         if (!result.verify.ok()) {

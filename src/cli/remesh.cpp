@@ -65,7 +65,7 @@ void add_remesh_command(CLI::App& app) {
         double quality = 0, max_volume = 0;
         ExtractOptions extract;
         ReadOptions read;
-        std::string order = "input";
+        std::string order = "auto";
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "volume mesh with region tags, or a closed surface")->required();

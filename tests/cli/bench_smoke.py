@@ -30,18 +30,19 @@ def check(cond, what):
 results = report["results"]
 check(report["generator"] == "own" and not report["gmsh"], "--no-gmsh: own generator, no Gmsh")
 check(sorted(r.get("family") or r["name"].split()[0] for r in results) ==
-      ["inclusions", "inclusions", "part", "part --order morton", "part-morton"],
-      f"the STL part (in its order and with --order morton), its Morton-ordered copy and two MSH inputs: "
+      ["inclusions", "inclusions", "part", "part --order input", "part-morton"],
+      f"the STL part (by default and with --order input), its Morton-ordered copy and two MSH inputs: "
       f"{[r['name'] for r in results]}")
 check({r.get("msh") for r in results if r["kind"] == "volume"} == {"2.2", "4.1"}, "MSH 2.2 and 4.1")
 for r in results:
     name, e = r["name"], r["extract"]
     check(r["elements"] > 1000, f"{name}: elements {r['elements']}")
-    # the order stage only with --order morton
-    stages = [x for x in report["stages"][r["kind"]] if x != "order" or "--order" in r.get("args", [])]
+    # the order stage on polygon input in Morton order, the default: not with --order input, never on a volume
+    sorts = r["kind"] == "surface" and "input" not in r.get("args", [])
+    stages = [x for x in report["stages"][r["kind"]] if x != "order" or sorts]
     check(set(stages) <= set(e.get("stages", {})), f"{name}: stages {sorted(e.get('stages', {}))}")
-    check((e.get("stages", {}).get("order") is not None) == ("--order" in r.get("args", [])),
-          f"{name}: an order stage without --order, or none with it")
+    check((e.get("stages", {}).get("order") is not None) == sorts,
+          f"{name}: an order stage with --order input or on a volume, or none on a surface by default")
     check(all(e["stages"].get(s) is not None and e["stages"][s] >= 0 for s in stages), f"{name}: a stage without a time")
     check(e.get("total", 0) > 0 and e.get("peak_mb", 0) > 0, f"{name}: extract total {e.get('total')}, peak {e.get('peak_mb')}")
     check(e.get("verify") == "ok" and e["brep"].get("TR", 0) >= 1, f"{name}: verify {e.get('verify')}, brep {e.get('brep')}")
@@ -55,7 +56,7 @@ for r in results:
 # input order, the counts do not).
 part = next(r for r in results if r["name"].startswith("part ") and "family" not in r)
 morton = next(r for r in results if r["name"].startswith("part-morton"))
-ordered = next(r for r in results if r.get("family") == "part --order morton")
+ordered = next(r for r in results if r.get("family") == "part --order input")
 
 
 def records(result):
@@ -69,9 +70,9 @@ check(morton["elements"] == part["elements"] and records(part) == records(morton
       "the Morton copy holds the part's triangle records")
 check(morton["extract"]["brep"] == part["extract"]["brep"],
       f"BRep of the Morton copy {morton['extract']['brep']} against the part's {part['extract']['brep']}")
-# --order morton on the part's own file: the same counts again
+# --order input on the part's own file: the same counts again
 check(ordered["path"] == part["path"] and ordered["extract"]["brep"] == part["extract"]["brep"],
-      f"BRep with --order morton {ordered['extract']['brep']} against the part's {part['extract']['brep']}")
+      f"BRep with --order input {ordered['extract']['brep']} against the part's {part['extract']['brep']}")
 # (the own generator's part is written in strips, already local: no order between the two is implied)
 check(all(0 < x["reuse"]["median"] <= x["reuse"]["p90"] for x in (part, morton)),
       f"reuse distances: Morton {morton.get('reuse')}, part {part.get('reuse')}")

@@ -18,8 +18,10 @@ Both runs must pass verification. Then, from the two JSONs:
   non-orientable piece's flood meets itself depend on the order it visits its triangles) without
   overlapping triangles at an edge (their radial order is then a guess, noted));
 - for an STL, triangle_polygon of the Morton run is the order worked out here from the file: the
-  facets sorted by the Morton code of their centroid on a 2^21 grid over the centroids' box (bit
-  by bit, not the library's magic-number spreading), ties in file order.
+  facets sorted by the Morton code of their centroid on a 2^b grid over the centroids' box, b =
+  ceil(log2(n) / 2) + 1 bits per axis for n facets, 2 to 21 (bit by bit, not the library's
+  magic-number spreading), ties in file order;
+- a run without --order (the default, auto) writes the same JSON as --order morton, byte for byte.
 """
 import json, os, struct, subprocess, sys
 
@@ -45,6 +47,12 @@ def read_stl_facets(path):
     return facets
 
 
+def grid_bits(n):
+    """Bits per axis of the Morton grid for N polygons: ceil(log2(N) / 2) + 1, 2 to 21."""
+    ceil_log2 = (n - 1).bit_length() if n > 1 else 0
+    return max(2, min(21, (ceil_log2 + 1) // 2 + 1))
+
+
 def morton(qx, qy, qz):
     code = 0
     for i in range(21):
@@ -62,13 +70,14 @@ def morton_order(facets):
         cen.append([x / len(f) for x in s])
     lo = [min(c[a] for c in cen) for a in range(3)]
     side = max(max(c[a] for c in cen) - lo[a] for a in range(3))
-    scale = (2 ** 21 - 1) / side if side > 0 else 0.0
-    codes = [morton(*(min(int((c[a] - lo[a]) * scale), 2 ** 21 - 1) for a in range(3))) for c in cen]
+    grid = 2 ** grid_bits(len(cen)) - 1
+    scale = grid / side if side > 0 else 0.0
+    codes = [morton(*(min(int((c[a] - lo[a]) * scale), grid) for a in range(3))) for c in cen]
     return sorted(range(len(codes)), key=lambda i: (codes[i], i))
 
 
 def run(cli, path, order, out):
-    r = subprocess.run([cli, 'extract', path, '--order', order, '--json', out, '--threads', '1'],
+    r = subprocess.run([cli, 'extract', path, '--json', out, '--threads', '1'] + (['--order', order] if order else []),
                        capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f'{path} --order {order}: status {r.returncode}: {r.stderr.strip()}')
@@ -110,12 +119,15 @@ def main():
     stem = os.path.join(work, os.path.basename(path).replace('.', '_'))
     a = run(cli, path, 'input', stem + '_input.json')
     b = run(cli, path, 'morton', stem + '_morton.json')
+    run(cli, path, None, stem + '_default.json')
     fails = []
 
     def check(ok, what):
         if not ok:
             fails.append(what)
 
+    check(open(stem + '_default.json', 'rb').read() == open(stem + '_morton.json', 'rb').read(),
+          'the default order (auto) is not --order morton')
     ta, tb = a['mesh']['triangle_polygon'], b['mesh']['triangle_polygon']
     check(a['options']['order'] == 'input' and b['options']['order'] == 'morton', 'options.order')
     check(len(ta) == len(a['mesh']['triangles']) and len(tb) == len(b['mesh']['triangles']), 'one polygon per triangle')

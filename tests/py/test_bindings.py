@@ -85,8 +85,11 @@ def test_order_morton_matches_cli(case, tmp_path):
     js = cli_json(path, tmp_path, t["crease_deg"], ("--order", "morton"))
     same_as_cli(brep, js)
     np.testing.assert_array_equal(brep.triangle_polygon, np.array(js["mesh"]["triangle_polygon"]))
-    plain = meshbrep.extract(path, crease=t["crease_deg"])
+    plain = meshbrep.extract(path, crease=t["crease_deg"], order="input")
     np.testing.assert_array_equal(plain.triangle_polygon, np.arange(len(plain.triangles)))
+    default = meshbrep.extract(path, crease=t["crease_deg"])  # order="auto": Morton for polygon files
+    np.testing.assert_array_equal(default.triangle_polygon, brep.triangle_polygon)
+    np.testing.assert_array_equal(default.triangles, brep.triangles)
     assert sorted(brep.triangle_polygon) == list(range(len(brep.triangles)))
     assert brep.summary == plain.summary
     with pytest.raises(meshbrep.InvalidInput):
