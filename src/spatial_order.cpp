@@ -29,21 +29,15 @@ std::uint64_t spread3(std::uint32_t v) {
     return x;
 }
 
-struct Keyed {
-    std::uint64_t code;
-    std::uint32_t index;
-};
-
-constexpr int kDigitBits = 12;  // radix digits: 4096 counters (16 KB) each, so the counts stay in L1
+constexpr int kDigitBits = 10;  // radix digits: 1024 counters (4 KB) each, in L1 with their write streams
 constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
 
-// The order of KEYS by code, stably (the keys are in index order, so that is (code, index)): an LSD
-// radix sort on DIGITS 12-bit digits whose counts COUNT (one table per digit) were taken with the
-// keys; a digit every key shares is skipped. TMP is scratch of the same size. The last pass writes
-// the indices alone, straight into the order.
-std::vector<PolygonId> radix_order(std::vector<Keyed>& keys, std::vector<Keyed>& tmp, int digits,
+// The order of the N KEYS (code << 32 | index, in index order) by code, stably, so by (code,
+// index): an LSD radix sort on the DIGITS 10-bit digits of the codes, whose counts COUNT (one
+// table per digit) were taken with the keys; a digit every key shares is skipped. TMP is scratch
+// of the same size. The last pass writes the indices alone, straight into the order.
+std::vector<PolygonId> radix_order(std::uint64_t* keys, std::uint64_t* tmp, std::size_t n, int digits,
                                    std::vector<std::uint32_t>& count) {
-    const std::size_t n = keys.size();
     std::vector<PolygonId> order(n);
     int last = -1;  // the last digit that moves anything
     for (int d = 0; d < digits; ++d) {
@@ -59,15 +53,16 @@ std::vector<PolygonId> radix_order(std::vector<Keyed>& keys, std::vector<Keyed>&
             c[b] = sum;
             sum += x;
         }
-        const int shift = d * kDigitBits;
+        const int shift = 32 + d * kDigitBits;
         if (d == last) {
-            for (const Keyed& k : keys) order[c[(k.code >> shift) & (kBuckets - 1)]++] = PolygonId(k.index);
+            for (std::size_t i = 0; i < n; ++i)
+                order[c[(keys[i] >> shift) & (kBuckets - 1)]++] = PolygonId(static_cast<std::uint32_t>(keys[i]));
             return order;
         }
-        for (const Keyed& k : keys) tmp[c[(k.code >> shift) & (kBuckets - 1)]++] = k;
-        keys.swap(tmp);
+        for (std::size_t i = 0; i < n; ++i) tmp[c[(keys[i] >> shift) & (kBuckets - 1)]++] = keys[i];
+        std::swap(keys, tmp);
     }
-    for (std::size_t i = 0; i < n; ++i) order[i] = PolygonId(keys[i].index);  // every code equal
+    for (std::size_t i = 0; i < n; ++i) order[i] = PolygonId(static_cast<std::uint32_t>(keys[i]));  // one code
     return order;
 }
 
@@ -96,7 +91,7 @@ std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz) 
 int morton_grid_bits(std::size_t polygons) {
     int log2 = 0;
     while (log2 < 63 && (std::size_t{1} << log2) < polygons) ++log2;
-    return std::clamp((log2 + 1) / 2 + 1, 2, 21);
+    return std::clamp((log2 + 1) / 2 + 1, 2, 10);
 }
 
 std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
@@ -128,9 +123,10 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
     const double scale = side > 0 && std::isfinite(side) ? grid / side : 0.0;
     const int digits = (3 * bits + kDigitBits - 1) / kDigitBits;
     std::vector<std::uint32_t> count(std::size_t(digits) * kBuckets, 0);
-    std::vector<Keyed> keys, tmp;
-    io::reserve_huge(keys, n);
-    keys.resize(n);
+    // code << 32 | index: 8 bytes a key (the code has at most 30 bits), filled before it is read.
+    // On the heap, not mapped afresh: the later stages' tables reuse its pages (mapped keys freed
+    // them to the kernel, and shells and regions at 3.3M triangles took 0.16 s instead of 0.12).
+    const auto keys = io::uninitialized_huge<std::uint64_t>(n);
     for (std::size_t p = 0; p < n; ++p) {
         const Point c = centroid(p);
         std::uint32_t q[3];
@@ -139,14 +135,11 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
             q[a] = x >= 0 ? static_cast<std::uint32_t>(std::min(x, double(grid))) : 0;  // NaN: 0
         }
         const std::uint64_t code = morton_code(q[0], q[1], q[2]);
-        keys[p] = {code, static_cast<std::uint32_t>(p)};
+        keys[p] = code << 32 | p;
         for (int d = 0; d < digits; ++d) ++count[d * kBuckets + ((code >> (d * kDigitBits)) & (kBuckets - 1))];
     }
-    if (digits > 1) {
-        io::reserve_huge(tmp, n);
-        tmp.resize(n);
-    }
-    return radix_order(keys, tmp, digits, count);
+    const auto tmp = io::uninitialized_huge<std::uint64_t>(digits > 1 ? n : 0);
+    return radix_order(keys.get(), tmp.get(), n, digits, count);
 }
 
 bool has_stl_layout(const PolygonSoup& soup) {

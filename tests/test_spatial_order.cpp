@@ -73,7 +73,7 @@ TEST_CASE("morton_polygon_order sorts centroids along the Z curve, ties in input
     CHECK(morton_polygon_order(PolygonSoup{}).empty());
 }
 
-TEST_CASE("morton_grid_bits: ceil(log2(n) / 2) + 1 bits per axis, 2 to 21", "[order]") {
+TEST_CASE("morton_grid_bits: ceil(log2(n) / 2) + 1 bits per axis, 2 to 10", "[order]") {
     // n: ceil(log2 n) -> bits
     CHECK(morton_grid_bits(0) == 2);
     CHECK(morton_grid_bits(1) == 2);          // 0 -> 1, at least 2
@@ -81,9 +81,10 @@ TEST_CASE("morton_grid_bits: ceil(log2(n) / 2) + 1 bits per axis, 2 to 21", "[or
     CHECK(morton_grid_bits(9444) == 8);       // 14 -> 7 + 1 (the bench's 10k part)
     CHECK(morton_grid_bits(65536) == 9);      // 16 -> 8 + 1
     CHECK(morton_grid_bits(65537) == 10);     // 17 -> 9 + 1
-    CHECK(morton_grid_bits(3283410) == 12);   // 22 -> 11 + 1 (the 3.3M part: 36-bit codes, 3 radix passes)
-    CHECK(morton_grid_bits(std::size_t(1) << 40) == 21);  // 40 -> 21, the most a 64-bit code holds
-    CHECK(morton_grid_bits(std::size_t(1) << 62) == 21);
+    CHECK(morton_grid_bits(262144) == 10);    // 18 -> 9 + 1, the last size below the cap
+    CHECK(morton_grid_bits(262145) == 10);    // 19 -> 10 + 1, capped at 10 (30-bit codes)
+    CHECK(morton_grid_bits(3283410) == 10);   // 22 -> 12, capped (the 3.3M part)
+    CHECK(morton_grid_bits(std::size_t(1) << 62) == 10);
 }
 
 TEST_CASE("morton_polygon_order past 2^16 polygons (radix sort) equals a comparison sort of the codes", "[order]") {

@@ -37,9 +37,11 @@ TriangleOrder triangle_order(std::string_view name);
 std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
 
 // The bits per axis of the Morton grid for POLYGONS polygons: ceil(log2(POLYGONS) / 2) + 1, 2 to
-// 21. A surface of n triangles crosses about n cells of a 2^b grid when 4^b is about n, so this
-// grid has about 4 cells per triangle along the surface, and no finer one orders the triangles
-// better for the caches; fewer bits are fewer radix passes (3 at 3.3M triangles, against 4-6).
+// 10. A surface of n triangles crosses about n cells of a 2^b grid when 4^b is about n, so up to
+// 262,144 polygons the grid has about 4 cells per triangle along the surface, and no finer one
+// orders the triangles better for the caches; from there on a cell holds a few triangles, in
+// their input order, which the caches do not mind (a 12-bit grid was no faster at 3.3M
+// triangles). 30-bit codes make a key of 8 bytes with its index, sorted in 3 radix passes.
 int morton_grid_bits(std::size_t polygons);
 
 // The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a grid of

@@ -19,7 +19,7 @@ Both runs must pass verification. Then, from the two JSONs:
   overlapping triangles at an edge (their radial order is then a guess, noted));
 - for an STL, triangle_polygon of the Morton run is the order worked out here from the file: the
   facets sorted by the Morton code of their centroid on a 2^b grid over the centroids' box, b =
-  ceil(log2(n) / 2) + 1 bits per axis for n facets, 2 to 21 (bit by bit, not the library's
+  ceil(log2(n) / 2) + 1 bits per axis for n facets, 2 to 10 (bit by bit, not the library's
   magic-number spreading), ties in file order;
 - a run without --order (the default, auto) writes the same JSON as --order morton, byte for byte.
 """
@@ -48,9 +48,9 @@ def read_stl_facets(path):
 
 
 def grid_bits(n):
-    """Bits per axis of the Morton grid for N polygons: ceil(log2(N) / 2) + 1, 2 to 21."""
+    """Bits per axis of the Morton grid for N polygons: ceil(log2(N) / 2) + 1, 2 to 10."""
     ceil_log2 = (n - 1).bit_length() if n > 1 else 0
-    return max(2, min(21, (ceil_log2 + 1) // 2 + 1))
+    return max(2, min(10, (ceil_log2 + 1) // 2 + 1))
 
 
 def morton(qx, qy, qz):
