@@ -431,9 +431,9 @@ PYBIND11_MODULE(meshbrep, m) {
           py::arg("corner") = 45.0, py::arg("order") = "auto", py::arg("log") = py::none(),
           "BRep of a mesh: a path, meshbrep.Mesh or meshio.Mesh (volume cells -> volume path with cell_data tags; "
           "one triangle block -> surface path). tag: cell_data name of the tags (default: tag, region, "
-          "gmsh:physical, medit:ref, ...). order: 'auto' (the default: 'morton' for polygon input), "
-          "'morton' (sort the triangles along a Morton curve first, as meshbrep extract --order; "
-          "triangle_polygon maps back) or 'input' (keep the file's order). log: callable(stage, "
+          "gmsh:physical, medit:ref, ...). order (a path to a polygon file; a mesh given as arrays keeps "
+          "its order): 'auto' (the default: 'morton'), 'morton' (sort the triangles along a Morton curve "
+          "first, as meshbrep extract --order; triangle_polygon maps back) or 'input' (keep the file's order). log: callable(stage, "
           "message). Raises InvalidInput, IoError.");
     m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
                        double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
