@@ -337,6 +337,8 @@ PYBIND11_MODULE(meshbrep, m) {
             const auto& t = self.cast<const PyBrep&>().result.triangle_polygon.raw();
             return view(reinterpret_cast<const std::uint32_t*>(t.data()), {py::ssize_t(t.size())}, self);
         }, "(M,) uint32: polygon input: the input polygon (e.g. STL facet) of each triangle; empty otherwise")
+        .def_property_readonly("order", [](const PyBrep& b) { return std::string(order_name(b.result.order)); },
+            "'morton' or 'input': the order the triangles are in (the JSON's options.order)")
         .def_property_readonly("face_regions", [](const PyBrep& b) {
             std::vector<std::int64_t> v;
             for (const RegionPair& p : b.result.brep.face_regions) v.insert(v.end(), {rid(p.front), rid(p.back)});

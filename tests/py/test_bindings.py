@@ -88,6 +88,8 @@ def test_order_morton_matches_cli(case, tmp_path):
     plain = meshbrep.extract(path, crease=t["crease_deg"], order="input")
     np.testing.assert_array_equal(plain.triangle_polygon, np.arange(len(plain.triangles)))
     default = meshbrep.extract(path, crease=t["crease_deg"])  # order="auto": Morton for polygon files
+    assert (default.order, brep.order, plain.order) == ("morton", "morton", "input")
+    assert js["options"]["order"] == "morton"
     np.testing.assert_array_equal(default.triangle_polygon, brep.triangle_polygon)
     np.testing.assert_array_equal(default.triangles, brep.triangles)
     assert sorted(brep.triangle_polygon) == list(range(len(brep.triangles)))
