@@ -16,8 +16,6 @@ namespace meshbrep {
 
 namespace {
 
-constexpr std::uint32_t kGrid = (1u << 21) - 1;  // largest grid coordinate per axis
-
 // The 21 low bits of V spread to every third bit (bit i -> bit 3i).
 std::uint64_t spread3(std::uint32_t v) {
     std::uint64_t x = v & 0x1fffff;
@@ -38,15 +36,14 @@ constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
 // of the same size. The last pass writes the indices alone, straight into the order.
 std::vector<PolygonId> radix_order(std::uint64_t* keys, std::uint64_t* tmp, std::size_t n, int digits,
                                    std::vector<std::uint32_t>& count) {
-    std::vector<PolygonId> order(n);
-    int last = -1;  // the last digit that moves anything
+    std::vector<int> moving;  // the digits that move something (not every key in one bucket)
     for (int d = 0; d < digits; ++d) {
         const std::uint32_t* c = count.data() + d * kBuckets;
-        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) == c + kBuckets) last = d;
+        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) == c + kBuckets) moving.push_back(d);
     }
-    for (int d = 0; d <= last; ++d) {
+    std::vector<PolygonId> order(n);
+    for (const int d : moving) {
         std::uint32_t* c = count.data() + d * kBuckets;
-        if (d < last && std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) != c + kBuckets) continue;  // no move
         std::uint32_t sum = 0;
         for (std::size_t b = 0; b < kBuckets; ++b) {
             const std::uint32_t x = c[b];
@@ -54,7 +51,7 @@ std::vector<PolygonId> radix_order(std::uint64_t* keys, std::uint64_t* tmp, std:
             sum += x;
         }
         const int shift = 32 + d * kDigitBits;
-        if (d == last) {
+        if (d == moving.back()) {
             for (std::size_t i = 0; i < n; ++i)
                 order[c[(keys[i] >> shift) & (kBuckets - 1)]++] = PolygonId(static_cast<std::uint32_t>(keys[i]));
             return order;

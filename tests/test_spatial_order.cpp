@@ -71,6 +71,10 @@ TEST_CASE("morton_polygon_order sorts centroids along the Z curve, ties in input
     // only, the triangle at (3, 0) (or (2, 0), rounded) x bits only, the smaller code
     CHECK(values(morton_polygon_order(q)) == std::vector<std::uint32_t>{1, 0});
     CHECK(morton_polygon_order(PolygonSoup{}).empty());
+    // every centroid the same: no digit moves anything, the input order stands
+    PolygonSoup same;
+    for (int i = 0; i < 5; ++i) add_facet(same, {1, 2, 3});
+    CHECK(values(morton_polygon_order(same)) == std::vector<std::uint32_t>{0, 1, 2, 3, 4});
 }
 
 TEST_CASE("morton_grid_bits: ceil(log2(n) / 2) + 1 bits per axis, 2 to 10", "[order]") {
