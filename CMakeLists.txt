@@ -44,22 +44,8 @@ target_include_directories(meshbrep
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meshbrep PRIVATE meshbrep_build_flags ZLIB::ZLIB CGAL::CGAL TetGen::tet nlohmann_json::nlohmann_json)
-target_sources(meshbrep PRIVATE src/io/file_bytes.cpp src/io/read.cpp)
-
-# Each area lists its own sources (and tests) in a fragment of its own.
-include(src/io/surface_formats.cmake)
-include(src/io/volume_formats.cmake)
-include(src/surface_brep.cmake)
-include(src/volume.cmake)
-include(src/shells.cmake)
-include(src/remesh.cmake)
-include(src/outputs.cmake)
-include(bench/bench.cmake)
-
-add_executable(meshbrep_cli src/cli/main.cpp src/cli/memory.cpp src/cli/signals.cpp src/cli/info.cpp src/cli/extract.cpp src/cli/remesh.cpp)
-set_target_properties(meshbrep_cli PROPERTIES OUTPUT_NAME meshbrep)
-target_include_directories(meshbrep_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(meshbrep_cli PRIVATE meshbrep meshbrep_build_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_subdirectory(src)
+add_subdirectory(bench)
 
 if(MESHBREP_TESTS)
   enable_testing()
@@ -69,13 +55,12 @@ if(MESHBREP_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# ---- embedding: in-memory API, installable CMake package, example, Python bindings (issue 10) ----
+# ---- embedding: installable CMake package, example, Python bindings ----
 # meshbrep is a SHARED library: CGAL (with GMP/MPFR), TetGen and zlib are PRIVATE dependencies linked
 # into libmeshbrep.so, and no public header includes them. A static archive would carry them as
 # link-time dependencies of every consumer, so the exported package would have to find CGAL, TetGen
 # and zlib again (and export the build-flags target); shared, a consumer needs only the headers and
 # the .so: find_package(meshbrep) + target_link_libraries(sim PRIVATE meshbrep::meshbrep).
-include(src/embed.cmake)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(meshbrep PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -1,30 +1,29 @@
-// What memory new to a process costs on this machine (issue 8: why time per element is not flat at
-// the small and the largest sizes). Maps MB mebibytes of anonymous memory, 2 MiB-aligned, and
+// What memory new to a process costs on this machine (why time per element is not flat at the
+// small and the largest sizes). Maps MB mebibytes of anonymous memory, 2 MiB-aligned, and
 // touches one byte per 4 KiB page, ROUNDS times in fresh mappings, as 4 KiB pages
 // (MADV_NOHUGEPAGE) and as transparent huge pages (MADV_HUGEPAGE; 512 pages per fault); then once
 // more over the touched memory (warm). Prints microseconds per 4 KiB and per 2 MiB for each round.
 // Usage: meshbrep_bench_first_touch [MB (default 64)] [ROUNDS (default 3)]
 #include <sys/mman.h>
 
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "util/stopwatch.hpp"
+
+using meshbrep::Stopwatch;
+
 namespace {
 
 constexpr std::size_t kHuge = std::size_t(2) << 20;
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Touches BYTES at P one byte per 4 KiB page; returns the seconds taken.
 double touch(volatile char* p, std::size_t bytes) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     for (std::size_t i = 0; i < bytes; i += 4096) p[i] = 1;
-    return seconds_since(t0);
+    return watch.seconds();
 }
 
 void report(const char* what, double s, std::size_t bytes) {

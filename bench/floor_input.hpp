@@ -1,6 +1,6 @@
 // How the floor programs read (scripts/bench): as the CLI does, with its heap set-up
 // (src/cli/memory.cpp) and one thread; or, when their last argument is --default-heap, with
-// glibc's default allocator settings: the naive floor of issue 8.
+// glibc's default allocator settings: the naive floor.
 #pragma once
 
 #include <string_view>

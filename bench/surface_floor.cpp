@@ -1,7 +1,7 @@
-// Floor of the surface front end (issue 8): the project's reader, a weld of exactly coincident
+// Floor of the surface front end: the project's reader, a weld of exactly coincident
 // corners (open-addressing hash of the coordinate bits) and one sort of the (edge key, triangle)
 // pairs: the least any extractor does before it knows an edge's triangles. O(n) + O(n log n).
-// With --naive, the naive program of issue 8's surface target instead ("read it, weld it with a
+// With --naive, the naive program the front end is compared with instead ("read it, weld it with a
 // hash table and std::sort its edge keys"): glibc's default heap, the weld a std::unordered_map
 // from the point to its welded id, and std::sort of the bare edge keys, three per triangle side
 // (the project's reader still: a naive one would only make the program slower).
@@ -9,7 +9,6 @@
 // `time read|weld|adjacency|total S s` and the counts.
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -19,11 +18,10 @@
 
 #include "floor_input.hpp"
 #include "meshbrep/read.hpp"
+#include "util/stopwatch.hpp"
 
 using namespace meshbrep;
-using Clock = std::chrono::steady_clock;
 
-static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Welded index of every soup point (first occurrence wins); returns the welded count.
 static std::uint32_t weld(const PolygonSoup& soup, std::vector<std::uint32_t>& index) {
@@ -104,30 +102,30 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        const auto start = Clock::now();
+        const Stopwatch start;
         MeshInput in = bench::floor_read(argv[1], default_heap);
-        const double read = since(start);
+        const double read = start.seconds();
         if (in.is_volume()) {
             std::fprintf(stderr, "%s: a volume mesh (use meshbrep_bench_volume)\n", argv[1]);
             return 2;
         }
         const PolygonSoup& soup = std::get<PolygonSoup>(in.mesh);
 
-        auto t0 = Clock::now();
+        Stopwatch t0;
         std::vector<std::uint32_t> index;
         const std::uint32_t vertices = naive ? weld_naive(soup, index) : weld(soup, index);
-        const double weld_s = since(t0);
+        const double weld_s = t0.seconds();
         if (naive) {
-            t0 = Clock::now();
+            t0.restart();
             const std::size_t edges = sort_edge_keys_naive(soup, index);
-            const double adjacency = since(t0);
+            const double adjacency = t0.seconds();
             std::printf("%s: %zu points, %zu polygons; %u welded vertices, %zu edges (naive)\n", argv[1],
                         soup.points.size(), soup.polygons.size(), vertices, edges);
             print_times(read, weld_s, adjacency);
             return 0;
         }
 
-        t0 = Clock::now();
+        t0.restart();
         struct EdgeUse {
             std::uint64_t key;  // (low vertex << 32) | high vertex
             std::uint32_t face;
@@ -151,7 +149,7 @@ int main(int argc, char** argv) {
             nonmanifold += j - i > 2;
             i = j;
         }
-        const double adjacency = since(t0);
+        const double adjacency = t0.seconds();
 
         std::printf("%s: %zu points, %zu polygons (%u triangles); %u welded vertices, %zu edges (%zu open, %zu "
                     "non-manifold)\n",

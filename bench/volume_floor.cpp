@@ -1,11 +1,10 @@
-// Speed of the volume front end against its floor (issue 4): read a volume mesh, then (a) the bare
+// Speed of the volume front end against its floor: read a volume mesh, then (a) the bare
 // floor: key every cell face by its sorted corners and sort the keys; (b) extract_boundary.
 // Usage: meshbrep_bench_volume MESH [repeats] [--floor-only | --threads N] [--default-heap]. Prints seconds and the
 // counts; --floor-only skips extract_boundary (scripts/bench: the floor's own time and peak memory);
 // --threads N runs extract_boundary on N threads (default 1; the floor is always one thread).
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
@@ -14,11 +13,10 @@
 #include "meshbrep/boundary.hpp"
 #include "floor_input.hpp"
 #include "meshbrep/read.hpp"
+#include "util/stopwatch.hpp"
 
 using namespace meshbrep;
-using Clock = std::chrono::steady_clock;
 
-static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // The floor: the faces of the tets (and the other kinds, as 4-id keys) sorted once.
 static std::size_t sort_face_keys(const VolumeMesh& m) {
@@ -64,9 +62,9 @@ int main(int argc, char** argv) {
     int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
     const bool floor_only = argc > 3 && std::string_view(argv[3]) == "--floor-only";
     const unsigned threads = argc > 4 && std::string_view(argv[3]) == "--threads" ? unsigned(std::atoi(argv[4])) : 1;
-    auto t0 = Clock::now();
+    Stopwatch t0;
     MeshInput in = bench::floor_read(argv[1], default_heap);
-    double read = since(t0);
+    double read = t0.seconds();
     if (!in.is_volume()) {
         std::fprintf(stderr, "%s: not a volume mesh\n", argv[1]);
         return 2;
@@ -76,13 +74,13 @@ int main(int argc, char** argv) {
     std::size_t single = 0;
     VolumeBoundary vb;
     for (int r = 0; r < repeats; ++r) {
-        t0 = Clock::now();
+        t0.restart();
         single = sort_face_keys(m);
-        floor = std::min(floor, since(t0));
+        floor = std::min(floor, t0.seconds());
         if (floor_only) continue;
-        t0 = Clock::now();
+        t0.restart();
         vb = extract_boundary(m, threads);
-        extract = std::min(extract, since(t0));
+        extract = std::min(extract, t0.seconds());
     }
     std::printf("%s: %zu nodes, %zu cells, %zu facets\n", argv[1], m.points.size(), m.num_cells(), m.num_facets());
     if (floor_only) {

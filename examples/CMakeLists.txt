@@ -1,4 +1,4 @@
-# Examples of the in-memory API. remesh_loop: the remeshing loop of a solver (issue 10).
+# Examples of the in-memory API. remesh_loop: the remeshing loop of a solver.
 add_executable(remesh_loop remesh_loop.cpp)
 target_link_libraries(remesh_loop PRIVATE meshbrep meshbrep_build_flags)
 if(MESHBREP_TESTS)

@@ -1,4 +1,4 @@
-# libFuzzer harnesses (issue 9), built with -DMESHBREP_FUZZ=ON and clang (scripts/fuzz). The library
+# libFuzzer harnesses, built with -DMESHBREP_FUZZ=ON and clang (scripts/fuzz). The library
 # objects carry -fsanitize=fuzzer-no-link,address,undefined (top CMakeLists.txt); the harnesses link
 # libFuzzer. Target meshbrep_fuzzers builds them all.
 set(MESHBREP_FUZZ_HARNESSES stl obj off ply msh medit mfem vtk vtu abaqus tetgen extract)

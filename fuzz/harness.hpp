@@ -1,5 +1,5 @@
-// The body of every fuzz harness (issue 9), shared by the libFuzzer executables (fuzz/fuzz_*.cpp)
-// and the regression test (tests/test_fuzz_regress.cpp), so both run the identical function on a
+// The body of every fuzz harness, shared by the libFuzzer executables (fuzz/fuzz_*.cpp)
+// and the regression test (tests/robust/test_fuzz_regress.cpp), so both run the identical function on a
 // file. Cost: one read (and, for `extract`, one extraction) of the input bytes.
 //
 // Rule: IoError and InvalidInput are expected outcomes and are swallowed here. Anything else is a
@@ -21,7 +21,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/readers.hpp"
+#include "io/read/readers.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/verify.hpp"

@@ -1,4 +1,4 @@
-# Python bindings (issue 10): module `meshbrep` built against /usr/bin/python3 (Debian's, which has
+# Python bindings: module `meshbrep` built against /usr/bin/python3 (Debian's, which has
 # numpy/meshio/pytest) when pybind11 is found; skipped with a message otherwise.
 if(NOT DEFINED Python_EXECUTABLE)
   set(Python_EXECUTABLE /usr/bin/python3)

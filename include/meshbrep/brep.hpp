@@ -80,6 +80,14 @@ struct Brep {
     std::size_t num_faces() const { return face_regions.size(); }
     std::size_t num_shells() const { return shell_region.size(); }
     std::size_t num_regions() const { return region_tag.size(); }
+
+    // The ids of each kind, for range-for: `for (FaceId f : brep.face_ids())`.
+    IdRange<VertexId> vertex_ids() const { return IdRange<VertexId>(num_vertices()); }
+    IdRange<EdgeId> edge_ids() const { return IdRange<EdgeId>(num_edges()); }
+    IdRange<LoopId> loop_ids() const { return IdRange<LoopId>(num_loops()); }
+    IdRange<FaceId> face_ids() const { return IdRange<FaceId>(num_faces()); }
+    IdRange<ShellId> shell_ids() const { return IdRange<ShellId>(num_shells()); }
+    IdRange<RegionId> region_ids() const { return IdRange<RegionId>(num_regions()); }
 };
 
 struct Summary {

@@ -1,4 +1,4 @@
-// Conservation checks run by every extraction (issue 9): nothing is lost between the input and the
+// Conservation checks run by every extraction: nothing is lost between the input and the
 // BRep. Surface input: every input triangle (n - 2 per n-gon) is on exactly one TF or dropped with a
 // reason. Volume input: every cell-face triangle is on the surface, inside a region or on a dropped
 // cell, every tagged facet is on a TF or dropped, every cell is in exactly one TR of its tag, and the

@@ -47,8 +47,8 @@ struct ExtractResult {
     Conservation conservation;
 };
 
-// Surface path. When mesh.sides is filled (it came from a volume), shells and regions come from the
-// known sides (§7.1); otherwise from radial ordering and containment (§7.2).
+// Surface path. When mesh.triangle_regions is filled (it came from a volume), shells and regions
+// come from the known sides (§7.1); otherwise from radial ordering and containment (§7.2).
 ExtractResult extract_surface(const SurfaceMesh& mesh, const ExtractOptions& options = {});
 // Polygon soup: weld, triangulate, drop degenerate/duplicate triangles, then the surface path.
 ExtractResult extract_soup(const PolygonSoup& soup, const ExtractOptions& options = {});

@@ -13,8 +13,8 @@ struct FaceOptions {
     double crease_deg = 30.0;  // DESIGN.md: a manifold ME is a crease when the normals differ by more
 };
 
-// RUNS (optional): build_mesh_edges' runs of brep.mesh as it is now (orient_triangulation keeps
+// DIRECTIONS (optional): build_mesh_edges' directions of brep.mesh as it is now (orient_triangulation keeps
 // them current), read instead of the triangles to tell compatible MFs; ignored when empty.
-void make_faces(Brep& brep, const FaceOptions& options = {}, const EdgeRuns* runs = nullptr);
+void make_faces(Brep& brep, const FaceOptions& options = {}, const EdgeDirections* directions = nullptr);
 
 }  // namespace meshbrep

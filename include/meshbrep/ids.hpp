@@ -3,6 +3,7 @@
 #pragma once
 
 #include <compare>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -10,12 +11,15 @@
 
 namespace meshbrep {
 
-template <class Tag>
+// The one "no such entity" value of every 32-bit index: an invalid Id, an unset slot of a table.
+inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+template <class Kind>
 struct Id {
-    std::uint32_t value = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t value = kNone;
     constexpr Id() = default;
     constexpr explicit Id(std::uint32_t v) : value(v) {}
-    constexpr bool valid() const { return value != std::numeric_limits<std::uint32_t>::max(); }
+    constexpr bool valid() const { return value != kNone; }
     friend constexpr auto operator<=>(Id, Id) = default;
 };
 
@@ -29,6 +33,34 @@ using LoopId = Id<struct LoopTag>;              // TL
 using FaceId = Id<struct FaceTag>;              // TF
 using ShellId = Id<struct ShellTag>;            // TS
 using RegionId = Id<struct RegionTag>;          // TR
+
+// The ids first .. last-1 of one kind, for range-for: `for (FaceId f : brep.face_loops.ids())`.
+template <class I>
+class IdRange {
+public:
+    class iterator {
+    public:
+        using value_type = I;
+        using difference_type = std::ptrdiff_t;
+        constexpr iterator() = default;
+        constexpr explicit iterator(std::uint32_t v) : v_(v) {}
+        constexpr I operator*() const { return I(v_); }
+        constexpr iterator& operator++() { ++v_; return *this; }
+        constexpr iterator operator++(int) { iterator t = *this; ++v_; return t; }
+        friend constexpr bool operator==(iterator, iterator) = default;
+
+    private:
+        std::uint32_t v_ = 0;
+    };
+    constexpr IdRange(std::uint32_t first, std::uint32_t last) : first_(first), last_(last) {}
+    constexpr explicit IdRange(std::size_t n) : first_(0), last_(static_cast<std::uint32_t>(n)) {}
+    constexpr iterator begin() const { return iterator(first_); }
+    constexpr iterator end() const { return iterator(last_); }
+    constexpr std::size_t size() const { return last_ - first_; }
+
+private:
+    std::uint32_t first_, last_;
+};
 
 // A std::vector indexed by one kind of id.
 template <class I, class T>
@@ -45,6 +77,7 @@ public:
     void reserve(std::size_t n) { items_.reserve(n); }
     void clear() { items_.clear(); }
     I next_id() const { return I(static_cast<std::uint32_t>(items_.size())); }
+    IdRange<I> ids() const { return IdRange<I>(items_.size()); }
     auto begin() { return items_.begin(); }
     auto end() { return items_.end(); }
     auto begin() const { return items_.begin(); }
@@ -71,6 +104,7 @@ public:
         return {items_.data() + offsets_[i.value], items_.data() + offsets_[i.value + 1]};
     }
     std::size_t row_size(I i) const { return offsets_[i.value + 1] - offsets_[i.value]; }
+    IdRange<I> ids() const { return IdRange<I>(size()); }
     // Appends one row; returns its id.
     template <class Range>
     I push_row(const Range& row) {

@@ -43,12 +43,14 @@ struct SurfaceMesh {
     IdVector<MeshVertexId, Point> points;
     IdVector<MeshFaceId, std::array<MeshVertexId, 3>> triangles;
     IdVector<MeshFaceId, Tag> surface_tag;  // empty, or one per MF (kNoTag: none)
-    IdVector<MeshFaceId, RegionPair> sides; // empty (sides unknown), or one per MF
+    IdVector<MeshFaceId, RegionPair> triangle_regions;  // empty (unknown), or the regions on each side of each MF
     std::map<Tag, std::string> tag_names;
 
     std::size_t num_vertices() const { return points.size(); }
     std::size_t num_triangles() const { return triangles.size(); }
-    bool has_sides() const { return !sides.empty(); }
+    IdRange<MeshVertexId> vertex_ids() const { return points.ids(); }
+    IdRange<MeshFaceId> triangle_ids() const { return triangles.ids(); }
+    bool has_triangle_regions() const { return !triangle_regions.empty(); }
     bool has_surface_tags() const { return !surface_tag.empty(); }
 };
 
@@ -91,6 +93,8 @@ struct VolumeMesh {
 
     std::size_t num_cells() const { return cell_type.size(); }
     std::size_t num_facets() const { return facet_tag.size(); }
+    IdRange<CellId> cell_ids() const { return cell_type.ids(); }
+    IdRange<FacetId> facet_ids() const { return facet_tag.ids(); }
 };
 
 }  // namespace meshbrep

@@ -20,18 +20,18 @@ struct MeshEdges {
     std::size_t face_count(MeshEdgeId e) const { return faces.row_size(e); }
 };
 
-// Which way each MF runs each of its MEs: runs[i] = 1 when the MF at MeshEdges::faces.items()[i]
+// Which way each MF runs each of its MEs: directions[i] = 1 when the MF at MeshEdges::faces.items()[i]
 // runs that row's ME from ends[0] to ends[1]. A side table for the stages right after
 // build_mesh_edges in one pipeline (orient_triangulation keeps it current as it flips triangles,
 // make_faces reads it): the compatibility of two MFs is then a comparison of two adjacent bytes
 // instead of two triangles read at random. It is not part of MeshEdges, so that nothing that
 // changes the triangles later can leave it stale for another reader. Empty: not known.
-using EdgeRuns = std::vector<std::uint8_t>;
+using EdgeDirections = std::vector<std::uint8_t>;
 
 // Edge ids follow the sorted (min MV, max MV) key order, so they are deterministic: the same for
-// any THREADS (the threads that count, scatter and sort the sides). With RUNS, also fills it (left
+// any THREADS (the threads that count, scatter and sort the sides). With DIRECTIONS, also fills it (left
 // empty beyond 715,827,882 triangles). Throws InvalidInput naming the first triangle that refers to
 // a missing vertex or repeats one.
-MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads = 1, EdgeRuns* runs = nullptr);
+MeshEdges build_mesh_edges(const SurfaceMesh& mesh, unsigned threads = 1, EdgeDirections* directions = nullptr);
 
 }  // namespace meshbrep

@@ -23,10 +23,10 @@ struct OrientResult {
 
 // Reverses triangles of MESH in place (swapping corners 1 and 2, which keeps edge ids valid once
 // face_edges is rebuilt by the caller or updated here). EDGES must have been built from MESH;
-// face_edges is updated to the new corner order. RUNS (optional): build_mesh_edges' runs of MESH
+// face_edges is updated to the new corner order. DIRECTIONS (optional): build_mesh_edges' directions of MESH
 // as it is; read instead of the triangles, and kept current with the flips (emptied when a piece
 // is not orientable and the flood flips instead).
-OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges, EdgeRuns* runs = nullptr);
+OrientResult orient_triangulation(SurfaceMesh& mesh, MeshEdges& edges, EdgeDirections* directions = nullptr);
 
 // Same flood without flipping anything (input already oriented, e.g. by region on the volume
 // path): counts the pieces where two manifold neighbours disagree. flipped is always 0.

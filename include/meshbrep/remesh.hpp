@@ -17,6 +17,12 @@ namespace meshbrep {
 
 // ---- TetGen, run in a forked child (the caller survives exit/abort/crash in TetGen) ----
 
+// Wall-clock seconds inside tetrahedralize(), the same in the child's CPU time, and the whole run
+// (fork, input, TetGen, transfer back).
+struct TetgenTimings {
+    double tetgen = 0, tetgen_cpu = 0, total = 0;
+};
+
 // TetGen's output with 0-based indices. Tets are positively oriented (right-handed, VTK/Gmsh order).
 struct TetgenMesh {
     std::vector<Point> points;                          // the PLC's used points come first, in order
@@ -25,9 +31,7 @@ struct TetgenMesh {
     std::vector<std::array<std::uint32_t, 3>> triangles;  // faces on input facets
     std::vector<int> triangle_marker;                   // the facet marker (TF index + 1)
     std::vector<MeshVertexId> input_point;              // output point i < size: the PLC point (MV) it is
-    double tetgen_seconds = 0;   // inside tetrahedralize() (wall clock)
-    double tetgen_cpu_seconds = 0;  // the same in CPU time of the child
-    double total_seconds = 0;    // fork, input, TetGen, transfer back
+    TetgenTimings timings;
     std::string log;             // what TetGen printed
 };
 
@@ -59,17 +63,8 @@ struct RegionReport {
     double brep_volume = 0;     // from its shells
 };
 
-struct RemeshReport {
-    std::string switches;
-    std::size_t points = 0, tets = 0, triangles = 0, plc_facets = 0;
-    std::vector<RegionReport> regions;
-    // Quality: radius-edge ratio (circumradius / shortest edge; 0.612 for the regular tet) and
-    // dihedral angles in degrees.
-    double min_radius_edge = 0, median_radius_edge = 0, max_radius_edge = 0;
-    double min_dihedral = 0, max_dihedral = 0;
-    std::vector<std::string> checks;    // checks that passed, one line each
-    std::vector<std::string> problems;  // verification failures, naming the TFs / TRs / tets
-    std::vector<std::string> notes;
+// Where remesh's time goes, in seconds: wall clock (seconds_*) and CPU time (cpu_*).
+struct RemeshTimings {
     double seconds_plc = 0, seconds_check = 0, seconds_tetgen = 0, seconds_tetgen_total = 0,
            seconds_verify = 0;
     // The self-intersection test runs beside TetGen: its wall time there, and what it added after
@@ -81,6 +76,20 @@ struct RemeshReport {
     // TetGen runs in the child, so all of it is "around").
     double cpu_tetgen = 0, cpu_around = 0;
     double cpu_plc = 0, cpu_check = 0, cpu_transfer = 0, cpu_verify = 0;  // parts of cpu_around
+};
+
+struct RemeshReport {
+    std::string switches;
+    std::size_t points = 0, tets = 0, triangles = 0, plc_facets = 0;
+    std::vector<RegionReport> regions;
+    // Quality: radius-edge ratio (circumradius / shortest edge; 0.612 for the regular tet) and
+    // dihedral angles in degrees.
+    double min_radius_edge = 0, median_radius_edge = 0, max_radius_edge = 0;
+    double min_dihedral = 0, max_dihedral = 0;
+    std::vector<std::string> checks;    // checks that passed, one line each
+    std::vector<std::string> problems;  // verification failures, naming the TFs / TRs / tets
+    std::vector<std::string> notes;
+    RemeshTimings timings;
     bool ok() const { return problems.empty(); }
 };
 

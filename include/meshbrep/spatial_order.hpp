@@ -1,4 +1,4 @@
-// Spatial order of a polygon soup (issue 8): the polygons sorted along a Morton (Z-order) curve of
+// Spatial order of a polygon soup: the polygons sorted along a Morton (Z-order) curve of
 // their centroids, so that the uses of one point lie close together in every table the stages walk
 // (in the order a mesher writes, they drift thousands of triangles apart as the mesh grows, and
 // the stages' per-vertex and per-edge lookups fall out of the caches). Plain tables in and out.
@@ -17,7 +17,7 @@ namespace meshbrep {
 // centroids (then MF and MV ids follow that order, and ExtractResult::triangle_polygon maps back).
 // automatic, the default: Morton order for polygon input, whose file order is often scattered (a
 // mesher's order puts the triangles around one point thousands apart at millions of triangles, and
-// every stage's lookups then miss the caches: issue 8), and the input's order for a surface or
+// every stage's lookups then miss the caches), and the input's order for a surface or
 // volume mesh given as such, without a note. Like Gmsh's Mesh.Renumber and TetGen's point sort,
 // the fast order is the default; `input` keeps the file's.
 enum class TriangleOrder : std::uint8_t { input, morton, automatic };
@@ -40,8 +40,8 @@ std::uint64_t morton_code(std::uint32_t qx, std::uint32_t qy, std::uint32_t qz);
 // 10. A surface of n triangles crosses about n cells of a 2^b grid when 4^b is about n, so up to
 // 262,144 polygons the grid has about 4 cells per triangle along the surface, and no finer one
 // orders the triangles better for the caches; from there on a cell holds a few triangles, in
-// their input order, which the caches do not mind (a 12-bit grid was no faster at 3.3M
-// triangles). 30-bit codes make a key of 8 bytes with its index, sorted in 3 radix passes.
+// their input order, which the caches do not mind (so a finer grid gains nothing on larger
+// inputs either). 30-bit codes make a key of 8 bytes with its index, sorted in 3 radix passes.
 int morton_grid_bits(std::size_t polygons);
 
 // The polygons of SOUP in Morton order of their centroids (the mean of their corners) on a grid of

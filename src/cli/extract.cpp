@@ -1,6 +1,5 @@
 // `meshbrep extract INPUT`: reads any supported mesh, builds and verifies its BRep (paper §3-9),
 // writes the BRep JSON and prints a short summary; a verifier failure is an error.
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "meshbrep/json.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/write_brep.hpp"
+#include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
 
@@ -71,14 +71,14 @@ void add_extract_command(CLI::App& app) {
         std::vector<std::string> notes = in.report.notes;
         notes.insert(notes.end(), result.notes.begin(), result.notes.end());
         if (!args->json.empty()) {
-            const auto start = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             write_brep_json(args->json, result.brep,
                             {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes,
                              .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = result.order});
-            result.timings.push_back({"write", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+            result.timings.push_back({"write", watch.seconds()});
         }
         if (!args->msh.empty() || !args->vtu.empty()) {
-            const auto start = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             VolumeCells cells;
             if (in.is_volume() && (!args->msh.empty() || args->vtu_volume)) {
                 cells.mesh = &std::get<VolumeMesh>(in.mesh);
@@ -93,7 +93,7 @@ void add_extract_command(CLI::App& app) {
             }
             if (args->vtu_volume && !volume) notes.push_back("--vtu-volume: the input has no volume cells");
             if (!args->vtu.empty()) write_vtu(args->vtu, result.brep, {.volume = args->vtu_volume ? volume : nullptr});
-            result.timings.push_back({"outputs", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+            result.timings.push_back({"outputs", watch.seconds()});
         }
 
         const Brep& b = result.brep;

@@ -1,7 +1,6 @@
 // `meshbrep info INPUT`: what was read (format, counts per element type, regions and surface tags
 // with names, bounding box), for surfaces what welding/triangulation dropped and why, and timings.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,9 +10,10 @@
 #include "cli/brep_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory.hpp"
-#include "parallel.hpp"
+#include "util/parallel.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/surface_from_soup.hpp"
+#include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
 
@@ -125,9 +125,9 @@ void add_info_command(CLI::App& app) {
         MeshInput in = read_input(args->input, args->read);
         print_read_report(in.report);
         if (const auto* soup = std::get_if<PolygonSoup>(&in.mesh)) {
-            auto t0 = std::chrono::steady_clock::now();
+            const Stopwatch watch;
             SoupResult s = surface_from_soup(*soup, args->weld);
-            double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            double dt = watch.seconds();
             print_soup_report(s, dt);
         } else {
             print_volume_summary(std::get<VolumeMesh>(in.mesh));

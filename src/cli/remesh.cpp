@@ -1,6 +1,5 @@
 // `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
 // prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails.
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,13 +11,10 @@
 #include "meshbrep/read.hpp"
 #include "meshbrep/remesh.hpp"
 #include "meshbrep/write.hpp"
+#include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::vector<Tag> parse_tags(const std::string& what, const std::string& list) {
     std::vector<Tag> out;
@@ -107,13 +103,12 @@ void add_remesh_command(CLI::App& app) {
         for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_region_volume(s));
         if (a.max_volume < 0) throw InvalidInput("--max-volume must be positive");
 
-        auto t0 = std::chrono::steady_clock::now();
+        Stopwatch watch;
         ReadOptions read = a.read;
         read.threads = a.extract.threads;
         MeshInput in = read_input(a.input, read);
-        const double t_read = since(t0);
+        const double t_read = watch.lap();
         std::map<Tag, std::string> region_names;
-        t0 = std::chrono::steady_clock::now();
         ExtractResult ex;
         if (in.is_volume()) {
             const auto& vm = std::get<VolumeMesh>(in.mesh);
@@ -122,7 +117,7 @@ void add_remesh_command(CLI::App& app) {
         } else {
             ex = extract_soup(std::get<PolygonSoup>(in.mesh), a.extract);
         }
-        const double t_extract = since(t0);
+        const double t_extract = watch.lap();
         const Brep& b = ex.brep;
         std::printf("input: %s (%s), read %.3f s\n", in.report.path.c_str(), in.report.format.c_str(), t_read);
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
@@ -150,11 +145,11 @@ void add_remesh_command(CLI::App& app) {
             throw InvalidInput(a.input + ": " + e.what());
         }
         const RemeshReport& rep = r.report;
-        const double t_write = rep.seconds_with_mesh, cpu_write = rep.cpu_with_mesh;
+        const double t_write = rep.timings.seconds_with_mesh, cpu_write = rep.timings.cpu_with_mesh;
 
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",
-                    rep.switches.c_str(), rep.seconds_tetgen, rep.seconds_tetgen_total);
+                    rep.switches.c_str(), rep.timings.seconds_tetgen, rep.timings.seconds_tetgen_total);
         std::printf("output: %s: %zu points, %zu tets, %zu triangles (write %.3f s)\n", a.output.c_str(), rep.points,
                     rep.tets, rep.triangles, t_write);
         std::printf("%8s %10s %10s %16s %16s\n", "region", "tag", "tets", "volume", "brep volume");
@@ -166,18 +161,18 @@ void add_remesh_command(CLI::App& app) {
                     rep.max_dihedral);
         for (const auto& c : rep.checks) std::printf("check: %s: ok\n", c.c_str());
         // The write runs beside the verification: "verify" is their joint wall time.
-        const double around = rep.seconds_plc + rep.seconds_check + (rep.seconds_tetgen_total - rep.seconds_tetgen) +
-                              rep.seconds_verify;
+        const double around = rep.timings.seconds_plc + rep.timings.seconds_check + (rep.timings.seconds_tetgen_total - rep.timings.seconds_tetgen) +
+                              rep.timings.seconds_verify;
         std::printf("time: plc %.3f s, checks %.3f s (and %.3f s beside TetGen), transfer %.3f s, verify %.3f s, "
                     "write %.3f s (beside verify): %.3f s around TetGen's %.3f s (%.1f%%); read %.3f s, extract %.3f s\n",
-                    rep.seconds_plc, rep.seconds_check, rep.seconds_check_beside, rep.seconds_tetgen_total - rep.seconds_tetgen,
-                    rep.seconds_verify, t_write, around, rep.seconds_tetgen,
-                    rep.seconds_tetgen > 0 ? 100 * around / rep.seconds_tetgen : 0.0, t_read, t_extract);
-        const double cpu_around = rep.cpu_around;  // includes the write's thread
+                    rep.timings.seconds_plc, rep.timings.seconds_check, rep.timings.seconds_check_beside, rep.timings.seconds_tetgen_total - rep.timings.seconds_tetgen,
+                    rep.timings.seconds_verify, t_write, around, rep.timings.seconds_tetgen,
+                    rep.timings.seconds_tetgen > 0 ? 100 * around / rep.timings.seconds_tetgen : 0.0, t_read, t_extract);
+        const double cpu_around = rep.timings.cpu_around;  // includes the write's thread
         std::printf("cpu: TetGen %.3f s; meshbrep around it %.3f s (%.1f%%: plc %.3f, checks %.3f, transfer %.3f, "
                     "verify %.3f, write %.3f)\n",
-                    rep.cpu_tetgen, cpu_around, rep.cpu_tetgen > 0 ? 100 * cpu_around / rep.cpu_tetgen : 0.0,
-                    rep.cpu_plc, rep.cpu_check, rep.cpu_transfer, rep.cpu_verify - cpu_write, cpu_write);
+                    rep.timings.cpu_tetgen, cpu_around, rep.timings.cpu_tetgen > 0 ? 100 * cpu_around / rep.timings.cpu_tetgen : 0.0,
+                    rep.timings.cpu_plc, rep.timings.cpu_check, rep.timings.cpu_transfer, rep.timings.cpu_verify - cpu_write, cpu_write);
         for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
         if (!rep.ok()) {
             std::string all;

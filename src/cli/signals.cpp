@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-#include "io/file_bytes.hpp"
+#include "io/read/file_bytes.hpp"
 
 namespace meshbrep::cli {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/huge_pages.hpp"
+#include "util/huge_pages.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 
@@ -205,7 +205,6 @@ public:
         auto it = std::lower_bound(pairs_.begin(), pairs_.end(), std::pair<std::int64_t, std::uint32_t>(id, 0));
         return it != pairs_.end() && it->first == id ? it->second : kNone;
     }
-    static constexpr std::uint32_t kNone = 0xffffffffu;
 
 private:
     std::vector<std::pair<std::int64_t, std::uint32_t>> pairs_;

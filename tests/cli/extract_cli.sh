@@ -17,7 +17,7 @@ done
 test -s "$work/cube.json" || fail "no JSON written"
 grep -q '"schema_version":1' "$work/cube.json" || fail "JSON without schema_version"
 
-if out=$("$cli" extract "$data/brep/moebius.ply" 2>&1); then
+if out=$("$cli" extract "$data/surface/moebius.ply" 2>&1); then
   grep -q "^orientable: no$" <<<"$out" || fail "moebius.ply reported orientable: $out"
   grep -q "^note: .*not orientable" <<<"$out" || fail "moebius.ply: no non-orientable note: $out"
 elif grep -q "pending" <<<"$out"; then

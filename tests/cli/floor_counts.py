@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The bench's floor programs count what meshbrep counts (issue 8): meshbrep_bench_surface, as the
+"""The bench's floor programs count what meshbrep counts: meshbrep_bench_surface, as the
 floor (open-addressing weld, sort of (edge, triangle) pairs) and as the naive program (--naive:
 std::unordered_map weld, std::sort of the bare edge keys), welds the same vertices and finds the same
 edges as `meshbrep extract` on clean STLs (no degenerate or duplicate triangles, so extract drops

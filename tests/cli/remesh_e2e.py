@@ -172,8 +172,8 @@ CASES = {
     "example1": ("volume", "volume/example.1.node"),
     "beam_hex": ("volume", "volume/beam-hex.mesh"),
     "three_blocks": ("volume", "../../examples/three_blocks.msh"),
-    "hinge": ("surface", "remesh/hinge.stl"),
-    "t5_surfaces": ("surface", "remesh/t5_surfaces.stl"),
+    "hinge": ("surface", "surface/hinge.stl"),
+    "t5_surfaces": ("surface", "surface/t5_surfaces.stl"),
 }
 cad = os.path.join(DATA, "cad-truth")
 if os.path.isdir(cad):

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 9 through the CLI. (1) `extract` and `info` print what was dropped and why, and the balance
+# Robustness through the CLI. (1) `extract` and `info` print what was dropped and why, and the balance
 # lines, for a surface and a volume file built here with one drop of each kind. (2) Every malformed
 # fixture under tests/data/bad fails with status 1, one `meshbrep: error: FILE...` line, in well
 # under a second. Usage: robust_cli.sh MESHBREP DATA_DIR WORK_DIR
@@ -115,7 +115,7 @@ expect "$work/drops_mesh_info.out" "Verified: ok"
 
 # (1c) cow.obj: closed, orientable, one pinched vertex (chi = 1): the genus is undefined because
 # 2 - chi - b is odd, not because the shell were not orientable.
-"$cli" info "$data/robust/cow.obj" > "$work/cow_info.out"
+"$cli" info "$data/surface/cow.obj" > "$work/cow_info.out"
 expect "$work/cow_info.out" "Components: 1, orientable"
 expect "$work/cow_info.out" "Genus [= (2 - chi - b) / 2]: undefined (2 - chi - b = 1 is odd or negative: not a manifold, e.g. a pinched vertex)"
 

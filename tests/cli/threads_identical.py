@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`meshbrep extract` writes the same bytes for any --threads (issue 8), with --order input and morton: a surface big enough that
+"""`meshbrep extract` writes the same bytes for any --threads, with --order input and morton: a surface big enough that
 every threaded stage really splits on 2 and 3 threads (the exact weld from 2 x 65,536 corners, the
 STL's triangles after it and the mesh edges' chunks of triangles from 2 x 65,536 triangles, their
 ranges of vertices from 2 x 65,536 vertices, the normals and crease test from 2 x 32,768

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# `meshbrep extract --threads 1` and `--threads 2` write the same bytes (issue 8): JSON, MSH (ASCII
+# `meshbrep extract --threads 1` and `--threads 2` write the same bytes: JSON, MSH (ASCII
 # and binary) and VTU with the cells, on volume meshes big enough that every threaded stage of the
 # volume path cuts them into two chunks (more than 2 x 16384 cells, 2 x 65536 cell faces and
-# 2 x 2048 surface faces; see kMinCells, kMinKeys and kMinFaces in src/boundary.cpp). indheat.msh:
+# 2 x 2048 surface faces; see kMinCells, kMinKeys and kMinFaces in src/input/boundary.cpp). indheat.msh:
 # 38239 tets with tagged facets (7451 MFs, sheets); as1-tu-203_assembly.msh: 43924 tets (17528 MFs).
 # Usage: volume_threads.sh MESHBREP_CLI TEST_DATA WORK_DIR
 set -u

@@ -1,4 +1,4 @@
-# A simulation project using the installed meshbrep package (issue 10): nothing but find_package.
+# A simulation project using the installed meshbrep package: nothing but find_package.
 cmake_minimum_required(VERSION 3.20)
 project(sim LANGUAGES CXX)
 find_package(meshbrep 0.1 REQUIRED CONFIG)

@@ -6,7 +6,7 @@ import os
 import subprocess
 import sys
 
-SKIP = 77  # CTest SKIP_RETURN_CODE: the CLI cannot write this output yet
+SKIP = 77  # CTest SKIP_RETURN_CODE: the CLI cannot write this output
 
 
 def parse_args(description):
@@ -51,7 +51,7 @@ def prepare(args):
                 base + ["--msh", prefix + ".bin.msh", "--binary"]]
         for cmd in runs:
             r = subprocess.run(cmd, capture_output=True, text=True)
-            if r.returncode == 2:  # bad usage: this CLI has no extract or no such option yet
+            if r.returncode == 2:  # bad usage: this CLI has no extract or no such option
                 print(f"SKIP: the CLI cannot write these outputs yet: {r.stderr.strip()}")
                 sys.exit(SKIP)
             if r.returncode != 0:

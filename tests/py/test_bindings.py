@@ -1,4 +1,4 @@
-# Python bindings (issue 10): meshbrep.read / extract / remesh and the BRep as numpy arrays, on
+# Python bindings: meshbrep.read / extract / remesh and the BRep as numpy arrays, on
 # cad-truth cases and real multi-material meshes, compared with the CLI's JSON and round-tripped
 # through meshio. Run by CTest with PYTHONPATH = the built module, MESHBREP_CLI, MESHBREP_TEST_DATA.
 import json

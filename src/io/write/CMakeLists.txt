@@ -1,0 +1,11 @@
+# Writers: the BRep (JSON, MSH 4.1 with $Entities, VTU) and tet meshes (MSH, Medit, VTU, TetGen .poly).
+target_sources(meshbrep PRIVATE
+  json_writer.cpp
+  msh_brep_writer.cpp
+  vtu_brep_writer.cpp
+  brep_output_common.cpp
+  brep_output_common.hpp
+  mesh_writers.cpp
+  poly_writer.cpp
+  text_out.hpp
+)

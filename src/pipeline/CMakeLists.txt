@@ -1,0 +1,5 @@
+# The whole pipeline (extract: input -> verified BRep) and the in-memory API for embedding.
+target_sources(meshbrep PRIVATE
+  extract.cpp
+  api.cpp
+)

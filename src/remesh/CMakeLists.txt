@@ -1,0 +1,9 @@
+# Remeshing: BRep -> PLC, checks of the PLC, TetGen in a child process, the tagged tet mesh back.
+target_sources(meshbrep PRIVATE
+  plc.cpp
+  plc_check.cpp
+  self_intersections.hpp
+  tetgen_run.cpp
+  tetgen_run.hpp
+  remesh.cpp
+)

@@ -1,0 +1,631 @@
+// remesh: BRep -> PLC -> checks -> TetGen -> tet mesh with region tags and TF markers, then the
+// verification of DESIGN.md (positive tets, region volumes, TF coverage, interface sides,
+// conformity) and quality figures. Around TetGen: O(#tets) (faces bucketed by their smallest corner,
+// grouped by a small hash table per bucket), plus O(#MF log #MF) for the boundary-kept comparison.
+#include "meshbrep/remesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <exception>
+#include <span>
+#include <sstream>
+#include <thread>
+
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include "util/stopwatch.hpp"
+#include "remesh/tetgen_run.hpp"
+#include "util/huge_pages.hpp"
+#include "util/small_sort.hpp"
+#include "meshbrep/errors.hpp"
+#include "util/vec3.hpp"
+
+namespace meshbrep {
+namespace {
+
+std::string fmt(double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+bool valid_switch_chars(const std::string& s) {
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '/' || c == '-' || c == '+'))
+            return false;
+    return true;
+}
+
+// Signed volume (x 6), radius-edge ratio (circumradius / shortest edge) and the extreme dihedral
+// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet).
+struct TetQuality {
+    double det, radius_edge, min_scos, max_scos;
+};
+
+TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Point& d) {
+    const Point ab = sub(b, a), ac = sub(c, a), ad = sub(d, a);
+    const Point x1 = cross(ac, ad), x2 = cross(ad, ab), x3 = cross(ab, ac);
+    const double det = dot(ab, x1);
+    // Circumcentre offset from a: (|ab|^2 (ac x ad) + |ac|^2 (ad x ab) + |ad|^2 (ab x ac)) / (2 det)
+    const double l1 = dot(ab, ab), l2 = dot(ac, ac), l3 = dot(ad, ad);
+    Point o{};
+    for (int k = 0; k < 3; ++k) o[k] = l1 * x1[k] + l2 * x2[k] + l3 * x3[k];
+    const Point bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
+    const double e2 = std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)});
+    // Face normals opposite a, b, c, d, all outward (or all inward): bc x bd, -x1, -x2, -x3. The
+    // dihedral angle at an edge is pi minus the angle between the normals of its two faces.
+    const Point n0 = cross(bc, bd);
+    const Point* n[4] = {&n0, &x1, &x2, &x3};
+    const double sign[4] = {1, -1, -1, -1};
+    double inv[4];
+    for (int i = 0; i < 4; ++i) inv[i] = 1.0 / dot(*n[i], *n[i]);
+    double smin = 1, smax = -1;
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+            const double dp = -sign[i] * sign[j] * dot(*n[i], *n[j]);
+            const double sc = dp * std::abs(dp) * inv[i] * inv[j];
+            smin = std::min(smin, sc);
+            smax = std::max(smax, sc);
+        }
+    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax};
+}
+
+double cos_of(double scos) { return std::copysign(std::sqrt(std::abs(scos)), scos); }
+
+double degrees_of(double cosv) { return std::acos(std::clamp(cosv, -1.0, 1.0)) * 180.0 / M_PI; }
+
+}  // namespace
+
+std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
+    std::string s = "pzQA";
+    if (!options.refine_surface) s += "Y";
+    // Appended piecewise: `"q" + fmt(...)` trips GCC 12's false -Wrestrict (bug 105329).
+    if (options.quality > 0) s.append("q").append(fmt(options.quality));
+    if (plc.max_volume > 0) s.append("a").append(fmt(plc.max_volume));
+    if (plc.has_region_max_volume()) s += "a";
+    s += options.tetgen;
+    return s;
+}
+
+namespace {
+
+// Raw TetGen switches: a safe charset, and none that changes what TetGen reads or returns (refine
+// an existing mesh, read files, renumber from 1, drop the output mapped back to TRs and TFs).
+void check_options(const RemeshOptions& options) {
+    if (!valid_switch_chars(options.tetgen))
+        throw InvalidInput("--tetgen: switches may hold letters, digits and . / - + only: '" + options.tetgen + "'");
+    for (char c : options.tetgen)
+        if (std::string("rwcdonNEFIgGkz").find(c) != std::string::npos)
+            throw InvalidInput(std::string("--tetgen: switch '") + c + "' is not supported by remesh");
+    if (options.quality < 0) throw InvalidInput("--quality must be positive");
+}
+
+// The self-intersection test of the PLC, on a second thread while TetGen runs in its child (it
+// does not need TetGen's result, and TetGen leaves this process idle). When it finds an
+// intersection it kills the child, and its finding is reported instead of whatever TetGen did.
+class CrossingTest {
+public:
+    CrossingTest(const Brep& brep, const Plc& plc) : brep_(brep), plc_(plc) {}
+    CrossingTest(const CrossingTest&) = delete;
+    CrossingTest& operator=(const CrossingTest&) = delete;
+    ~CrossingTest() {
+        if (thread_.joinable()) thread_.join();
+        if (child_ >= 0) ::close(child_);
+    }
+
+    // TetGen's child has started: test beside it.
+    void start(int pid) {
+        child_ = int(::syscall(SYS_pidfd_open, pid, 0));  // -1 on old kernels: then TetGen is not stopped
+        thread_ = std::thread([this] { run(); });
+    }
+
+    // Waits for the test (or runs it, when TetGen never started); throws what it found.
+    void finish(RemeshTimings& t) {
+        const Stopwatch waited;
+        if (thread_.joinable()) thread_.join();
+        else if (found_.ok() && !error_) run();
+        if (child_ >= 0) ::close(child_), child_ = -1;
+        t.seconds_check_after = waited.seconds();
+        t.seconds_check_beside = seconds_ - t.seconds_check_after;
+        t.seconds_check += t.seconds_check_after;
+        t.cpu_check += cpu_;
+        if (error_) std::rethrow_exception(error_);
+        if (!found_.ok()) throw InvalidInput("cannot remesh: " + found_.summary());
+    }
+    double cpu_seconds() const { return cpu_; }
+
+private:
+    void run() {
+        const Stopwatch watch;
+        const double cpu_start = thread_cpu_now();
+        try {
+            found_ = check_plc(brep_, plc_, PlcChecks::intersections_only);
+        } catch (...) {
+            error_ = std::current_exception();
+        }
+        seconds_ = watch.seconds();
+        cpu_ = thread_cpu_now() - cpu_start;
+        // A pidfd: the signal never reaches a reused pid.
+        if ((!found_.ok() || error_) && child_ >= 0) ::syscall(SYS_pidfd_send_signal, child_, SIGKILL, nullptr, 0);
+    }
+
+    const Brep& brep_;
+    const Plc& plc_;
+    PlcCheck found_;
+    std::exception_ptr error_;
+    std::thread thread_;
+    int child_ = -1;
+    double seconds_ = 0, cpu_ = 0;
+};
+
+// TetGen's arrays go straight into the output mesh's tables (tets and triangles as they come:
+// 0-based, positively oriented); only the attributes need a table of their own.
+detail::TetgenArrays place_in_mesh(VolumeMesh& m, io::MappedArray<double>& attr, const detail::TetgenCounts& n) {
+    auto& items = m.cell_nodes.items();
+    auto& fitems = m.facet_nodes.items();
+    io::resize_whole_huge(m.points.raw(), n.points);
+    io::resize_whole_huge(items, 4 * n.tets);
+    io::resize_whole_huge(fitems, 3 * n.triangles);
+    io::resize_whole_huge(m.facet_tag.raw(), n.triangles);
+    attr = io::MappedArray<double>(n.attributes * n.tets);
+    static_assert(sizeof(MeshVertexId) == 4 && sizeof(Tag) == sizeof(int) && sizeof(Point) == 24);
+    return detail::TetgenArrays{m.points.raw().data(), items.data(), attr.data(), fitems.data(),
+                                m.facet_tag.raw().data()};
+}
+
+// Tets: type, CSR offsets, and from the region attribute (TR index + 1) the TR and its tag; an
+// attribute no meshed TR has is a problem.
+void map_tets(const Brep& brep, const Plc& plc, const detail::TetgenCounts& counts,
+              const io::MappedArray<double>& attr, RemeshResult& result) {
+    VolumeMesh& m = result.mesh;
+    const std::size_t nt = counts.tets, na = counts.attributes;
+    io::reserve_whole_huge(m.cell_type.raw(), nt);
+    m.cell_type.raw().assign(nt, CellType::tet);
+    io::resize_whole_huge(m.cell_tag.raw(), nt);
+    io::resize_whole_huge(result.cell_region.raw(), nt);
+    auto& offs = m.cell_nodes.offsets();
+    io::resize_whole_huge(offs, nt + 1);
+    for (std::size_t t = 0; t <= nt; ++t) offs[t] = std::uint32_t(4 * t);
+    const std::size_t nr = brep.num_regions();
+    std::vector<Tag> tag_of(nr + 1, kNoTag);
+    std::vector<RegionId> region_of(nr + 1);
+    for (RegionId r : brep.region_ids())
+        if (plc.meshed[r]) region_of[r.value + 1] = r, tag_of[r.value + 1] = Tag(region_attribute(brep, r));
+    std::size_t unknown_attr = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+        const double a = na ? attr[t * na] : 0.0;
+        std::size_t k = a >= 1 && a <= double(nr) ? std::size_t(a) : 0;
+        if (double(k) != a) k = 0;
+        unknown_attr += !region_of[k].valid();
+        result.cell_region[CellId(std::uint32_t(t))] = region_of[k];
+        m.cell_tag[CellId(std::uint32_t(t))] = tag_of[k];
+    }
+    if (unknown_attr)
+        result.report.problems.push_back(std::to_string(unknown_attr) + " tets carry a region attribute no region has");
+}
+
+// Output triangles: CSR offsets and, from the facet marker (TF index + 1), the TF each lies on.
+void map_facets(const Brep& brep, const detail::TetgenCounts& counts, RemeshResult& result) {
+    VolumeMesh& m = result.mesh;
+    const std::size_t nf = counts.triangles;
+    auto& foffs = m.facet_nodes.offsets();
+    foffs.resize(nf + 1);
+    io::resize_whole_huge(result.facet_face.raw(), nf);
+    std::size_t bad_marker = 0;
+    for (std::size_t f = 0; f < nf; ++f) {
+        foffs[f + 1] = std::uint32_t(3 * (f + 1));
+        const int mk = m.facet_tag[FacetId(std::uint32_t(f))];
+        if (mk >= 1 && std::size_t(mk) <= brep.num_faces()) result.facet_face[FacetId(std::uint32_t(f))] = FaceId(std::uint32_t(mk - 1));
+        else ++bad_marker;
+    }
+    if (bad_marker) result.report.problems.push_back(std::to_string(bad_marker) + " output triangles carry no TF marker");
+}
+
+// verify_remesh, with the caller's use of the mesh (writing it) beside it on a second thread:
+// the verification only reads the mesh.
+void verify_beside_with_mesh(const Brep& brep, const Plc& plc, const RemeshOptions& options, RemeshResult& result) {
+    RemeshTimings& t = result.report.timings;
+    std::exception_ptr with_mesh_error;
+    std::thread with_mesh_thread;
+    if (options.with_mesh)
+        with_mesh_thread = std::thread([&] {
+            const Stopwatch watch;
+            const double cpu_start = thread_cpu_now();
+            try {
+                options.with_mesh(result.mesh);
+            } catch (...) {
+                with_mesh_error = std::current_exception();
+            }
+            t.seconds_with_mesh = watch.seconds();
+            t.cpu_with_mesh = thread_cpu_now() - cpu_start;
+        });
+    try {
+        verify_remesh(brep, plc, !options.refine_surface, result);
+    } catch (...) {
+        if (with_mesh_thread.joinable()) with_mesh_thread.join();
+        throw;
+    }
+    if (with_mesh_thread.joinable()) with_mesh_thread.join();
+    if (with_mesh_error) std::rethrow_exception(with_mesh_error);
+}
+
+}  // namespace
+
+RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
+    check_options(options);
+    RemeshResult result;
+    auto& rep = result.report;
+    RemeshTimings& t = rep.timings;
+    const double cpu0 = cpu_now();
+    Stopwatch watch;
+    Plc plc = build_plc(brep, options.plc);
+    t.seconds_plc = watch.lap();
+    t.cpu_plc = cpu_now() - cpu0;
+    rep.plc_facets = plc.facets.size();
+    if (options.check) {
+        const double c0 = cpu_now();
+        const PlcCheck check = check_plc(brep, plc, PlcChecks::without_intersections);
+        t.seconds_check = watch.seconds();
+        t.cpu_check = cpu_now() - c0;
+        if (!check.ok()) throw InvalidInput("cannot remesh: " + check.summary());
+    }
+    rep.switches = remesh_switches(plc, options);
+    // TetGen runs with one attribute per TR (TR index + 1), so that two TRs with one tag (disjoint
+    // parts) stay apart; cells get the tags back in map_tets.
+    for (auto& r : plc.regions) r.attribute = double(r.region.value) + 1;
+
+    CrossingTest crossings(brep, plc);
+    double c1 = cpu_now();
+    io::MappedArray<double> attr;
+    detail::TetgenRun tm;
+    try {
+        tm = detail::run_tetgen_into(
+            plc, rep.switches,
+            [&](int pid) {
+                if (options.check) crossings.start(pid);
+            },
+            [&](const detail::TetgenCounts& n) { return place_in_mesh(result.mesh, attr, n); });
+    } catch (...) {
+        if (options.check) crossings.finish(t);  // an intersection explains TetGen's failure better
+        throw;
+    }
+    if (options.check) {
+        crossings.finish(t);
+        rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
+    }
+    t.cpu_transfer = cpu_now() - c1 - crossings.cpu_seconds();
+    c1 = cpu_now();
+    t.seconds_tetgen = tm.timings.tetgen;
+    t.seconds_tetgen_total = tm.timings.total;
+
+    watch.restart();
+    map_tets(brep, plc, tm.counts, attr, result);
+    map_facets(brep, tm.counts, result);
+    for (auto& r : plc.regions) r.attribute = region_attribute(brep, r.region);
+    verify_beside_with_mesh(brep, plc, options, result);
+    t.seconds_verify = watch.seconds();
+    t.cpu_verify = cpu_now() - c1;
+    t.cpu_tetgen = tm.timings.tetgen_cpu;
+    t.cpu_around = cpu_now() - cpu0;
+    return result;
+}
+
+namespace {
+
+// Conformity of the output (verification step 4): the tets' faces sorted; each appears once
+// (boundary) or twice (interior), marked triangles lie on tets and separate their TF's regions.
+struct Conformity {
+    std::size_t overshared = 0, unmarked_boundary = 0, unmarked_interface = 0, stray_marked = 0, wrong_sides = 0,
+                duplicate_marked = 0;
+    std::string first_wrong;
+};
+
+Conformity check_conformity(const Brep& brep, const Plc& plc, const RemeshResult& result) {
+    const VolumeMesh& m = result.mesh;
+    const auto& P = m.points;
+    const std::size_t nt = m.num_cells(), nf = m.num_facets();
+    Conformity out;
+    // Records (face key, owner): owner = tet index, or 1<<31 | output triangle. Bucketed by the
+    // smallest corner (counting sort), then each small bucket grouped by the other two corners.
+    const std::size_t np = P.size();
+    std::vector<std::uint32_t> start(np + 1, 0);
+    static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const auto& cn = m.cell_nodes.items();
+    for (std::size_t t = 0; t < nt; ++t) {
+        const MeshVertexId* c = cn.data() + 4 * t;
+        for (const auto& fc : kFace) ++start[std::min({c[fc[0]].value, c[fc[1]].value, c[fc[2]].value}) + 1];
+    }
+    for (FacetId f : m.facet_ids()) {
+        const auto c = m.facet_nodes[f];
+        ++start[std::min({c[0].value, c[1].value, c[2].value}) + 1];
+    }
+    for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    struct Rec {
+        std::uint64_t first;   // the face's two larger corners
+        std::uint32_t second;  // owner
+    };
+    // Every slot is written below; fresh pages (malloc's recycled ones may still be shared with
+    // TetGen's exiting child, and would be copied on their first write).
+    const io::MappedArray<Rec> rec_buf(start[np]);
+    const std::span<Rec> recs(rec_buf.data(), start[np]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        auto put = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t owner) {
+            const auto k = detail::sorted3(a, b, c);
+            recs[fill[k[0]]++] = {std::uint64_t(k[1]) << 32 | k[2], owner};
+        };
+        for (std::size_t t = 0; t < nt; ++t) {
+            const MeshVertexId* c = cn.data() + 4 * t;
+            for (const auto& fc : kFace) put(c[fc[0]].value, c[fc[1]].value, c[fc[2]].value, std::uint32_t(t));
+        }
+        for (std::size_t f = 0; f < nf; ++f) {
+            const auto c = m.facet_nodes[FacetId(std::uint32_t(f))];
+            put(c[0].value, c[1].value, c[2].value, std::uint32_t(f) | 0x80000000u);
+        }
+    }
+    // Within each bucket, the records of one key are grouped through a small hash table (no sort:
+    // a bucket holds some 25 records, whose insertion sort mispredicts most of its branches), each
+    // group in record order (= by owner: tets, then triangles, as they went in).
+    // plain references, not a structured binding: clang 14 (the fuzz build) cannot capture those
+    std::size_t &overshared = out.overshared, &unmarked_boundary = out.unmarked_boundary,
+                &unmarked_interface = out.unmarked_interface, &stray_marked = out.stray_marked,
+                &wrong_sides = out.wrong_sides, &duplicate_marked = out.duplicate_marked;
+    std::string& first_wrong = out.first_wrong;
+    auto outside_or_unmeshed = [&](RegionId r) { return !r.valid() || !plc.meshed[r]; };
+    std::pair<std::uint64_t, std::uint64_t> first_wrong_key{UINT64_MAX, UINT64_MAX};  // (bucket, key): the order of a sort
+    auto judge = [&](std::uint64_t bucket, std::uint64_t key, const std::uint32_t* owners, int n) {
+        std::uint32_t tets[3];
+        int ntet = 0, ntri = 0;
+        std::uint32_t tri = 0;
+        for (int q = 0; q < n; ++q) {
+            if (owners[q] & 0x80000000u) tri = owners[q] & 0x7fffffffu, ++ntri;
+            else if (ntet < 3) tets[ntet++] = owners[q];
+            else ++ntet;
+        }
+        if (ntet > 2) ++overshared;
+        else if (ntri > 1) ++duplicate_marked;
+        else if (ntri == 0) {
+            if (ntet == 1) ++unmarked_boundary;
+            else if (ntet == 2 && result.cell_region[CellId(tets[0])] != result.cell_region[CellId(tets[1])])
+                ++unmarked_interface;
+        } else if (ntet == 0) {
+            ++stray_marked;
+        } else {
+            // Marked triangle: the regions on its sides are the TF's (unmeshed = outside).
+            const FaceId tf = result.facet_face[FacetId(tri)];
+            if (tf.valid()) {
+                const RegionPair rp = brep.face_regions[tf];
+                RegionId want[2] = {outside_or_unmeshed(rp.front) ? RegionId() : rp.front,
+                                    outside_or_unmeshed(rp.back) ? RegionId() : rp.back};
+                RegionId have[2] = {result.cell_region[CellId(tets[0])],
+                                    ntet == 2 ? result.cell_region[CellId(tets[1])] : RegionId()};
+                const bool same = (want[0] == have[0] && want[1] == have[1]) || (want[0] == have[1] && want[1] == have[0]);
+                if (!same) {
+                    if (std::pair(bucket, key) < first_wrong_key) {
+                        first_wrong_key = {bucket, key};
+                        first_wrong = "TF " + std::to_string(tf.value) + " (output triangle " + std::to_string(tri) + ")";
+                    }
+                    ++wrong_sides;
+                }
+            }
+        }
+    };
+    {
+        std::vector<std::uint64_t> slot_key;
+        std::vector<std::int32_t> slot_head, slot_tail, next;
+        std::vector<std::int32_t> groups;  // slots in use, in order of first record
+        std::vector<std::uint32_t> owners;
+        for (std::size_t v = 0; v < np; ++v) {
+            const std::size_t s = start[v], n = start[v + 1] - s;
+            if (n == 0) continue;
+            if (n == 1) {
+                judge(v, recs[s].first, &recs[s].second, 1);
+                continue;
+            }
+            int bits = 2;
+            while ((std::size_t(1) << bits) < 2 * n) ++bits;
+            const std::size_t size = std::size_t(1) << bits;
+            if (slot_key.size() < size) slot_key.resize(size), slot_head.resize(size, -1), slot_tail.resize(size);
+            if (next.size() < n) next.resize(n);
+            groups.clear();
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint64_t key = recs[s + k].first;
+                std::size_t h = std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+                while (slot_head[h] >= 0 && slot_key[h] != key) h = (h + 1) & (size - 1);
+                next[k] = -1;
+                if (slot_head[h] < 0) {
+                    slot_key[h] = key, slot_head[h] = slot_tail[h] = std::int32_t(k);
+                    groups.push_back(std::int32_t(h));
+                } else {
+                    next[std::size_t(slot_tail[h])] = std::int32_t(k), slot_tail[h] = std::int32_t(k);
+                }
+            }
+            for (std::int32_t h : groups) {
+                owners.clear();
+                for (std::int32_t k = slot_head[std::size_t(h)]; k >= 0; k = next[std::size_t(k)])
+                    owners.push_back(recs[s + std::size_t(k)].second);
+                judge(v, slot_key[std::size_t(h)], owners.data(), int(owners.size()));
+                slot_head[std::size_t(h)] = -1;
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshResult& result) {
+    auto& rep = result.report;
+    const VolumeMesh& m = result.mesh;
+    const auto& P = m.points;
+    const std::size_t nt = m.num_cells(), nf = m.num_facets();
+    rep.points = P.size();
+    rep.tets = nt;
+    rep.triangles = nf;
+
+    // Step 4 (the face sort, the biggest part) runs on a second thread while steps 1-3 run here; its
+    // findings are reported in the same order either way, so the report does not depend on it.
+    Conformity conf;
+    std::exception_ptr conf_error;
+    auto run_conformity = [&] {
+        try {
+            conf = check_conformity(brep, plc, result);
+        } catch (...) {
+            conf_error = std::current_exception();
+        }
+    };
+    std::thread conf_thread;
+    if (std::thread::hardware_concurrency() > 1) conf_thread = std::thread(run_conformity);
+    else run_conformity();
+
+    // 1. Positive volumes and quality.
+    const io::MappedArray<double> rer_buf(nt);
+    const std::span<double> rer(rer_buf.data(), nt);
+    double scos_min = 1, scos_max = -1;
+    std::size_t nonpositive = 0;
+    std::uint32_t first_bad = 0;
+    std::vector<double> reg_vol(brep.num_regions(), 0.0);
+    std::vector<std::size_t> reg_tets(brep.num_regions(), 0);
+    Point origin = P.empty() ? Point{0, 0, 0} : P.raw()[0];
+    constexpr std::size_t kAhead = 8;  // tets whose corners are fetched ahead (they are scattered)
+    for (std::size_t t = 0; t < nt; ++t) {
+        if (t + kAhead < nt)
+            for (MeshVertexId v : m.cell_nodes[CellId(std::uint32_t(t + kAhead))]) __builtin_prefetch(P.raw().data() + v.value);
+        const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
+        const Point a = sub(P[c[0]], origin), b = sub(P[c[1]], origin), cc = sub(P[c[2]], origin),
+                 d = sub(P[c[3]], origin);
+        const TetQuality q = tet_quality(a, b, cc, d);
+        const double v = q.det / 6.0;
+        if (!(v > 0)) {
+            if (!nonpositive) first_bad = std::uint32_t(t);
+            ++nonpositive;
+        }
+        const RegionId r = result.cell_region[CellId(std::uint32_t(t))];
+        if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
+        rer[t] = q.radius_edge;
+        scos_min = std::min(scos_min, q.min_scos);
+        scos_max = std::max(scos_max, q.max_scos);
+    }
+    if (nonpositive)
+        rep.problems.push_back(std::to_string(nonpositive) + " tets without positive volume (first: tet " +
+                               std::to_string(first_bad) + ")");
+    else
+        rep.checks.push_back("every tet has positive volume");
+    if (nt) {
+        const auto mid = rer.begin() + std::ptrdiff_t(nt / 2);
+        std::nth_element(rer.begin(), mid, rer.end());
+        rep.median_radius_edge = *mid;
+        rep.min_radius_edge = *std::min_element(rer.begin(), rer.end());
+        rep.max_radius_edge = *std::max_element(rer.begin(), rer.end());
+        rep.min_dihedral = degrees_of(cos_of(scos_max));
+        rep.max_dihedral = degrees_of(cos_of(scos_min));
+    }
+
+    // 2. Region volumes against the BRep's (from its shells).
+    const auto bvol = region_volumes_from_surface(brep);
+    const double tol = boundary_kept ? 1e-9 : 1e-7;
+    bool vol_ok = true;
+    rep.regions.clear();
+    for (const auto& pr : plc.regions) {
+        RegionReport rr;
+        rr.region = pr.region;
+        rr.attribute = pr.attribute;
+        rr.tets = reg_tets[pr.region.value];
+        rr.volume = reg_vol[pr.region.value];
+        rr.brep_volume = bvol[pr.region];
+        rep.regions.push_back(rr);
+        if (!(std::abs(rr.volume - rr.brep_volume) <= tol * std::abs(rr.brep_volume))) {
+            vol_ok = false;
+            rep.problems.push_back("region " + std::to_string(pr.region.value) + " (tag " + fmt(pr.attribute) +
+                                   "): tets' volume " + fmt(rr.volume) + " differs from the BRep's " +
+                                   fmt(rr.brep_volume));
+        }
+    }
+    if (vol_ok) rep.checks.push_back("each region's volume equals its BRep volume (" + fmt(tol) + " relative)");
+
+    // 3. TF coverage by area.
+    std::vector<double> tf_area(brep.num_faces(), 0.0), out_area(brep.num_faces(), 0.0);
+    std::vector<bool> tf_kept(brep.num_faces(), false);
+    for (std::size_t i = 0; i < plc.facets.size(); ++i) {
+        const auto& f = plc.facets[i];
+        const std::size_t tf = std::size_t(plc.facet_marker[i] - 1);
+        tf_kept[tf] = true;
+        tf_area[tf] += 0.5 * norm(cross(sub(plc.points[f[1]], plc.points[f[0]]), sub(plc.points[f[2]], plc.points[f[0]])));
+    }
+    for (FacetId f : m.facet_ids()) {
+        const FaceId tf = result.facet_face[f];
+        if (!tf.valid()) continue;
+        const auto c = m.facet_nodes[f];
+        out_area[tf.value] += 0.5 * norm(cross(sub(P[c[1]], P[c[0]]), sub(P[c[2]], P[c[0]])));
+    }
+    std::vector<std::uint32_t> uncovered;
+    for (std::size_t tf = 0; tf < brep.num_faces(); ++tf)
+        if ((tf_kept[tf] || out_area[tf] > 0) && !(std::abs(out_area[tf] - tf_area[tf]) <= 1e-9 * tf_area[tf]))
+            uncovered.push_back(std::uint32_t(tf));
+    if (uncovered.empty()) rep.checks.push_back("every TF is covered by its output triangles (area)");
+    else {
+        std::string s = std::to_string(uncovered.size()) + " TFs not covered exactly by their output triangles:";
+        for (std::size_t i = 0; i < uncovered.size() && i < 6; ++i)
+            s += " TF " + std::to_string(uncovered[i]) + " (" + fmt(out_area[uncovered[i]]) + " of " +
+                 fmt(tf_area[uncovered[i]]) + ")";
+        rep.problems.push_back(s);
+    }
+
+    // 4. Conformity, computed beside steps 1-3 on a second core (see check_conformity).
+    if (conf_thread.joinable()) conf_thread.join();
+    if (conf_error) std::rethrow_exception(conf_error);
+    const auto& [overshared, unmarked_boundary, unmarked_interface, stray_marked, wrong_sides, duplicate_marked, first_wrong] = conf;
+    const bool conforming = !overshared && !unmarked_boundary && !unmarked_interface && !stray_marked && !duplicate_marked;
+    if (conforming) rep.checks.push_back("conforming: every interior face is shared by 2 tets; the boundary faces are exactly the marked triangles");
+    else {
+        std::ostringstream s;
+        s << "not conforming:";
+        if (overshared) s << " " << overshared << " faces shared by 3+ tets;";
+        if (unmarked_boundary) s << " " << unmarked_boundary << " boundary faces without a TF marker;";
+        if (unmarked_interface) s << " " << unmarked_interface << " faces between two regions without a TF marker;";
+        if (stray_marked) s << " " << stray_marked << " marked triangles on no tet;";
+        if (duplicate_marked) s << " " << duplicate_marked << " triangles marked twice;";
+        rep.problems.push_back(s.str());
+    }
+    if (wrong_sides) rep.problems.push_back(std::to_string(wrong_sides) + " output triangles separate other regions than their TF's (first: " + first_wrong + ")");
+    else rep.checks.push_back("every boundary / interface triangle separates the same two regions as its TF");
+
+    // 5. Boundary kept: the output triangles are exactly the PLC's facets.
+    if (boundary_kept) {
+        std::vector<std::uint32_t> local(plc.points.size(), UINT32_MAX);
+        // Output point i < #used is the i-th used PLC point, in first-use order.
+        std::uint32_t next = 0;
+        for (const auto& f : plc.facets)
+            for (MeshVertexId v : f)
+                if (local[v.value] == UINT32_MAX) local[v.value] = next++;
+        bool same_points = next <= P.size();
+        for (std::size_t v = 0; v < plc.points.size() && same_points; ++v)
+            if (local[v] != UINT32_MAX && P.raw()[local[v]] != plc.points.raw()[v]) same_points = false;
+        // The two sorted lists of sorted corner triples, packed in 63 bits when the indices allow.
+        auto same_triangles = [&](auto key) {
+            std::vector<decltype(key(0, 0, 0))> a, b;
+            a.reserve(plc.facets.size());
+            b.reserve(nf);
+            for (const auto& f : plc.facets) a.push_back(key(local[f[0].value], local[f[1].value], local[f[2].value]));
+            for (FacetId f : m.facet_ids()) {
+                const auto c = m.facet_nodes[f];
+                b.push_back(key(c[0].value, c[1].value, c[2].value));
+            }
+            std::sort(a.begin(), a.end());
+            std::sort(b.begin(), b.end());
+            return a == b;
+        };
+        auto packed = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+            const auto k = detail::sorted3(x, y, z);
+            return std::uint64_t(k[0]) << 42 | std::uint64_t(k[1]) << 21 | k[2];
+        };
+        const bool same = same_points && (P.size() < (std::size_t(1) << 21) ? same_triangles(packed) : same_triangles(detail::sorted3));
+        if (same) rep.checks.push_back("boundary kept: the output triangles are exactly the input MFs");
+        else rep.problems.push_back("boundary not kept: the output triangles differ from the input MFs (" +
+                                    std::to_string(nf) + " vs " + std::to_string(plc.facets.size()) + ")");
+    }
+}
+
+}  // namespace meshbrep

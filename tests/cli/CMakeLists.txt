@@ -1,0 +1,72 @@
+# The command line end to end: scripts drive the built `meshbrep` on tests/data and check what it
+# writes, with the project's own checks, CAD truth and independent readers; bad input gets one line.
+set(DATA ${MESHBREP_TEST_DATA_DIR})
+set(CLI ${MESHBREP_CLI_EXE})
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+
+# The §10.4 summary box of `meshbrep info` (src/cli/brep_report.cpp) on a hand-made BRep.
+meshbrep_add_test(test_volume_report test_brep_report.cpp ${PROJECT_SOURCE_DIR}/src/cli/brep_report.cpp)
+
+# extract, surface readers, remesh, bad input.
+add_test(NAME cli_extract COMMAND bash ${HERE}/extract_cli.sh ${CLI} ${DATA} ${OUT}/cli_extract)
+add_test(NAME test_surface_formats_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/surface_formats_cli.py ${CLI} ${DATA})
+add_test(NAME remesh_e2e COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_e2e.py ${CLI} ${DATA} ${OUT}/remesh_e2e)
+add_test(NAME remesh_bad COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_bad.py ${CLI} ${OUT}/remesh_bad)
+add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT}/robust_cli)
+# The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
+add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)
+set_tests_properties(poly_tetgen PROPERTIES SKIP_RETURN_CODE 77)
+
+# CAD truth (tests/tools/check_brep.py): every case from both surface STLs (faces and edges at the
+# case's crease angle; regions, shells, volumes; the same in Morton order) and from both volume files.
+foreach(case box_with_void cube cylinder tube two_cubes two_cubes_hex)
+  set(dir ${DATA}/cad-truth/${case})
+  foreach(stl surface surface_oriented)
+    add_test(NAME cad_truth_faces_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${HERE}/cad_truth.py
+      ${CLI} ${dir} ${stl}.stl surface ${OUT}/cad_truth --only faces)
+    add_test(NAME cad_truth_morton_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${HERE}/cad_truth.py
+      ${CLI} ${dir} ${stl}.stl surface ${OUT}/cad_truth -- --order morton)
+    add_test(NAME cad_truth_regions_${case}_${stl} COMMAND ${MESHBREP_PYTHON} ${HERE}/cad_truth.py
+      ${CLI} ${dir} ${stl}.stl surface ${OUT}/cad_truth)
+  endforeach()
+  foreach(input volume.msh volume.mesh)
+    add_test(NAME test_volume_cad_truth_${case}_${input} COMMAND ${MESHBREP_PYTHON} ${HERE}/cad_truth.py
+      ${CLI} ${dir} ${input} volume ${OUT}/cad_truth)
+  endforeach()
+endforeach()
+
+# --order morton against --order input: the same BRep, each triangle mapped back to its polygon,
+# and for STL the Morton order worked out in Python from the file.
+foreach(input surface/fandisk.off surface/kleine.ply surface/truck_pinched_slits.obj surface/cow.obj
+        surface/hinge.stl surface/t5_surfaces.stl cad-truth/box_with_void/surface.stl
+        cad-truth/two_cubes/surface_oriented.stl)
+  string(MAKE_C_IDENTIFIER ${input} name)
+  add_test(NAME cli_order_morton_${name} COMMAND ${MESHBREP_PYTHON} ${HERE}/order_morton.py
+    ${CLI} ${DATA}/${input} ${OUT}/order_morton)
+endforeach()
+add_test(NAME cli_order_morton_duplicates COMMAND ${MESHBREP_PYTHON} ${HERE}/order_morton.py
+  ${CLI} ${DATA}/surface/hinge.stl ${OUT}/order_morton --duplicates 40)
+
+# Any thread count writes the same JSON, MSH and VTU bytes, on inputs the threaded stages split.
+add_test(NAME test_threads_identical_surface COMMAND ${MESHBREP_PYTHON} ${HERE}/threads_identical.py
+  ${CLI} ${OUT}/threads_identical)
+add_test(NAME test_volume_threads_identical COMMAND ${HERE}/volume_threads.sh ${CLI} ${DATA} ${OUT}/volume_threads)
+
+# `meshbrep info` prints the summary box: t5 has 6 regions and 11 shells (5 inclusions, each bounding
+# its own region and the cube's).
+add_test(NAME test_volume_info_box
+  COMMAND sh -c "\"$1\" info \"$2\" | grep -q '^Totals: #tv .*, #ts 11, #tr 6$'" sh ${CLI} ${DATA}/volume/t5.msh)
+# Bad topology ends in one clear line naming the file, and a non-zero status.
+add_test(NAME test_volume_bad_three_on_a_face
+  COMMAND sh -c "! \"$1\" extract \"$2\" 2> \"$3\" && grep -q '^meshbrep: error: .*bad_three_tets_on_a_face.msh: 1 faces are shared by 3 or more cells' \"$3\""
+    sh ${CLI} ${DATA}/volume-brep/bad_three_tets_on_a_face.msh ${OUT}/volume-bad-three.err)
+
+# scripts/bench on tiny inputs, one run, no Gmsh: the JSON holds every stage.
+add_test(NAME bench_smoke COMMAND ${MESHBREP_PYTHON} ${HERE}/bench_smoke.py
+  ${PROJECT_SOURCE_DIR}/scripts/bench $<TARGET_FILE_DIR:meshbrep_cli> ${OUT}/bench_smoke)
+set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60)
+# The floor programs' counts against extract's.
+add_test(NAME floor_counts COMMAND ${MESHBREP_PYTHON} ${HERE}/floor_counts.py $<TARGET_FILE_DIR:meshbrep_cli>
+  ${DATA}/surface/hinge.stl ${DATA}/surface/abc5.stl ${DATA}/cad-truth/two_cubes/surface.stl
+  ${DATA}/cad-truth/tube/surface.stl)

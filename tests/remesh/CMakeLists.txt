@@ -1,0 +1,4 @@
+# PLC tables and checks, the self-intersection filter, TetGen in a child process and the mapping back.
+meshbrep_add_test(test_plc test_plc.cpp)
+meshbrep_add_test(test_self_intersections test_self_intersections.cpp)
+meshbrep_add_test(test_remesh test_remesh.cpp)
