@@ -1,20 +1,26 @@
 #!/usr/bin/env python3
-"""Smoke test of scripts/bench (issue 8): the tiny inputs, one run, no Gmsh (own generator); the JSON
+"""Smoke test of scripts/bench: the tiny inputs, one run, no Gmsh (own generator); the JSON
 must hold every extract stage of each input, positive totals for extract, floor and remesh, peak
-memory, and a verified BRep. (A single stage may print 0.0000 s: the CLI rounds to 0.1 ms.)
+memory, and a verified BRep; the docs page (written into OUT_DIR) the command, machine, date and
+tables. (A single stage may print 0.0000 s: the CLI rounds to 0.1 ms.)
 Usage: bench_smoke.py SCRIPTS_BENCH BUILD_DIR OUT_DIR"""
-import importlib.machinery
-import importlib.util
 import json
 import os
 import subprocess
 import sys
 
 bench, build, out = sys.argv[1:4]
-# --min-seconds 0.02: the tiny part's runs take about 2 ms, so its one-thread extract runs on past --runs 1
-p = subprocess.run([sys.executable, bench, "--sizes", "tiny", "--runs", "1", "--min-seconds", "0.02", "--no-gmsh",
-                    "--build", build, "--out", out],
-                   capture_output=True, text=True, timeout=120)
+# The package scripts/bench runs (scripts/benchlib): its functions are checked on made-up figures below.
+sys.path.insert(0, os.path.dirname(os.path.realpath(bench)))
+from benchlib import inputs, report as bench_report, runs  # noqa: E402
+
+doc = os.path.join(out, "benchmarks.md")  # the docs page, here beside the JSON (not docs/ in the sources)
+if os.path.exists(doc):
+    os.unlink(doc)
+# --min-seconds 0.02: the tiny part's runs take far less, so its one-thread extract runs on past --runs 1
+command = ["--sizes", "tiny", "--runs", "1", "--min-seconds", "0.02", "--no-gmsh", "--build", build, "--out", out,
+           "--doc", doc]
+p = subprocess.run([sys.executable, bench] + command, capture_output=True, text=True, timeout=120)
 if p.returncode != 0:
     sys.exit(f"scripts/bench failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
 with open(os.path.join(out, "bench.json")) as f:
@@ -95,31 +101,36 @@ check(len(part["extract"]["runs"]) > 1, f"the tiny part's extract ran {len(part[
 check(report["warmup"] == 1 and report["min_seconds"] == 0.02, "warm-up and --min-seconds in the report")
 check(report.get("spread") == {}, f"one size per family: no spread, got {report.get('spread')}")
 # spreads() on made-up results: 1.0 and 1.5 us per element (medians), 0.8 and 1.0 (fastest runs)
-loader = importlib.machinery.SourceFileLoader("bench_script", bench)
-mod = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
-loader.exec_module(mod)
 made_up = [{"name": f"part {n}", "kind": "surface", "elements": n,
             "extract": {"total_without_write": n * med * 1e-6, "min_without_write": n * fast * 1e-6}}
            for n, med, fast in ((1000, 1.0, 0.8), (100000, 1.5, 1.0))]
-sp = mod.spreads(made_up)
+sp = bench_report.spreads(made_up)
 check(set(sp) == {"part"} and sp["part"]["sizes"] == 2 and abs(sp["part"]["median"] - 1.5) < 1e-9
       and abs(sp["part"]["fastest"] - 1.25) < 1e-9, f"spreads of made-up results: {sp}")
 # Morton order by hand: x in bit 0, y in bit 1, z in bit 2 of each bit triple.
-check(mod.morton_code(1, 0, 0) == 1 and mod.morton_code(0, 1, 0) == 2 and mod.morton_code(0, 0, 1) == 4
-      and mod.morton_code(3, 0, 0) == 9 and mod.morton_code(2 ** 21 - 1, 2 ** 21 - 1, 2 ** 21 - 1) == 2 ** 63 - 1,
+check(inputs.morton_code(1, 0, 0) == 1 and inputs.morton_code(0, 1, 0) == 2 and inputs.morton_code(0, 0, 1) == 4
+      and inputs.morton_code(3, 0, 0) == 9 and inputs.morton_code(2 ** 21 - 1, 2 ** 21 - 1, 2 ** 21 - 1) == 2 ** 63 - 1,
       "morton_code bit layout")
-check(mod.morton_order([(0, 0, 0), (1, 1, 1), (1, 0, 0), (0, 1, 0), (0, 0, 0)]) == [0, 4, 2, 3, 1],
+check(inputs.morton_order([(0, 0, 0), (1, 1, 1), (1, 0, 0), (0, 1, 0), (0, 0, 0)]) == [0, 4, 2, 3, 1],
       "morton_order of the unit cube's corners (ties in input order)")
 # Reuse distances of four triangles: b and c come back after 1, y after 1, a after 3.
 a, b, c, d, x, y, z, w = [(float(i), 0.5 * i, 0.0) for i in range(8)]
 small = os.path.join(out, "reuse.stl")
-mod.write_stl(small, [(a, b, c), (b, c, d), (x, y, z), (a, y, w)])
-check(mod.reuse_distances(small) == {"median": 1, "p90": 3}, f"reuse_distances: {mod.reuse_distances(small)}")
+inputs.write_stl(small, [(a, b, c), (b, c, d), (x, y, z), (a, y, w)])
+check(inputs.reuse_distances(small) == {"median": 1, "p90": 3}, f"reuse_distances: {inputs.reuse_distances(small)}")
 # more_runs: --runs first, then until --min-seconds, never past 50
-mr = mod.more_runs
+mr = runs.more_runs
 check(mr(0, 5.0, 3, 1.0) and mr(2, 5.0, 3, 1.0) and not mr(3, 1.0, 3, 1.0) and mr(3, 0.5, 3, 1.0)
       and not mr(50, 0.5, 3, 1.0) and not mr(3, 0.0, 3, 0.0), "more_runs")
 check(os.path.getsize(os.path.join(out, "bench.md")) > 0, "bench.md")
+# The docs page: the command that made it, the machine, the date, then bench.md's tables.
+with open(os.path.join(out, "bench.md")) as f:
+    tables = f.read()
+page = open(doc).read() if os.path.exists(doc) else ""
+check(page.startswith("# Benchmarks\n") and "\n" + " ".join(["scripts/bench"] + command) + "\n" in page
+      and "- Machine: " in page and "nproc " in page and "- Date: " in page and "Gmsh: not run" in page
+      and tables.rstrip() in page, f"the docs page {doc}:\n{page[:2000]}")
+check(report["command"] == " ".join(["scripts/bench"] + command), f"command {report['command']}")
 if failures:
     sys.exit("bench smoke test:\n  " + "\n  ".join(failures) + "\n" + p.stdout)
 print(f"bench smoke test: {len(results)} inputs, every stage timed")
