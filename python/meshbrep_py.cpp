@@ -299,6 +299,19 @@ PYBIND11_MODULE(meshbrep, m) {
     py::register_exception<IoError>(m, "IoError", PyExc_OSError);
     py::register_exception<InvalidInput>(m, "InvalidInput", PyExc_ValueError);
     py::register_exception<TetgenError>(m, "TetgenError", PyExc_RuntimeError);
+    // RemeshError carries the verification's problems as its `problems` attribute (a list of str).
+    // Never destroyed: a static Python object must not be released after the interpreter is gone.
+    static auto* remesh_error = new py::exception<RemeshError>(m, "RemeshError", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        if (!p) return;
+        try {
+            std::rethrow_exception(p);
+        } catch (const RemeshError& e) {
+            py::object err = py::reinterpret_borrow<py::object>(*remesh_error)(e.what());
+            err.attr("problems") = py::cast(e.problems());
+            PyErr_SetObject(remesh_error->ptr(), err.ptr());
+        }
+    });
 
     py::class_<MeshData>(m, "Mesh", "points / cells / cell_data as meshio has them; cell_data['tag'] holds the "
                                     "region tag of cells and the surface tag of triangles/quads")
@@ -439,8 +452,9 @@ PYBIND11_MODULE(meshbrep, m) {
           "message). Raises InvalidInput, IoError.");
     m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
                        double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
-                       const std::string& order, py::object log) {
+                       const std::string& order, std::size_t max_tets, py::object log) {
         Options o = options_from(crease, corner, quality, max_volume, refine_surface, tetgen, log);
+        o.remesh.max_tets = max_tets;
         o.carry_surface_tags = carry_surface_tags;
         o.extract.order = triangle_order(order);
         if (py::isinstance<PyBrep>(mesh)) return remesh_out(remesh_brep(mesh.cast<const PyBrep&>().result.brep, o));
@@ -452,8 +466,12 @@ PYBIND11_MODULE(meshbrep, m) {
     }, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
        py::arg("quality") = 0.0, py::arg("max_volume") = 0.0, py::arg("refine_surface") = false,
        py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("order") = "auto",
-       py::arg("log") = py::none(),
+       py::arg("max_tets") = 0, py::arg("log") = py::none(),
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
-       "tets). order: as for extract (a Brep given keeps its own). Raises InvalidInput, TetgenError.");
+       "tets). order: as for extract (a Brep given keeps its own). quality: 0 (no bound) or >= 1.0. max_tets: "
+       "the most tets TetGen may make (0: what fits in half the available memory); TetGen runs with the "
+       "memory that many tets take. Raises InvalidInput (bad input or options, or more tets than max_tets), "
+       "TetgenError (TetGen failed, or needed more memory than max_tets allows), RemeshError (the mesh fails "
+       "the verification; its `problems` attribute lists what failed).");
 }

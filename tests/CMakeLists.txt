@@ -26,7 +26,7 @@ function(meshbrep_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${MESHBREP_TESTS_DIR}/support)
   target_link_libraries(${name} PRIVATE meshbrep meshbrep_build_flags Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE MESHBREP_TEST_DATA="${MESHBREP_TEST_DATA_DIR}"
-    MESHBREP_CLI="$<TARGET_FILE:meshbrep_cli>")
+    MESHBREP_CLI="$<TARGET_FILE:meshbrep_cli>" MESHBREP_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 set(MESHBREP_TEST_SUPPORT $<TARGET_OBJECTS:meshbrep_test_support>)

@@ -5,11 +5,12 @@
 //   meshbrep::Options opt;                                  // defaults: crease 30 deg, keep boundary
 //   opt.log = [](std::string_view stage, std::string_view msg) { std::clog << stage << ": " << msg << '\n'; };
 //   auto mesh = meshbrep::volume_mesh_from_arrays(xyz, {{meshbrep::CellType::tet, tets, tags}}, {}, {});
-//   auto out = meshbrep::remesh_volume(mesh, opt);          // throws InvalidInput / TetgenError
+//   auto out = meshbrep::remesh_volume(mesh, opt);          // throws InvalidInput / TetgenError / RemeshError
 //   auto arrays = meshbrep::to_arrays(out);                 // points, tets, tet tags, triangles, ...
 //
 // Nothing is printed unless Options::log is set. Errors: InvalidInput (bad arrays, naming the
-// element and its index as the caller gave it; bad topology), TetgenError (TetGen failed).
+// element and its index as the caller gave it; bad topology), TetgenError (TetGen failed),
+// RemeshError (TetGen's mesh fails the verification).
 // Wraps the stages (extract.hpp, remesh.hpp); every table they return stays reachable.
 #pragma once
 
@@ -37,8 +38,9 @@ using LogCallback = std::function<void(std::string_view stage, std::string_view 
 struct Options {
     ExtractOptions extract;  // crease/corner angles (DESIGN.md), weld tolerance for soups
     RemeshOptions remesh;    // default: keep the boundary triangles exactly (TetGen -Y), no -q
-    // Tags of the new mesh's boundary triangles: true = the input surface tag (patch) of the TF
-    // they lie on, falling back to TF index + 1 for a TF without one; false = always TF index + 1.
+    // Tags of the new mesh's boundary triangles: true = those remesh gives (the input surface tag
+    // of the TF they lie on, else the generated tag of its region pair: output_face_tags in
+    // remesh.hpp); false = TF index + 1.
     bool carry_surface_tags = true;
     LogCallback log;
 };
@@ -116,8 +118,8 @@ struct RemeshOutput {
 
 // Extracts the BRep of a tagged volume mesh and remeshes it with TetGen. The boundary and the
 // interfaces are kept (unless options.remesh.refine_surface), so each region's volume is kept.
-// Throws InvalidInput (bad input or PLC; or the result failed verification, naming what failed),
-// TetgenError.
+// Throws InvalidInput (bad input, options or PLC), TetgenError, RemeshError (the result failed
+// verification, naming what failed).
 RemeshOutput remesh_volume(const VolumeMesh& mesh, const Options& options = {});
 // Remeshes the regions of a BRep already extracted (e.g. from a surface). Same errors.
 RemeshOutput remesh_brep(Brep brep, const Options& options = {});

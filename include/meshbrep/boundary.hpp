@@ -30,7 +30,8 @@ struct BoundaryReport {
 };
 
 struct VolumeBoundary {
-    SurfaceMesh surface;                    // sides and surface_tag filled
+    SurfaceMesh surface;                    // triangle_regions and surface_tag filled
+    IdVector<MeshVertexId, MeshVertexId> surface_node;  // the input node of each surface MV
     IdVector<CellId, RegionId> cell_region; // every cell in exactly one TR
     IdVector<RegionId, Tag> region_tag;
     IdVector<RegionId, double> region_volume;  // from the cells

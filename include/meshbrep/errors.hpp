@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace meshbrep {
 
@@ -38,6 +40,18 @@ public:
 
 private:
     int code_;
+};
+
+// TetGen gave a mesh, but the mesh fails remesh's verification: the problems, each naming the
+// TFs / TRs / tets at fault (RemeshReport::problems), joined in the message.
+class RemeshError : public std::runtime_error {
+public:
+    RemeshError(const std::string& what, std::vector<std::string> problems)
+        : std::runtime_error(what), problems_(std::move(problems)) {}
+    const std::vector<std::string>& problems() const { return problems_; }
+
+private:
+    std::vector<std::string> problems_;
 };
 
 }  // namespace meshbrep

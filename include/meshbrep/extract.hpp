@@ -25,6 +25,8 @@ struct ExtractOptions {
     // choices that follow them, then follow the new order: triangle_polygon maps back). The
     // default, automatic, is morton for a soup; a surface or volume mesh keeps its order.
     TriangleOrder order = TriangleOrder::automatic;
+    // The input's name in messages about its features (a file name; empty: the caller adds it).
+    std::string input_name;
 };
 
 struct StageTime {
@@ -38,6 +40,10 @@ struct ExtractResult {
     std::vector<StageTime> timings;
     std::vector<std::string> notes;  // what was dropped or repaired, and why (never silent)
     IdVector<CellId, RegionId> cell_region;  // volume path: the TR of every cell (empty otherwise)
+    IdVector<MeshVertexId, MeshVertexId> mesh_vertex_node;  // volume path: the input node of every MV
+    // Where the TFs, TEs and TVs came from: "angles" (crease and corner), or the source of the
+    // features given with the mesh (a file's entities, a reference mesh).
+    std::string features = "angles";
     // Soup path: the input polygon of every MF (empty otherwise). In input order it is ascending.
     IdVector<MeshFaceId, PolygonId> triangle_polygon;
     // The order the MFs are in: input or morton (never automatic); input for a surface or volume mesh.

@@ -21,6 +21,9 @@ struct JsonOptions {
     // order the MFs were built in (ExtractResult::order), as options.order. Null: neither (volume input).
     const IdVector<MeshFaceId, PolygonId>* triangle_polygon = nullptr;
     TriangleOrder order = TriangleOrder::input;
+    // ExtractResult::features: written as options.features when the features were given with the
+    // mesh (empty or "angles": not written, the angles above made them).
+    std::string features;
 };
 
 void write_brep_json(std::ostream& out, const Brep& brep, const JsonOptions& options = {});

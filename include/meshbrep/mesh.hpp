@@ -38,6 +38,17 @@ struct PolygonSoup {
     std::map<Tag, std::string> tag_names;       // STL solid names, OBJ group names, ...
 };
 
+// Features given with a surface, in place of the crease and corner angles (a deformed mesh's
+// angles no longer show them): the feature face of every MF, the MEs on feature curves (their two
+// MVs, smaller first) and the MVs that are TVs. Empty: the features come from the angles.
+struct SurfaceFeatures {
+    IdVector<MeshFaceId, std::uint32_t> face;               // one per MF
+    std::vector<std::array<MeshVertexId, 2>> curve_edges;   // sorted, no repeats
+    std::vector<MeshVertexId> corners;                      // sorted, no repeats
+    std::string source;                                     // where they came from, for the report
+    bool empty() const { return face.empty(); }
+};
+
 // A surface triangulation: MV coordinates and MF triangles (paper §1).
 struct SurfaceMesh {
     IdVector<MeshVertexId, Point> points;
@@ -45,6 +56,7 @@ struct SurfaceMesh {
     IdVector<MeshFaceId, Tag> surface_tag;  // empty, or one per MF (kNoTag: none)
     IdVector<MeshFaceId, RegionPair> triangle_regions;  // empty (unknown), or the regions on each side of each MF
     std::map<Tag, std::string> tag_names;
+    SurfaceFeatures features;  // empty unless given
 
     std::size_t num_vertices() const { return points.size(); }
     std::size_t num_triangles() const { return triangles.size(); }
@@ -79,6 +91,21 @@ inline constexpr const char* cell_type_name(CellType t) {
     return "?";
 }
 
+// A BRep classification of a volume mesh's boundary by node ids, from the file's own entities or
+// lent by a reference mesh with the same nodes: the feature face of each boundary triangle (its
+// three nodes, ascending), the node pairs on feature curves and the nodes that are TVs.
+struct NodeFeatures {
+    std::vector<std::array<MeshVertexId, 3>> triangles;    // ascending nodes
+    std::vector<std::uint32_t> triangle_face;              // one per triangle
+    std::vector<std::array<MeshVertexId, 2>> curve_edges;  // ascending nodes
+    std::vector<MeshVertexId> corners;
+    std::string source;
+    // A reference must match exactly; a file's own entities may cover only part of the boundary
+    // (then the angles decide, with a note).
+    bool strict = false;
+    bool empty() const { return triangles.empty(); }
+};
+
 // A volume mesh: nodes, cells with one region tag each, and optional tagged surface elements
 // (triangles and quads, corner nodes only) such as Gmsh physical surfaces or MFEM boundary elements.
 struct VolumeMesh {
@@ -90,6 +117,7 @@ struct VolumeMesh {
     IdVector<FacetId, Tag> facet_tag;
     std::map<Tag, std::string> region_names;   // e.g. $PhysicalNames of dimension 3
     std::map<Tag, std::string> surface_names;  // dimension 2
+    NodeFeatures features;                     // empty unless the file or a reference gave them
 
     std::size_t num_cells() const { return cell_type.size(); }
     std::size_t num_facets() const { return facet_tag.size(); }

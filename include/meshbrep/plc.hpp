@@ -50,8 +50,12 @@ struct Plc {
     }
 };
 
-// Builds the PLC; throws InvalidInput when there is nothing to mesh (no TR, or every TR left out)
-// or when no seed can be found inside a TR. O(#MF) plus the seed search (a few rays per TR, each
+// A tag in only_regions, skip_regions or region_max_volume that no TR has (region_attribute), as a
+// message naming the option, the tag and the tags there are; empty when every tag is a TR's.
+std::string region_tags_problem(const Brep& brep, const PlcOptions& options);
+
+// Builds the PLC; throws InvalidInput when a tag of the options is no TR's (region_tags_problem),
+// when there is nothing to mesh (no TR, or every TR left out) or when no seed can be found inside a TR. O(#MF) plus the seed search (a few rays per TR, each
 // tested against the TR's own shells only).
 Plc build_plc(const Brep& brep, const PlcOptions& options = {});
 

@@ -1,11 +1,12 @@
 // Hands a BRep back to TetGen (DESIGN.md "remesh"): PLC -> checks -> TetGen (in a child process,
 // so that its aborts and crashes become TetgenError) -> tet mesh whose cells carry the region tags
-// and whose triangles carry the TF they lie on -> verification of the result.
+// and whose triangles carry the surface tag of the TF they lie on -> verification of the result.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,16 +44,40 @@ TetgenMesh run_tetgen(const Plc& plc, const std::string& switches, const std::fu
 
 // ---- remesh ----
 
+// Memory a remesh takes per output tet, in bytes, conservatively: TetGen 1.5's child grows by
+// about 210 bytes a tet at its peak and this process holds some 120 more for the result and its
+// verification (docs/performance.md, "Remesh memory"); and what TetGen's child may take besides.
+inline constexpr std::uint64_t kTetgenBytesPerTet = 512;
+inline constexpr std::uint64_t kTetgenBaseBytes = std::uint64_t(64) << 20;
+
+// The tets that fit in about half of the memory available now (MemAvailable of /proc/meminfo, else
+// the physical memory) at kTetgenBytesPerTet: RemeshOptions::max_tets when it is 0.
+std::size_t default_max_tets();
+
+// The address space TetGen's child may add for at most max_tets tets from a PLC of that many
+// facets (the child's RLIMIT_AS is its size at the fork plus this).
+std::uint64_t tetgen_memory_budget(std::size_t max_tets, std::size_t facets);
+
+struct RemeshResult;
+
 struct RemeshOptions {
     PlcOptions plc;
     bool refine_surface = false;  // false: keep the boundary triangulation exactly (TetGen -Y)
-    double quality = 0;           // > 0: radius-edge ratio bound (TetGen -q)
+    double quality = 0;           // 0: no bound; >= 1.0: radius-edge ratio bound (TetGen -q)
     std::string tetgen;           // raw extra TetGen switches (validated charset)
     bool check = true;            // check_plc before TetGen
-    // When set, called with the new mesh (region tags and TF markers set) on a second thread while
-    // the mesh is verified, e.g. to write it (the CLI does). It may set the mesh's region_names and
-    // must change nothing else; an exception it throws comes out of remesh() after verification.
-    std::function<void(VolumeMesh&)> with_mesh;
+    // The most tets the output may have (0: default_max_tets()). Refused before TetGen when the
+    // volume bounds already need more; TetGen runs with the memory that many tets take
+    // (tetgen_memory_budget) and is stopped when it needs more; a result with more is refused.
+    std::size_t max_tets = 0;
+    // Names of the region tags (e.g. the input's $PhysicalNames of dimension 3): the output mesh's
+    // region_names. Surface names come from the BRep's mesh (tag_names) and the generated tags.
+    std::map<Tag, std::string> region_names;
+    // When set, called with the result (the mesh with its tags and names, its maps to the BRep and
+    // the TE chains) on a second thread while the mesh is verified, e.g. to write it with
+    // write_remesh (the CLI does). It must change nothing; an exception it throws comes out of
+    // remesh() after verification.
+    std::function<void(const RemeshResult&)> with_mesh;
 };
 
 struct RegionReport {
@@ -90,23 +115,53 @@ struct RemeshReport {
     std::vector<std::string> problems;  // verification failures, naming the TFs / TRs / tets
     std::vector<std::string> notes;
     RemeshTimings timings;
+    std::size_t max_tets = 0;  // the limit the run had
+    std::uint64_t tetgen_resident = 0;  // what TetGen's child added at most to its resident memory, bytes
     bool ok() const { return problems.empty(); }
 };
 
+// The surface tag each TF carries in the output (design.md "The remeshing loop"): its input
+// surface tag, else a tag of its own per pair of region tags it separates, above the largest input
+// surface tag (and above 0), named "A|B" with A <= B the region tags (region_attribute), "A|outside"
+// on the boundary. The names are those of the input tags (brep.mesh.tag_names) and the generated
+// ones.
+struct FaceTags {
+    IdVector<FaceId, Tag> tag;
+    std::map<Tag, std::string> names;
+};
+FaceTags output_face_tags(const Brep& brep);
+
 struct RemeshResult {
     // Tets; cell_tag = region tag (TR index + 1 when none); facets = the output triangles on TFs,
-    // facet_tag = TF index + 1 (as MSH physical surface tag, Medit ref, TetGen face marker).
+    // facet_tag = face_tag of their TF (MSH physical surface tag, Medit ref, VTU surface_tag,
+    // TetGen face marker; 0 on a triangle without a TF); mesh.surface_names = the names of those
+    // tags, mesh.region_names = RemeshOptions::region_names.
     VolumeMesh mesh;
     IdVector<CellId, RegionId> cell_region;
     IdVector<FacetId, FaceId> facet_face;
+    IdVector<FaceId, Tag> face_tag;  // per TF: the surface tag its output triangles carry
+    // The BRep in the output's points, for writers that carry it (MSH 4.1 $Entities): the output
+    // point of each TV (invalid when the TV is on no output triangle), and each TE's chain of
+    // output points from its first TV to its last (a cycle repeats its first point). With the
+    // boundary kept it is the TE's MV chain; with the boundary refined, the input MEs' pieces found
+    // among the output triangles' edges. A row is empty when the TE is on no output triangle or its
+    // chain could not be followed (a note says which).
+    IdVector<VertexId, MeshVertexId> vertex_node;
+    CsrList<EdgeId, MeshVertexId> edge_nodes;
     RemeshReport report;
 };
+
+// The first option of these that remesh refuses, as a message naming it ("--quality: ..."), or
+// empty: quality 0 or >= 1.0, finite positive volumes (max_volume 0: none), acceptable raw switches.
+std::string remesh_options_problem(const RemeshOptions& options);
 
 // TetGen switches remesh uses for these options (without the raw extras validated).
 std::string remesh_switches(const Plc& plc, const RemeshOptions& options);
 
-// Throws InvalidInput when the PLC check fails or the raw switches are not acceptable, TetgenError
-// when TetGen fails. Verification failures are returned in report.problems.
+// Throws InvalidInput when an option is out of range (quality, volumes, an unknown region tag), the
+// PLC check fails, the raw switches are not acceptable, or the tets exceed max_tets (as estimated
+// before TetGen, or counted after); TetgenError when TetGen fails (code 1 when it needed more
+// memory than max_tets allows). Verification failures are returned in report.problems.
 RemeshResult remesh(const Brep& brep, const RemeshOptions& options = {});
 
 // The verification remesh runs, usable on any result (report.problems / checks are appended).

@@ -5,6 +5,8 @@ add_executable(meshbrep_cli
   commands.hpp
   info.cpp
   extract.cpp
+  features.cpp
+  features.hpp
   remesh.cpp
   brep_report.cpp
   brep_report.hpp

@@ -29,6 +29,7 @@ void write_brep_report(std::ostream& out, const std::string& name, const Extract
         << ", #tr " << s.tr << "\n";
     out << "Limits: crease angle = " << number(options.crease_deg) << ", corner angle = " << number(options.corner_deg)
         << "\n";
+    if (result.features != "angles") out << "Features: from " << result.features << " (not from the angles)\n";
     out << (b.orientable ? "Mesh is orientable\n" : "Mesh is not orientable\n");
     out << "Mesh: " << b.mesh.num_vertices() << " MV, " << b.mesh_edges.size() << " ME, " << b.mesh.num_triangles()
         << " MF\n";

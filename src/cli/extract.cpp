@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/features.hpp"
 #include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
@@ -18,7 +19,7 @@ namespace meshbrep::cli {
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json, msh, vtu;
+        std::string input, json, msh, vtu, features_from;
         bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
@@ -48,6 +49,7 @@ void add_extract_command(CLI::App& app) {
                     "polygon input: merge vertices closer than this fraction of the bounding-box diagonal (default 0: exact)");
     add_order_option(cmd, args->order);
     cmd->add_flag("--timings", args->timings, "print the time of each stage");
+    add_features_option(cmd, args->features_from);
     cmd->callback([args] {
         args->extract.order = triangle_order(args->order);
         const auto& o = args->extract;
@@ -60,6 +62,7 @@ void add_extract_command(CLI::App& app) {
 
         args->read.threads = args->extract.threads;
         MeshInput in = read_input(args->input, args->read);
+        lend_features(args->features_from, args->input, in, args->read, o);
         ExtractResult result;
         try {
             result = in.is_volume() ? extract_volume(std::get<VolumeMesh>(in.mesh), o)
@@ -74,7 +77,8 @@ void add_extract_command(CLI::App& app) {
             const Stopwatch watch;
             write_brep_json(args->json, result.brep,
                             {.crease_deg = o.crease_deg, .corner_deg = o.corner_deg, .notes = notes,
-                             .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = result.order});
+                             .triangle_polygon = in.is_volume() ? nullptr : &result.triangle_polygon, .order = result.order,
+                             .features = result.features});
             result.timings.push_back({"write", watch.seconds()});
         }
         if (!args->msh.empty() || !args->vtu.empty()) {
@@ -103,6 +107,7 @@ void add_extract_command(CLI::App& app) {
                   << b.mesh.num_triangles() << " triangles\n";
         std::cout << "brep: " << s.tv << " TV, " << s.te << " TE, " << s.tl << " TL, " << s.tf << " TF, " << s.ts
                   << " TS, " << s.tr << " TR\n";
+        std::cout << features_line(result, o) << "\n";
         std::cout << "orientable: " << (b.orientable ? "yes" : "no") << "\n";
         std::cout << "verify: " << (result.verify.ok() ? "ok" : std::to_string(result.verify.problems.size()) + " problems") << "\n";
         for (const auto& note : notes) std::cout << "note: " << note << "\n";

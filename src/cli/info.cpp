@@ -9,6 +9,7 @@
 
 #include "cli/brep_report.hpp"
 #include "cli/commands.hpp"
+#include "cli/features.hpp"
 #include "cli/memory.hpp"
 #include "util/parallel.hpp"
 #include "meshbrep/read.hpp"
@@ -100,7 +101,7 @@ void print_volume_summary(const VolumeMesh& v) {
 void add_info_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("info", "Summarise a mesh file: format, counts, bounding box, what was dropped");
     struct Args {
-        std::string input;
+        std::string input, features_from;
         ReadOptions read;
         WeldOptions weld;
         ExtractOptions extract;
@@ -119,10 +120,13 @@ void add_info_command(CLI::App& app) {
     cmd->add_option("--threads", args->extract.threads,
                     "threads for reading (ASCII MSH), the weld and the BRep summary (default 0: every core); the report is the same for any count")
         ->check(CLI::Range(0u, 1024u));
+    add_features_option(cmd, args->features_from);
     cmd->callback([args] {
         args->weld.threads = detail::thread_count(args->extract.threads);
+        args->extract.input_name = args->input;
         args->read.threads = args->extract.threads;
         MeshInput in = read_input(args->input, args->read);
+        lend_features(args->features_from, args->input, in, args->read, args->extract);
         print_read_report(in.report);
         if (const auto* soup = std::get_if<PolygonSoup>(&in.mesh)) {
             const Stopwatch watch;

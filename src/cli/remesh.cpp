@@ -1,15 +1,25 @@
 // `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
-// prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails.
+// prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails, and then
+// leaves no output: the files are written under temporary names and renamed once verified.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/features.hpp"
 #include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/remesh.hpp"
+#include "meshbrep/resurface.hpp"
+#include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/write.hpp"
 #include "util/stopwatch.hpp"
 
@@ -28,7 +38,7 @@ std::vector<Tag> parse_tags(const std::string& what, const std::string& list) {
             if (used != item.size()) throw std::invalid_argument(item);
             out.push_back(Tag(v));
         } catch (const std::exception&) {
-            throw InvalidInput(what + ": not a region tag: '" + item + "'");
+            throw CLI::ValidationError(what, "not a region tag: '" + item + "'");
         }
     }
     return out;
@@ -41,24 +51,70 @@ std::pair<Tag, double> parse_region_volume(const std::string& s) {
         std::size_t u1 = 0, u2 = 0;
         const long tag = std::stol(s.substr(0, eq), &u1);
         const double v = std::stod(s.substr(eq + 1), &u2);
-        if (u1 != eq || u2 != s.size() - eq - 1 || !(v > 0)) throw std::invalid_argument(s);
+        if (u1 != eq || u2 != s.size() - eq - 1 || !(v > 0) || !std::isfinite(v)) throw std::invalid_argument(s);
         return {Tag(tag), v};
     } catch (const std::exception&) {
-        throw InvalidInput("--region-max-volume: expected TAG=VOLUME with VOLUME > 0, got '" + s + "'");
+        throw CLI::ValidationError("--region-max-volume", "expected TAG=VOLUME with a finite VOLUME > 0, got '" + s + "'");
     }
 }
+
+// The outputs, written under temporary names beside their own (so that the rename stays in one
+// file system) and renamed to theirs only once the mesh has passed its verification (commit).
+// Whatever is not committed is removed, so a failed run leaves nothing under the output names. A
+// path that exists and is not a regular file (a FIFO, /dev/stdout) is written directly.
+class StagedOutputs {
+public:
+    StagedOutputs() = default;
+    StagedOutputs(const StagedOutputs&) = delete;
+    StagedOutputs& operator=(const StagedOutputs&) = delete;
+    ~StagedOutputs() {
+        for (const auto& f : files_) ::unlink(f.first.c_str());
+    }
+
+    // The name to write PATH under. TetGen's .node/.ele/.face (one name writes all three) and a
+    // .smesh (with its .node) stage their companions too.
+    std::string stage(const std::string& path) {
+        struct stat st;
+        if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return path;
+        const std::size_t slash = path.find_last_of('/');
+        const std::size_t start = slash == std::string::npos ? 0 : slash + 1;
+        const std::size_t dot = path.find_last_of('.');
+        if (dot == std::string::npos || dot <= start) return path;  // no extension: the writer refuses it
+        const std::string dir = path.substr(0, start), stem = path.substr(start, dot - start), ext = path.substr(dot + 1);
+        const std::string temp_base = dir + "." + stem + ".meshbrep-" + std::to_string(::getpid());
+        const std::string base = dir + stem;
+        std::vector<std::string> exts{ext};
+        if (ext == "node" || ext == "ele" || ext == "face") exts = {"node", "ele", "face"};
+        else if (ext == "smesh") exts = {"smesh", "node"};
+        for (const auto& e : exts) files_.emplace_back(temp_base + "." + e, base + "." + e);
+        return temp_base + "." + ext;
+    }
+
+    // Renames every staged file to its own name.
+    void commit() {
+        for (const auto& [temp, final_name] : files_)
+            if (::rename(temp.c_str(), final_name.c_str()) != 0 && errno != ENOENT)
+                throw IoError(final_name, 0, std::string("cannot rename the finished output to it: ") + std::strerror(errno));
+        files_.clear();
+    }
+
+private:
+    std::vector<std::pair<std::string, std::string>> files_;  // (temporary, final)
+};
 
 }  // namespace
 
 void add_remesh_command(CLI::App& app) {
     auto* cmd = app.add_subcommand(
         "remesh", "Extract the BRep and hand it to TetGen: tets with the region tags, boundary and interface "
-                  "triangles marked with their TF (physical surface = TF id + 1)");
+                  "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
+                  "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
     struct Args {
-        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1";
+        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, size, surface;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false;
         double quality = 0, max_volume = 0;
+        std::size_t max_tets = 0;
         ExtractOptions extract;
         ReadOptions read;
         std::string order = "auto";
@@ -69,10 +125,25 @@ void add_remesh_command(CLI::App& app) {
                     "output mesh: .msh (MSH 4.1, or --msh-version 2.2), .mesh (Medit), .vtu, .node/.ele/.face (TetGen)");
     cmd->add_option("--msh-version", args->msh_version, "MSH version of a .msh output: 4.1 (default) or 2.2")
         ->check(CLI::IsMember({"4.1", "2.2"}));
-    cmd->add_flag("--refine-surface", args->refine_surface,
-                  "let TetGen refine the boundary triangulation (default: keep it exactly, TetGen -Y)");
-    cmd->add_option("--quality", args->quality, "radius-edge ratio bound for the tets (TetGen -q), e.g. 1.5");
-    cmd->add_option("--max-volume", args->max_volume, "maximum tet volume (TetGen -a)");
+    cmd->add_flag("--refine-surface", args->refine_surface, "the same as --surface refine");
+    cmd->add_option("--size", args->size,
+                    "H or auto: remesh every TF to edge length H before TetGen (auto: the input's median edge "
+                    "length), each TE resampled once and shared by the TFs it bounds, every TV kept; the BRep stays "
+                    "the input's");
+    cmd->add_option("--surface", args->surface,
+                    "what happens to the boundary and interface triangles: keep (exactly, TetGen -Y; the default "
+                    "without --size), remesh (to --size; the default with it), refine (TetGen may split them)")
+        ->check(CLI::IsMember({"keep", "remesh", "refine"}));
+    cmd->add_option("--quality", args->quality,
+                    "radius-edge ratio bound for the tets (TetGen -q), e.g. 1.5: 0 (none, the default) or at least 1.0, "
+                    "below which TetGen does not terminate reliably");
+    cmd->add_option("--max-volume", args->max_volume, "maximum tet volume (TetGen -a), > 0 (default 0: none)");
+    cmd->add_option("--max-tets", args->max_tets,
+                    "the most tets the output may have (default: what fits in half the available memory at " +
+                        std::to_string(kTetgenBytesPerTet) + " bytes a tet, " + std::to_string(default_max_tets()) +
+                        " now). Refused before TetGen when the volume bounds need more; TetGen runs with the memory "
+                        "that many tets take and is stopped when it needs more")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--region-max-volume", args->region_volumes, "TAG=V: maximum tet volume in the regions with this tag");
     cmd->add_option("--only-regions", args->only, "mesh only the regions with these tags (T,T,...)");
     cmd->add_option("--skip-regions", args->skip, "leave the regions with these tags out (T,T,...)");
@@ -85,15 +156,36 @@ void add_remesh_command(CLI::App& app) {
         ->check(CLI::Range(0u, 1024u));
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     add_order_option(cmd, args->order);
+    add_features_option(cmd, args->features_from);
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
         args->extract.order = triangle_order(args->order);
+        args->extract.input_name = args->input;
         const Args& a = *args;
-        if (a.output.empty() && a.poly.empty()) throw InvalidInput("remesh: give -o OUTPUT (or --poly F)");
+        if (a.output.empty() && a.poly.empty()) throw CLI::ValidationError("remesh: give -o OUTPUT (or --poly F)");
         if (!a.output.empty() && !is_volume_output(a.output))
-            throw InvalidInput(a.output + ": unknown output format (use .msh, .mesh, .vtu or .node/.ele/.face)");
+            throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu or .node/.ele/.face)");
+        if (!(a.extract.crease_deg >= 0 && a.extract.crease_deg <= 180))
+            throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.crease_deg));
+        if (!(a.extract.corner_deg >= 0 && a.extract.corner_deg <= 180))
+            throw CLI::ValidationError("--corner", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.corner_deg));
+        std::string surface = a.surface.empty() ? (a.refine_surface ? "refine" : a.size.empty() ? "keep" : "remesh") : a.surface;
+        if (a.refine_surface && surface != "refine")
+            throw CLI::ValidationError("--refine-surface", "contradicts --surface " + surface);
+        if (surface == "remesh" && a.size.empty()) throw CLI::ValidationError("--surface remesh", "needs --size H (or auto)");
+        double size = 0;
+        if (!a.size.empty() && a.size != "auto") {
+            std::size_t used = 0;
+            try {
+                size = std::stod(a.size, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != a.size.size() || !(size > 0) || !std::isfinite(size))
+                throw CLI::ValidationError("--size", "must be a length > 0 or auto, got '" + a.size + "'");
+        }
         RemeshOptions o;
-        o.refine_surface = a.refine_surface;
+        o.refine_surface = surface == "refine";
         o.quality = a.quality;
         o.tetgen = a.tetgen;
         o.check = !a.no_check;
@@ -101,12 +193,14 @@ void add_remesh_command(CLI::App& app) {
         o.plc.only_regions = parse_tags("--only-regions", a.only);
         o.plc.skip_regions = parse_tags("--skip-regions", a.skip);
         for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_region_volume(s));
-        if (a.max_volume < 0) throw InvalidInput("--max-volume must be positive");
+        o.max_tets = a.max_tets;
+        if (const std::string problem = remesh_options_problem(o); !problem.empty()) throw CLI::ValidationError(problem);
 
         Stopwatch watch;
         ReadOptions read = a.read;
         read.threads = a.extract.threads;
         MeshInput in = read_input(a.input, read);
+        lend_features(a.features_from, a.input, in, read, a.extract);
         const double t_read = watch.lap();
         std::map<Tag, std::string> region_names;
         ExtractResult ex;
@@ -122,27 +216,52 @@ void add_remesh_command(CLI::App& app) {
         std::printf("input: %s (%s), read %.3f s\n", in.report.path.c_str(), in.report.format.c_str(), t_read);
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
                     b.num_edges(), b.num_loops(), b.num_faces(), b.num_shells(), b.num_regions(), t_extract);
+        std::printf("%s\n", features_line(ex, a.extract).c_str());
         for (const auto& n : ex.notes) std::printf("note: %s\n", n.c_str());
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
+        if (surface == "remesh") {
+            // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
+            const Stopwatch surface_watch;
+            const double h = size > 0 ? size : median_edge_length(b);
+            const std::size_t before = b.mesh.num_triangles();
+            const RemeshedSurface rs = remesh_surface(b, {.size = h, .threads = a.extract.threads});
+            Resurfaced re = rebuild_on_surface(rs, b, a.extract);
+            for (const auto& n : rs.notes) std::printf("note: surface: %s\n", n.c_str());
+            double worst = 0;
+            for (double c : re.region_volume_change) worst = std::max(worst, std::abs(c));
+            ex.brep = std::move(re.result.brep);
+            std::printf("surface: remeshed to edge length %.6g (%zu -> %zu triangles, same BRep; region volumes within "
+                        "%.3g%%) in %.3f s\n",
+                        h, before, b.mesh.num_triangles(), 100 * worst, surface_watch.seconds());
+        }
+        // A tag the input does not have is a mistake on the command line (status 2).
+        if (b.num_regions() > 0)
+            if (const std::string problem = region_tags_problem(b, o.plc); !problem.empty())
+                throw CLI::ValidationError(a.input + ": " + problem);
 
         RemeshResult r;
+        StagedOutputs staged;
         try {
             if (!a.poly.empty()) {
-                write_poly(a.poly, build_plc(b, o.plc));
+                write_poly(a.output.empty() ? a.poly : staged.stage(a.poly), build_plc(b, o.plc));
                 std::printf("poly: %s\n", a.poly.c_str());
                 if (a.output.empty()) return;
             }
             // The output is written while remesh verifies the mesh (on a second thread).
-            o.with_mesh = [&](VolumeMesh& m) {
-                m.region_names = region_names;
+            o.region_names = region_names;
+            const std::string output = staged.stage(a.output);
+            o.with_mesh = [&](const RemeshResult& res) {
                 WriteOptions w;
                 w.msh_version = a.msh_version;
-                write_volume_mesh(a.output, m, w);
+                write_remesh(output, b, res, w);
             };
             r = remesh(b, o);
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
+        } catch (const TetgenError& e) {
+            if (e.code() != 1) throw;
+            throw InvalidInput(a.input + ": " + e.what());  // out of memory: the limit --max-tets gave
         }
         const RemeshReport& rep = r.report;
         const double t_write = rep.timings.seconds_with_mesh, cpu_write = rep.timings.cpu_with_mesh;
@@ -150,6 +269,8 @@ void add_remesh_command(CLI::App& app) {
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",
                     rep.switches.c_str(), rep.timings.seconds_tetgen, rep.timings.seconds_tetgen_total);
+        std::printf("memory: TetGen %.1f MB (at most %.2f GB for --max-tets %zu)\n", double(rep.tetgen_resident) / (1 << 20),
+                    double(tetgen_memory_budget(rep.max_tets, rep.plc_facets)) / (1 << 30), rep.max_tets);
         std::printf("output: %s: %zu points, %zu tets, %zu triangles (write %.3f s)\n", a.output.c_str(), rep.points,
                     rep.tets, rep.triangles, t_write);
         std::printf("%8s %10s %10s %16s %16s\n", "region", "tag", "tets", "volume", "brep volume");
@@ -177,8 +298,9 @@ void add_remesh_command(CLI::App& app) {
         if (!rep.ok()) {
             std::string all;
             for (const auto& p : rep.problems) all += (all.empty() ? "" : "; ") + p;
-            throw InvalidInput(a.output + ": remesh verification failed: " + all);
+            throw InvalidInput(a.output + ": remesh verification failed (nothing written): " + all);
         }
+        staged.commit();
     });
 }
 

@@ -118,6 +118,8 @@ public:
         check_nodes(dropped);
         check_conformity();
         out_.report.cells = mesh_.num_cells();
+        out_.surface_node.raw().reserve(surface_node_.size());
+        for (std::uint32_t v : surface_node_) out_.surface_node.push_back(MeshVertexId(v));
         return std::move(out_);
     }
 

@@ -2,4 +2,5 @@
 target_sources(meshbrep PRIVATE
   extract.cpp
   api.cpp
+  resurface.cpp
 )

@@ -229,18 +229,22 @@ RemeshOutput remesh_brep(Brep brep, const Options& options) {
     if (!r.report.ok()) {
         std::string what = "remesh failed verification:";
         for (std::size_t i = 0; i < r.report.problems.size() && i < 8; ++i) what += " " + r.report.problems[i] + ";";
-        throw InvalidInput(what);
+        throw RemeshError(what, r.report.problems);
     }
     RemeshOutput out;
     out.mesh = std::move(r.mesh);
     out.cell_region = std::move(r.cell_region);
     out.facet_face = std::move(r.facet_face);
     out.report = std::move(r.report);
-    if (options.carry_surface_tags && !brep.face_surface_tag.empty())
+    // remesh tags the triangles with the TFs' surface tags; without carry_surface_tags they get TF
+    // index + 1 (and the names of those tags go).
+    if (!options.carry_surface_tags) {
         for (FacetId i : out.facet_face.ids()) {
             const FaceId f = out.facet_face[i];
-            if (f.valid() && brep.face_surface_tag[f] != kNoTag) out.mesh.facet_tag[i] = brep.face_surface_tag[f];
+            out.mesh.facet_tag[i] = f.valid() ? Tag(f.value + 1) : 0;
         }
+        out.mesh.surface_names.clear();
+    }
     out.brep = std::move(brep);
     return out;
 }
@@ -252,7 +256,9 @@ RemeshOutput remesh_volume(const VolumeMesh& mesh, const Options& options) {
         for (std::size_t i = 0; i < e.verify.problems.size() && i < 8; ++i) what += " " + e.verify.problems[i] + ";";
         throw InvalidInput(what);
     }
-    RemeshOutput out = remesh_brep(std::move(e.brep), options);
+    Options with_names = options;
+    if (with_names.remesh.region_names.empty()) with_names.remesh.region_names = mesh.region_names;
+    RemeshOutput out = remesh_brep(std::move(e.brep), with_names);
     out.notes = std::move(e.notes);
     return out;
 }

@@ -17,6 +17,7 @@
 #include "meshbrep/shell_checks.hpp"
 #include "meshbrep/surface_shells.hpp"
 #include "util/parallel.hpp"
+#include "meshbrep/features.hpp"
 #include "util/stopwatch.hpp"
 
 namespace meshbrep {
@@ -55,6 +56,19 @@ void check_mesh(const SurfaceMesh& mesh) {
                            std::to_string(nf) + " triangles");
     if (!mesh.surface_tag.empty() && mesh.surface_tag.size() != nf)
         throw InvalidInput("surface tags given for " + std::to_string(mesh.surface_tag.size()) + " of " + std::to_string(nf) + " triangles");
+    const SurfaceFeatures& f = mesh.features;
+    if (f.empty()) return;
+    if (f.face.size() != nf)
+        throw InvalidInput("feature faces given for " + std::to_string(f.face.size()) + " of " + std::to_string(nf) + " triangles");
+    const std::size_t nv = mesh.num_vertices();
+    for (const auto& e : f.curve_edges)
+        if (e[0].value >= nv || e[1].value >= nv || !(e[0] < e[1]))
+            throw InvalidInput("a feature curve edge names vertices " + std::to_string(e[0].value) + ", " +
+                               std::to_string(e[1].value) + " (of " + std::to_string(nv) + ", smaller first)");
+    for (MeshVertexId v : f.corners)
+        if (v.value >= nv) throw InvalidInput("a feature vertex names vertex " + std::to_string(v.value) + " of " + std::to_string(nv));
+    if (!std::is_sorted(f.curve_edges.begin(), f.curve_edges.end()) || !std::is_sorted(f.corners.begin(), f.corners.end()))
+        throw InvalidInput("feature curve edges and vertices must be sorted");
 }
 
 // Everything after welding / boundary extraction; OPTIONS are checked() ones. REGION_TAG and REGION_VOLUME: per TR when the
@@ -65,6 +79,7 @@ ExtractResult run(SurfaceMesh mesh, const ExtractOptions& options, const IdVecto
     const unsigned threads = options.threads;
     Brep& brep = result.brep;
     brep.mesh = std::move(mesh);
+    if (!brep.mesh.features.empty()) result.features = brep.mesh.features.source;
     StageTimer clock(result.timings);
 
     // which way each MF runs each of its MEs: for orient and faces, which read it instead of the
@@ -234,9 +249,17 @@ ExtractResult extract_volume(const VolumeMesh& mesh, const ExtractOptions& given
     for (const auto& note : boundary.report.notes) result.notes.push_back("boundary: " + note);
     if (options.order == TriangleOrder::morton)
         result.notes.push_back("order: Morton order is for polygon input; a volume mesh's boundary keeps its cells' order");
+    if (!mesh.features.empty()) {
+        std::string note;
+        boundary.surface.features =
+            classify_surface(mesh.features, boundary.surface, boundary.surface_node, options.input_name, note);
+        if (!note.empty()) result.notes.push_back("features: " + note);
+    }
     IdVector<CellId, RegionId> cell_region = std::move(boundary.cell_region);
+    IdVector<MeshVertexId, MeshVertexId> surface_node = std::move(boundary.surface_node);
     result = run(std::move(boundary.surface), options, &boundary.region_tag, &boundary.region_volume, std::move(result));
     result.cell_region = std::move(cell_region);
+    result.mesh_vertex_node = std::move(surface_node);
     // cross-check: each region's volume from its cells against the one its shells enclose
     for (RegionId r : result.brep.region_ids()) {
         const double cells = result.brep.region_volume[r];

@@ -6,4 +6,5 @@ target_sources(meshbrep PRIVATE
   tetgen_run.cpp
   tetgen_run.hpp
   remesh.cpp
+  surface_remesh.cpp
 )

@@ -7,7 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <limits>
+#include <map>
 #include <span>
 #include <sstream>
 #include <thread>
@@ -91,15 +96,133 @@ std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
 
 namespace {
 
-// Raw TetGen switches: a safe charset, and none that changes what TetGen reads or returns (refine
-// an existing mesh, read files, renumber from 1, drop the output mapped back to TRs and TFs).
-void check_options(const RemeshOptions& options) {
+// A number in a file ("MemAvailable:  123 kB" after `key`, or the whole file when key is empty);
+// 0 when there is none.
+std::uint64_t number_in_file(const char* path, const std::string& key) {
+    std::FILE* f = std::fopen(path, "r");
+    if (!f) return 0;
+    char line[256];
+    std::uint64_t v = 0;
+    while (std::fgets(line, sizeof line, f)) {
+        if (!key.empty() && std::strncmp(line, key.c_str(), key.size()) != 0) continue;
+        char* end = nullptr;
+        const unsigned long long x = std::strtoull(line + key.size(), &end, 10);
+        if (end != line + key.size()) v = x;
+        break;
+    }
+    std::fclose(f);
+    return v;
+}
+
+// The memory this process may still take: MemAvailable (else the physical memory), and no more
+// than its control group (cgroup v2) has left.
+std::uint64_t available_memory() {
+    std::uint64_t avail = number_in_file("/proc/meminfo", "MemAvailable:") << 10;
+    if (avail == 0) {
+        const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+        if (pages > 0 && page > 0) avail = std::uint64_t(pages) * std::uint64_t(page);
+    }
+    const std::uint64_t cg_max = number_in_file("/sys/fs/cgroup/memory.max", ""),
+                        cg_used = number_in_file("/sys/fs/cgroup/memory.current", "");
+    if (cg_max > 0) avail = std::min(avail, cg_max > cg_used ? cg_max - cg_used : 0);
+    return avail;
+}
+
+}  // namespace
+
+std::size_t default_max_tets() {
+    const std::uint64_t n = available_memory() / 2 / kTetgenBytesPerTet;
+    return std::size_t(std::clamp<std::uint64_t>(n, 1000, std::uint64_t(1) << 31));
+}
+
+std::uint64_t tetgen_memory_budget(std::size_t max_tets, std::size_t facets) {
+    const double bytes = (double(max_tets) + double(facets)) * double(kTetgenBytesPerTet) + double(kTetgenBaseBytes);
+    return bytes >= 1.8e19 ? UINT64_MAX : std::uint64_t(bytes);
+}
+
+std::string remesh_options_problem(const RemeshOptions& options) {
+    // Raw TetGen switches: a safe charset, and none that changes what TetGen reads or returns
+    // (refine an existing mesh, read files, renumber from 1, drop the output mapped back to TRs and TFs).
     if (!valid_switch_chars(options.tetgen))
-        throw InvalidInput("--tetgen: switches may hold letters, digits and . / - + only: '" + options.tetgen + "'");
+        return "--tetgen: switches may hold letters, digits and . / - + only: '" + options.tetgen + "'";
     for (char c : options.tetgen)
         if (std::string("rwcdonNEFIgGkz").find(c) != std::string::npos)
-            throw InvalidInput(std::string("--tetgen: switch '") + c + "' is not supported by remesh");
-    if (options.quality < 0) throw InvalidInput("--quality must be positive");
+            return std::string("--tetgen: switch '") + c + "' is not supported by remesh";
+    // TetGen's radius-edge bound does not terminate reliably below about 1.0 (its manual: the
+    // bound should be >= 1.0; at 0.5 it ran for minutes and took tens of GB).
+    if (!(options.quality == 0 || (options.quality >= 1.0 && std::isfinite(options.quality))))
+        return "--quality: the radius-edge bound must be 0 (none) or at least 1.0 (TetGen does not terminate "
+               "reliably below), got " + fmt(options.quality);
+    if (!(options.plc.max_volume >= 0 && std::isfinite(options.plc.max_volume)))
+        return "--max-volume: the maximum tet volume must be positive and finite (0: none), got " +
+               fmt(options.plc.max_volume);
+    for (const auto& [tag, v] : options.plc.region_max_volume)
+        if (!(v > 0 && std::isfinite(v)))
+            return "--region-max-volume: the maximum tet volume of tag " + std::to_string(tag) +
+                   " must be positive and finite, got " + fmt(v);
+    return "";
+}
+
+namespace {
+
+void check_options(const RemeshOptions& options) {
+    if (std::string problem = remesh_options_problem(options); !problem.empty()) throw InvalidInput(problem);
+}
+
+std::string gigabytes(std::uint64_t bytes) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2g GB", double(bytes) / double(std::uint64_t(1) << 30));
+    return b;
+}
+
+// "--max-tets N" as the messages name the limit (the default says where it comes from).
+std::string max_tets_option(const RemeshOptions& options, std::size_t max_tets) {
+    return "--max-tets " + std::to_string(max_tets) + (options.max_tets ? "" : " (the default: half the available memory)");
+}
+
+// The fewest tets the output can have: each region's volume over its maximum tet volume (no tet is
+// larger), and a quarter of the facets (each is a face of a tet). O(#MF).
+std::size_t fewest_tets(const Brep& brep, const Plc& plc) {
+    double volume_bound = 0;
+    if (plc.max_volume > 0 || plc.has_region_max_volume()) {
+        const auto vol = region_volumes_from_surface(brep);
+        for (const auto& r : plc.regions) {
+            double a = r.max_volume > 0 ? r.max_volume : plc.max_volume;
+            if (r.max_volume > 0 && plc.max_volume > 0) a = std::min(a, plc.max_volume);
+            if (a > 0) volume_bound += std::abs(vol[r.region]) / a;
+        }
+    }
+    const double facets = std::ceil(double(plc.facets.size()) / 4);
+    const double n = std::max(std::ceil(volume_bound * (1 - 1e-12)), facets);  // not 99999.99...
+    return n >= 1e18 ? std::size_t(1e18) : std::size_t(n);
+}
+
+// Regions from a surface alone (sides found by containment) with no input tag and no side to the
+// outside: perhaps a void the surface encloses, which TetGen would fill. Named in a note per region.
+void note_enclosed_untagged(const Brep& brep, const Plc& plc, std::vector<std::string>& notes) {
+    if (brep.mesh.has_triangle_regions()) return;
+    for (const auto& pr : plc.regions) {
+        const RegionId r = pr.region;
+        if (r.value < brep.region_tag.size() && brep.region_tag[r] != kNoTag) continue;
+        std::vector<RegionId> around;
+        bool enclosed = brep.region_shells.row_size(r) > 0;
+        for (ShellId sh : brep.region_shells[r])
+            for (const FaceUse& use : brep.shell_uses[sh]) {
+                const RegionPair rp = brep.face_regions[use.face];
+                const RegionId other = rp.front == r ? rp.back : rp.front;
+                if (!other.valid()) enclosed = false;
+                else if (other != r && std::find(around.begin(), around.end(), other) == around.end()) around.push_back(other);
+            }
+        if (!enclosed || around.empty()) continue;
+        std::sort(around.begin(), around.end());
+        std::string in;
+        for (RegionId o : around)
+            in += (in.empty() ? "" : ", ") + std::to_string(o.value) + " (tag " + fmt(region_attribute(brep, o)) + ")";
+        notes.push_back("region " + std::to_string(r.value) + " (tag " + fmt(pr.attribute) +
+                        ", from the surface alone) is enclosed by region " + in +
+                        ": if it is a void (space the input leaves empty), leave it out with --skip-regions " +
+                        fmt(pr.attribute));
+    }
 }
 
 // The self-intersection test of the PLC, on a second thread while TetGen runs in its child (it
@@ -223,6 +346,120 @@ void map_facets(const Brep& brep, const detail::TetgenCounts& counts, RemeshResu
     if (bad_marker) result.report.problems.push_back(std::to_string(bad_marker) + " output triangles carry no TF marker");
 }
 
+// The facets' surface tags (face_tag of their TF, 0 without one) and names, the region names.
+void tag_facets(const Brep& brep, const RemeshOptions& options, RemeshResult& result) {
+    FaceTags tags = output_face_tags(brep);
+    VolumeMesh& m = result.mesh;
+    for (FacetId f : m.facet_ids()) {
+        const FaceId tf = result.facet_face[f];
+        m.facet_tag[f] = tf.valid() ? tags.tag[tf] : 0;
+    }
+    result.face_tag = std::move(tags.tag);
+    m.surface_names = std::move(tags.names);
+    m.region_names = options.region_names;
+}
+
+// The TVs and TEs in the output's points. TetGen keeps the PLC's points (output point i <
+// input_point.size() is MV input_point[i]); with the boundary kept each ME of a TE is an output
+// edge, so a chain maps point by point. With the boundary refined TetGen may split an ME at points
+// on it (Steiner points, numbered after the input's): from its first end the chain goes on to the
+// neighbour (through an edge of an output triangle) that is its other end, else to the Steiner point
+// nearest to the ME's line ahead on it (within 1e-6 of its length), until the other end.
+void map_edges(const Brep& brep, const Plc& plc, const std::vector<MeshVertexId>& input_point, bool boundary_kept,
+               RemeshResult& result) {
+    const VolumeMesh& m = result.mesh;
+    const std::size_t ne = brep.num_edges(), nv = brep.num_vertices(), nf = brep.num_faces();
+    std::vector<std::uint32_t> node_of(brep.mesh.points.size(), UINT32_MAX);
+    for (std::size_t i = 0; i < input_point.size(); ++i)
+        if (input_point[i].value < node_of.size()) node_of[input_point[i].value] = std::uint32_t(i);
+    // A TE is in the output when a TF it bounds is (has facets in the PLC).
+    std::vector<bool> tf_kept(nf, false), te_kept(ne, false);
+    for (int mk : plc.facet_marker)
+        if (mk >= 1 && std::size_t(mk) <= nf) tf_kept[std::size_t(mk - 1)] = true;
+    for (std::size_t f = 0; f < nf && brep.face_loops.size() == nf; ++f)
+        if (tf_kept[f])
+            for (LoopId l : brep.face_loops[FaceId(std::uint32_t(f))])
+                for (const EdgeUse& u : brep.loop_uses[l]) te_kept[u.edge.value] = true;
+    // Neighbours of each output point through the output triangles' edges (refined boundary only).
+    std::vector<std::uint32_t> start, next;
+    if (!boundary_kept) {
+        start.assign(m.points.size() + 1, 0);
+        for (FacetId f : m.facet_ids())
+            for (MeshVertexId v : m.facet_nodes[f]) start[v.value + 1] += 2;
+        for (std::size_t i = 0; i < m.points.size(); ++i) start[i + 1] += start[i];
+        next.resize(start.back());
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (FacetId f : m.facet_ids()) {
+            const auto c = m.facet_nodes[f];
+            for (std::size_t k = 0; k < c.size(); ++k) {
+                const std::uint32_t a = c[k].value, b = c[(k + 1) % c.size()].value;
+                next[fill[a]++] = b;
+                next[fill[b]++] = a;
+            }
+        }
+    }
+    const std::uint32_t num_input = std::uint32_t(input_point.size());
+    // Appends the output points of ME (a, b) after a's; false when they cannot be followed.
+    std::vector<MeshVertexId> chain;
+    auto follow = [&](std::uint32_t a, std::uint32_t b) {
+        const Point pa = m.points.raw()[a], d = sub(m.points.raw()[b], pa);
+        const double len2 = dot(d, d);
+        std::uint32_t u = a;
+        double tu = 0;
+        for (std::size_t steps = 0; u != b; ++steps) {
+            if (steps > m.points.size()) return false;
+            std::uint32_t best = UINT32_MAX;
+            double best_dist = 1e-12 * len2, best_t = 0;  // squared, relative to |ab|
+            for (std::uint32_t k = start[u]; k < start[u + 1] && best != b; ++k) {
+                const std::uint32_t w = next[k];
+                if (w == b) {
+                    best = b;
+                    break;
+                }
+                if (w < num_input) continue;
+                const Point pw = sub(m.points.raw()[w], pa);
+                const double t = dot(pw, d) / len2;
+                if (!(t > tu && t < 1)) continue;
+                Point off = pw;
+                for (int c = 0; c < 3; ++c) off[c] -= t * d[c];
+                const double dist = dot(off, off);
+                if (dist <= best_dist) best = w, best_dist = dist, best_t = t;
+            }
+            if (best == UINT32_MAX) return false;
+            chain.push_back(MeshVertexId(best));
+            u = best, tu = best_t;
+        }
+        return true;
+    };
+    result.vertex_node.raw().assign(nv, MeshVertexId());
+    result.edge_nodes.clear();
+    std::size_t lost = 0;
+    std::uint32_t first_lost = 0;
+    for (std::size_t e = 0; e < ne; ++e) {
+        const auto mv = brep.edge_chain[EdgeId(std::uint32_t(e))];
+        chain.clear();
+        bool ok = te_kept[e] && !mv.empty();
+        for (std::size_t i = 0; ok && i < mv.size(); ++i) ok = node_of[mv[i].value] != UINT32_MAX;
+        if (ok) {
+            chain.push_back(MeshVertexId(node_of[mv[0].value]));
+            for (std::size_t i = 0; ok && i + 1 < mv.size(); ++i) {
+                if (boundary_kept) chain.push_back(MeshVertexId(node_of[mv[i + 1].value]));
+                else ok = follow(node_of[mv[i].value], node_of[mv[i + 1].value]);
+            }
+            if (!ok && !lost++) first_lost = std::uint32_t(e);
+        }
+        if (te_kept[e])
+            for (VertexId v : brep.edge_ends[EdgeId(std::uint32_t(e))])
+                if (v.valid() && node_of[brep.vertex_mesh_vertex[v].value] != UINT32_MAX)
+                    result.vertex_node[v] = MeshVertexId(node_of[brep.vertex_mesh_vertex[v].value]);
+        if (ok) result.edge_nodes.push_row(chain);
+        else result.edge_nodes.close_row();
+    }
+    if (lost)
+        result.report.notes.push_back(std::to_string(lost) + " TEs could not be followed along the refined boundary (first: TE " +
+                                      std::to_string(first_lost) + "): their curves carry no line elements");
+}
+
 // verify_remesh, with the caller's use of the mesh (writing it) beside it on a second thread:
 // the verification only reads the mesh.
 void verify_beside_with_mesh(const Brep& brep, const Plc& plc, const RemeshOptions& options, RemeshResult& result) {
@@ -234,7 +471,7 @@ void verify_beside_with_mesh(const Brep& brep, const Plc& plc, const RemeshOptio
             const Stopwatch watch;
             const double cpu_start = thread_cpu_now();
             try {
-                options.with_mesh(result.mesh);
+                options.with_mesh(result);
             } catch (...) {
                 with_mesh_error = std::current_exception();
             }
@@ -253,6 +490,45 @@ void verify_beside_with_mesh(const Brep& brep, const Plc& plc, const RemeshOptio
 
 }  // namespace
 
+FaceTags output_face_tags(const Brep& brep) {
+    const std::size_t nf = brep.num_faces();
+    FaceTags out;
+    out.tag.raw().assign(nf, kNoTag);
+    const bool tagged = brep.face_surface_tag.size() == nf;
+    Tag largest = 0;
+    for (std::size_t f = 0; f < nf && tagged; ++f) {
+        const Tag t = brep.face_surface_tag[FaceId(std::uint32_t(f))];
+        if (t == kNoTag) continue;
+        out.tag[FaceId(std::uint32_t(f))] = t;
+        largest = std::max(largest, t);
+        if (auto it = brep.mesh.tag_names.find(t); it != brep.mesh.tag_names.end()) out.names.emplace(t, it->second);
+    }
+    // The TFs without a tag, by the pair of region tags they separate (outside last).
+    constexpr std::int64_t kOutside = INT64_MAX;
+    auto side = [&](RegionId r) { return r.valid() ? std::int64_t(region_attribute(brep, r)) : kOutside; };
+    std::map<std::pair<std::int64_t, std::int64_t>, Tag> pairs;
+    for (std::size_t f = 0; f < nf; ++f)
+        if (out.tag[FaceId(std::uint32_t(f))] == kNoTag) {
+            const RegionPair rp = brep.face_regions[FaceId(std::uint32_t(f))];
+            const std::int64_t a = side(rp.front), b = side(rp.back);
+            pairs.emplace(std::pair(std::min(a, b), std::max(a, b)), kNoTag);
+        }
+    Tag next = largest;
+    for (auto& [ab, t] : pairs) {
+        if (next == std::numeric_limits<Tag>::max()) throw InvalidInput("remesh: no surface tag left above the input's");
+        t = ++next;
+        auto name = [&](std::int64_t x) { return x == kOutside ? std::string("outside") : std::to_string(x); };
+        out.names.emplace(t, name(ab.first) + "|" + name(ab.second));
+    }
+    for (std::size_t f = 0; f < nf; ++f)
+        if (out.tag[FaceId(std::uint32_t(f))] == kNoTag) {
+            const RegionPair rp = brep.face_regions[FaceId(std::uint32_t(f))];
+            const std::int64_t a = side(rp.front), b = side(rp.back);
+            out.tag[FaceId(std::uint32_t(f))] = pairs[{std::min(a, b), std::max(a, b)}];
+        }
+    return out;
+}
+
 RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     check_options(options);
     RemeshResult result;
@@ -261,9 +537,20 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     const double cpu0 = cpu_now();
     Stopwatch watch;
     Plc plc = build_plc(brep, options.plc);
+    rep.plc_facets = plc.facets.size();
+    // The tet limit: refused here when the sizes asked for already need more tets.
+    const std::size_t max_tets = options.max_tets ? options.max_tets : default_max_tets();
+    rep.max_tets = max_tets;
+    if (const std::size_t fewest = fewest_tets(brep, plc); fewest > max_tets)
+        throw InvalidInput("the mesh needs at least " + std::to_string(fewest) + " tets (" +
+                           (plc.max_volume > 0 || plc.has_region_max_volume()
+                                ? "each region's volume over its --max-volume / --region-max-volume"
+                                : "a quarter of the " + std::to_string(plc.facets.size()) + " boundary triangles") +
+                           "), more than " + max_tets_option(options, max_tets) +
+                           " allows; raise --max-tets or coarsen the sizes");
+    note_enclosed_untagged(brep, plc, rep.notes);
     t.seconds_plc = watch.lap();
     t.cpu_plc = cpu_now() - cpu0;
-    rep.plc_facets = plc.facets.size();
     if (options.check) {
         const double c0 = cpu_now();
         const PlcCheck check = check_plc(brep, plc, PlcChecks::without_intersections);
@@ -280,17 +567,32 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     double c1 = cpu_now();
     io::MappedArray<double> attr;
     detail::TetgenRun tm;
+    const std::uint64_t budget = tetgen_memory_budget(max_tets, plc.facets.size());
     try {
-        tm = detail::run_tetgen_into(
-            plc, rep.switches,
-            [&](int pid) {
-                if (options.check) crossings.start(pid);
-            },
-            [&](const detail::TetgenCounts& n) { return place_in_mesh(result.mesh, attr, n); });
+        try {
+            tm = detail::run_tetgen_into(
+                plc, rep.switches,
+                [&](int pid) {
+                    if (options.check) crossings.start(pid);
+                },
+                [&](const detail::TetgenCounts& n) {
+                    // Too many tets: refused before they are copied (TetGen's child is stopped).
+                    if (n.tets > max_tets)
+                        throw InvalidInput("TetGen made " + std::to_string(n.tets) + " tets, more than " +
+                                           max_tets_option(options, max_tets) +
+                                           " allows; raise --max-tets or coarsen the sizes");
+                    return place_in_mesh(result.mesh, attr, n);
+                },
+                budget);
+        } catch (const detail::TetgenMemoryLimit&) {
+            throw TetgenError(1, "TetGen needed more memory than " + max_tets_option(options, max_tets) +
+                                     " allows (about " + gigabytes(budget) + "); raise --max-tets or coarsen the sizes");
+        }
     } catch (...) {
         if (options.check) crossings.finish(t);  // an intersection explains TetGen's failure better
         throw;
     }
+    rep.tetgen_resident = tm.peak_resident;
     if (options.check) {
         crossings.finish(t);
         rep.checks.push_back("PLC: closed shells, finite coordinates, no duplicate, zero-area or intersecting facets");
@@ -303,6 +605,8 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     watch.restart();
     map_tets(brep, plc, tm.counts, attr, result);
     map_facets(brep, tm.counts, result);
+    tag_facets(brep, options, result);
+    map_edges(brep, plc, tm.input_point, !options.refine_surface, result);
     for (auto& r : plc.regions) r.attribute = region_attribute(brep, r.region);
     verify_beside_with_mesh(brep, plc, options, result);
     t.seconds_verify = watch.seconds();

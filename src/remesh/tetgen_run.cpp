@@ -5,6 +5,7 @@
 // file. O(output).
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,12 +33,14 @@ namespace meshbrep {
 namespace {
 
 struct Header {
-    std::int32_t status = 0;  // 0 ok, 1 TetGen threw an int, 2 other exception
+    // 0 ok, 1 TetGen threw an int, 2 other exception, 3 out of the memory the child was given
+    std::int32_t status = 0;
     std::int32_t code = 0;
     std::int32_t on_pipe = 0;  // 1: the arrays follow the header on the pipe (no data file, or it failed)
     std::uint64_t points = 0, tets = 0, attributes = 0, triangles = 0;
     double seconds = 0;
     double cpu_seconds = 0;
+    std::uint64_t peak_resident = 0;  // the child's growth in resident memory, bytes (VmHWM)
 };
 
 bool write_all(int fd, const void* data, std::size_t n) {
@@ -81,6 +85,95 @@ std::string last_words(const std::string& log, int lines = 3) {
     for (std::size_t k = all.size() > std::size_t(lines) ? all.size() - lines : 0; k < all.size(); ++k)
         out += (out.empty() ? "" : " / ") + all[k];
     return out;
+}
+
+// A "Name:   123 kB" field of /proc/self/status in bytes (0 when unreadable). Async-signal-safe
+// (open, read, close, no allocation), for the child's crash handler.
+std::uint64_t proc_status_bytes(const char* name) {
+    char buf[4096];
+    const int fd = ::open("/proc/self/status", O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return 0;
+    std::size_t n = 0;
+    for (ssize_t k; n < sizeof buf - 1 && (k = ::read(fd, buf + n, sizeof buf - 1 - n)) != 0;) {
+        if (k < 0) {
+            if (errno == EINTR) continue;
+            break;
+        }
+        n += std::size_t(k);
+    }
+    ::close(fd);
+    buf[n] = '\0';
+    const std::size_t len = std::strlen(name);
+    for (const char* line = buf; *line;) {
+        if (std::strncmp(line, name, len) == 0 && line[len] == ':') {
+            std::uint64_t kb = 0;
+            for (const char* c = line + len + 1; *c && *c != '\n'; ++c)
+                if (*c >= '0' && *c <= '9') kb = 10 * kb + std::uint64_t(*c - '0');
+            return kb << 10;
+        }
+        const char* next = std::strchr(line, '\n');
+        if (!next) break;
+        line = next + 1;
+    }
+    return 0;
+}
+
+// The child's memory limit, set after the fork (RLIMIT_AS = its address space then + the budget),
+// and what its crash handler needs: TetGen 1.5 often dies in its own cleanup after it throws
+// "out of memory", so a crash after its resident memory grew by half the budget or more is
+// reported as that. (The peaks VmPeak and VmHWM come from the parent with the fork; VmHWM is reset
+// at the start, VmPeak cannot be.)
+struct ChildMemory {
+    std::uint64_t budget = 0;  // 0: no limit
+    std::uint64_t resident_at_start = 0;
+    int fd = -1;               // the header pipe
+};
+ChildMemory child_memory;
+
+std::uint64_t resident_growth() {
+    const std::uint64_t rss = proc_status_bytes("VmHWM");
+    return rss > child_memory.resident_at_start ? rss - child_memory.resident_at_start : 0;
+}
+
+bool near_memory_limit() { return child_memory.budget > 0 && resident_growth() >= child_memory.budget / 2; }
+
+void set_peaks(Header& h) { h.peak_resident = resident_growth(); }
+
+extern "C" void child_crashed(int sig) {
+    if (near_memory_limit()) {
+        Header h;
+        h.status = 3;
+        set_peaks(h);
+        write_all(child_memory.fd, &h, sizeof h);
+        ::_exit(0);
+    }
+    std::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+// In the child: the address-space limit, and the crash handler that recognises running into it.
+void limit_child_memory(std::uint64_t budget, int header_fd) {
+    ChildMemory& c = child_memory;
+    c.fd = header_fd;
+    // "5": the resident high-water mark starts again from the current size (the parent's is inherited).
+    if (const int fd = ::open("/proc/self/clear_refs", O_WRONLY | O_CLOEXEC); fd >= 0) {
+        (void)!::write(fd, "5", 1);
+        ::close(fd);
+    }
+    c.resident_at_start = proc_status_bytes("VmRSS");
+    if (budget == 0) return;
+    struct rlimit lim;
+    if (::getrlimit(RLIMIT_AS, &lim) != 0) return;
+    const std::uint64_t want = proc_status_bytes("VmSize") + budget;
+    if (lim.rlim_max != RLIM_INFINITY && want > lim.rlim_max) lim.rlim_cur = lim.rlim_max;
+    else lim.rlim_cur = rlim_t(want);
+    if (::setrlimit(RLIMIT_AS, &lim) != 0) return;
+    c.budget = budget;
+    struct sigaction sa {};
+    sa.sa_handler = child_crashed;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    for (int sig : {SIGSEGV, SIGABRT, SIGBUS}) ::sigaction(sig, &sa, nullptr);
 }
 
 // Child side: fill tetgenio, run, stream the result. Never returns.
@@ -156,6 +249,7 @@ std::string last_words(const std::string& log, int lines = 3) {
         h.tets = std::uint64_t(out.numberoftetrahedra);
         h.attributes = std::uint64_t(out.numberoftetrahedronattributes);
         h.triangles = std::uint64_t(out.numberoftrifaces);
+        set_peaks(h);
         std::fflush(stdout);
         if (out.numberofcorners != 4) throw 2;
         // The arrays go to the data file when there is one (written at once, read by the caller
@@ -178,12 +272,17 @@ std::string last_words(const std::string& log, int lines = 3) {
         ::_exit(ok ? 0 : 3);
     } catch (int code) {
         h = Header{};
-        h.status = 1;
+        h.status = code == 1 && child_memory.budget > 0 ? 3 : 1;
         h.code = code;
+    } catch (const std::bad_alloc&) {
+        h = Header{};
+        h.status = child_memory.budget > 0 ? 3 : 1;
+        h.code = 1;
     } catch (...) {
         h = Header{};
-        h.status = 2;
+        h.status = near_memory_limit() ? 3 : 2;
     }
+    set_peaks(h);
     std::fflush(stdout);
     write_all(fd, &h, sizeof h);
     ::_exit(0);
@@ -249,8 +348,10 @@ struct Channel {
     }
 };
 
-// Forks; the child runs TetGen (child_run never returns), the parent gets the pid.
-pid_t fork_tetgen(const Plc& plc, const UsedPoints& u, const std::string& switches, Channel& ch) {
+// Forks; the child runs TetGen (child_run never returns) with at most `memory_budget` bytes more
+// address space than it starts with (0: no limit), the parent gets the pid.
+pid_t fork_tetgen(const Plc& plc, const UsedPoints& u, const std::string& switches, std::uint64_t memory_budget,
+                  Channel& ch) {
     std::fflush(stdout);
     std::fflush(stderr);
     const pid_t pid = ::fork();
@@ -264,6 +365,7 @@ pid_t fork_tetgen(const Plc& plc, const UsedPoints& u, const std::string& switch
     if (pid == 0) {
         // The caller's crash handlers (test frameworks, ...) must not run in the child.
         for (int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+        limit_child_memory(memory_budget, ch.fds[1]);
         ::close(ch.fds[0]);
         ::dup2(fileno(ch.log_file), 1);
         ::dup2(fileno(ch.log_file), 2);
@@ -356,9 +458,14 @@ int reap(pid_t pid, bool complete) {
 }
 
 // The TetgenError for a run without a complete result, with TetGen's last words.
-[[noreturn]] void throw_failure(const Received& r, int status, const std::string& log) {
+[[noreturn]] void throw_failure(const Received& r, int status, const std::string& log, std::uint64_t memory_budget) {
     const std::string words = last_words(log);
     auto with_words = [&](std::string what) { return words.empty() ? what : what + " (TetGen: " + words + ")"; };
+    if (r.have_header && r.h.status == 3) {
+        char gb[32];
+        std::snprintf(gb, sizeof gb, "%.2g GB", double(memory_budget) / double(1ull << 30));
+        throw detail::TetgenMemoryLimit(1, std::string("TetGen ran out of the memory it was given (") + gb + ")");
+    }
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         throw TetgenError(-1, with_words("TetGen crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) +
@@ -375,11 +482,11 @@ int reap(pid_t pid, bool complete) {
 namespace detail {
 
 TetgenRun run_tetgen_into(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started,
-                          const std::function<TetgenArrays(const TetgenCounts&)>& place) {
+                          const std::function<TetgenArrays(const TetgenCounts&)>& place, std::uint64_t memory_budget) {
     const Stopwatch since_start;
     UsedPoints u = used_points(plc);
     Channel ch;
-    const pid_t pid = fork_tetgen(plc, u, switches, ch);
+    const pid_t pid = fork_tetgen(plc, u, switches, memory_budget, ch);
     // When this side fails (the callback throws, no memory): stop and reap the child, free ours.
     auto abandon_child = [&] {
         ::kill(pid, SIGKILL);
@@ -404,9 +511,10 @@ TetgenRun run_tetgen_into(const Plc& plc, const std::string& switches, const std
     ch.close_reading_ends();
     const int status = reap(pid, r.complete);
     std::string log = ch.take_log();
-    if (!r.complete) throw_failure(r, status, log);
+    if (!r.complete) throw_failure(r, status, log, memory_budget);
     if (r.bad_index) throw TetgenError(-1, r.bad_index);
     out.log = std::move(log);
+    out.peak_resident = r.h.peak_resident;
     out.timings.tetgen = r.h.seconds;
     out.timings.tetgen_cpu = r.h.cpu_seconds;
     out.input_point = std::move(u.used);

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "meshbrep/errors.hpp"
 #include "meshbrep/remesh.hpp"
 
 namespace meshbrep::detail {
@@ -30,13 +32,25 @@ struct TetgenRun {
     TetgenTimings timings;
     std::string log;
     const char* transfer = "";  // how the arrays came back: "file", "memfd" or "pipe"
+    // What the child added at most to its resident memory (VmHWM), in bytes, from the fork to the
+    // end of TetGen.
+    std::uint64_t peak_resident = 0;
+};
+
+// TetGen ran into the memory limit it was given (code 1, TetGen's own "out of memory").
+class TetgenMemoryLimit : public TetgenError {
+public:
+    using TetgenError::TetgenError;
 };
 
 // run_tetgen's work (same errors); `place` is called once with the sizes, in this process, and the
 // indices are checked (< points) in the tables it gave. The arrays come back through an unlinked
 // temporary file (page-cache pages, cheaper than a memfd's), else a memfd, else the pipe; the
-// environment variable MESHBREP_TETGEN_PIPE=1 forces the pipe (for its test).
+// environment variable MESHBREP_TETGEN_PIPE=1 forces the pipe (for its test). With a memory
+// budget (bytes), the child may grow its address space by that much (RLIMIT_AS, set in the child
+// only); running into it throws TetgenMemoryLimit.
 TetgenRun run_tetgen_into(const Plc& plc, const std::string& switches, const std::function<void(int pid)>& started,
-                          const std::function<TetgenArrays(const TetgenCounts&)>& place);
+                          const std::function<TetgenArrays(const TetgenCounts&)>& place,
+                          std::uint64_t memory_budget = 0);
 
 }  // namespace meshbrep::detail

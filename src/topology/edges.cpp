@@ -42,10 +42,14 @@ void make_edges(Brep& brep, const EdgeOptions& options) {
                 for (MeshVertexId v : edges.ends[e]) at[pos[v.value]++] = e;
     }
 
-    // TVs: 1 or 3+ bounding MEs, or 2 meeting at a corner (turning angle > corner_deg), or 2 that do
-    // not bound the same TFs the same number of times (the boundary of some TF turns back there,
-    // e.g. the tips of two slits meeting at a pinched MV), so that every TEU runs along a whole TE.
+    // TVs: 1 or 3+ bounding MEs, or 2 meeting at a corner (a given TV, or without given features a
+    // turning angle > corner_deg), or 2 that do not bound the same TFs the same number of times
+    // (the boundary of some TF turns back there, e.g. the tips of two slits meeting at a pinched
+    // MV), so that every TEU runs along a whole TE.
     const double cos_corner = std::cos(options.corner_deg * std::numbers::pi / 180.0);
+    const bool given = !mesh.features.empty();
+    std::vector<std::uint8_t> corner(nv, 0);
+    for (MeshVertexId v : mesh.features.corners) corner[v.value] = 1;
     std::vector<std::uint8_t> is_tv(nv, 0);
     std::vector<FaceId> tf1, tf2;
     auto same_faces = [&](MeshEdgeId a, MeshEdgeId b) {
@@ -61,11 +65,11 @@ void make_edges(Brep& brep, const EdgeOptions& options) {
     for (std::uint32_t i = 0; i < nv; ++i) {
         const std::uint32_t degree = at_off[i + 1] - at_off[i];
         if (degree == 0) continue;
-        if (degree != 2 || !same_faces(at[at_off[i]], at[at_off[i] + 1])) {
+        if (degree != 2 || corner[i] || !same_faces(at[at_off[i]], at[at_off[i] + 1])) {
             is_tv[i] = 1;
             continue;
         }
-        if (options.corner_deg >= 180.0) continue;
+        if (given || options.corner_deg >= 180.0) continue;  // given features: their TVs only
         const MeshVertexId v(i);
         const Point& pv = mesh.points[v];
         const Point d1 = sub(pv, mesh.points[other_end(edges, at[at_off[i]], v)]);

@@ -148,6 +148,8 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeDirections* di
     const double cos_crease = std::cos(options.crease_deg * std::numbers::pi / 180.0);
     constexpr double kRoundedDotError = 1e-6;  // the rounded normals' dot error is below 1.2e-7
     std::vector<std::uint8_t> joins(ne, 0);
+    const SurfaceFeatures& features = mesh.features;
+    const bool given = !features.empty();
     detail::for_chunks(options.threads, ne, kMinChunk, [&](unsigned, std::size_t begin, std::size_t end) {
         for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
             const MeshEdgeId e(i);
@@ -156,6 +158,14 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeDirections* di
             if (!(directions ? detail::opposite_directions(edges, *directions, e) : compatibly_oriented(mesh, edges, e, a, b))) continue;
             if (mesh.has_triangle_regions() && !(mesh.triangle_regions[a] == mesh.triangle_regions[b])) continue;
             if (mesh.has_surface_tags() && mesh.surface_tag[a] != mesh.surface_tag[b]) continue;
+            if (given) {  // the given features decide, not the angles
+                const auto& ends = edges.ends[e];
+                const std::array<MeshVertexId, 2> key{std::min(ends[0], ends[1]), std::max(ends[0], ends[1])};
+                if (features.face[a] == features.face[b] &&
+                    !std::binary_search(features.curve_edges.begin(), features.curve_edges.end(), key))
+                    joins[i] = 1;
+                continue;
+            }
             const auto& ra = normals.rounded(a);
             const auto& rb = normals.rounded(b);
             // a zero normal rounds to zero and a unit one never does

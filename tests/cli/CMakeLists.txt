@@ -13,6 +13,9 @@ add_test(NAME cli_extract COMMAND bash ${HERE}/extract_cli.sh ${CLI} ${DATA} ${O
 add_test(NAME test_surface_formats_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/surface_formats_cli.py ${CLI} ${DATA})
 add_test(NAME remesh_e2e COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_e2e.py ${CLI} ${DATA} ${OUT}/remesh_e2e)
 add_test(NAME remesh_bad COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_bad.py ${CLI} ${OUT}/remesh_bad)
+# Option values TetGen cannot meet, --max-tets before / during / after TetGen, unknown region tags,
+# a void named, and no output left by a run that fails its verification.
+add_test(NAME remesh_guards COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_guards.py ${CLI} ${DATA} ${OUT}/remesh_guards)
 add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT}/robust_cli)
 # The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
 add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)
@@ -47,6 +50,9 @@ foreach(input surface/fandisk.off surface/kleine.ply surface/truck_pinched_slits
 endforeach()
 add_test(NAME cli_order_morton_duplicates COMMAND ${MESHBREP_PYTHON} ${HERE}/order_morton.py
   ${CLI} ${DATA}/surface/hinge.stl ${OUT}/order_morton --duplicates 40)
+
+# Features that travel with the mesh: --features-from and MSH 4.1 entities on deformed meshes.
+add_test(NAME features_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/features_cli.py ${CLI} ${DATA} ${OUT}/features_cli)
 
 # Any thread count writes the same JSON, MSH and VTU bytes, on inputs the threaded stages split.
 add_test(NAME test_threads_identical_surface COMMAND ${MESHBREP_PYTHON} ${HERE}/threads_identical.py

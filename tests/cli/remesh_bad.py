@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Bad input to `meshbrep remesh` gets one clear error line and exit status 1, never a crash:
 an open surface, a flat mesh, a self-intersecting surface (checked before TetGen, and with
---no-check handed to TetGen, which crashes in its child process), bad switches and outputs.
+--no-check handed to TetGen, which crashes in its child process); bad switches, outputs and
+option values are status 2.
 The STL files are written here; each is drawn in its comment.
 
 Usage: remesh_bad.py MESHBREP_CLI WORK_DIR
@@ -40,10 +41,10 @@ def write_stl(name, tris):
     return path
 
 
-def expect_error(what, args, words):
+def expect_error(what, args, words, status=1):
     r = subprocess.run([CLI, *args], capture_output=True, text=True)
     lines = [l for l in r.stderr.splitlines() if l.strip()]
-    ok = (r.returncode == 1 and len(lines) == 1 and lines[0].startswith("meshbrep: error: ")
+    ok = (r.returncode == status and len(lines) == 1 and lines[0].startswith("meshbrep: error: ")
           and all(w in lines[0] for w in words))
     print(("ok  " if ok else "FAIL") + f" {what}: rc={r.returncode} {r.stderr.strip()}")
     if not ok:
@@ -63,11 +64,12 @@ expect_error("self-intersecting surface", ["remesh", cross, "-o", out], ["inters
 # The same handed to TetGen unchecked: TetGen dies in its child; we report it.
 expect_error("TetGen crash", ["remesh", cross, "-o", out, "--no-check"], ["TetGen"])
 cube = write_stl("cube.stl", box((0, 0, 0), (1, 1, 1)))
-expect_error("bad switches", ["remesh", cube, "-o", out, "--tetgen", "q1.2;ls"], ["--tetgen"])
-expect_error("refused switch", ["remesh", cube, "-o", out, "--tetgen", "r"], ["--tetgen"])
-expect_error("unknown output", ["remesh", cube, "-o", os.path.join(WORK, "out.obj")], ["out.obj"])
-expect_error("bad region volume", ["remesh", cube, "-o", out, "--region-max-volume", "1=x"], ["--region-max-volume"])
-expect_error("no region left", ["remesh", cube, "-o", out, "--only-regions", "99"], ["nothing to mesh"])
+expect_error("bad switches", ["remesh", cube, "-o", out, "--tetgen", "q1.2;ls"], ["--tetgen"], 2)
+expect_error("refused switch", ["remesh", cube, "-o", out, "--tetgen", "r"], ["--tetgen"], 2)
+expect_error("unknown output", ["remesh", cube, "-o", os.path.join(WORK, "out.obj")], ["out.obj"], 2)
+expect_error("bad region volume", ["remesh", cube, "-o", out, "--region-max-volume", "1=x"], ["--region-max-volume"], 2)
+expect_error("unknown region tag", ["remesh", cube, "-o", out, "--only-regions", "99"], ["no region has tag 99"], 2)
+expect_error("no region left", ["remesh", cube, "-o", out, "--skip-regions", "1"], ["nothing to mesh"])
 # And the good cube still works.
 r = subprocess.run([CLI, "remesh", cube, "-o", out], capture_output=True, text=True)
 print(("ok  " if r.returncode == 0 else "FAIL") + f" closed cube: rc={r.returncode} {r.stderr.strip()}")

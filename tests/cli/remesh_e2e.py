@@ -3,8 +3,8 @@
 
 For each volume input: the output .msh opened by Gmsh's own reader has one physical volume per
 input tag with the input's volume (computed here from the input cells with numpy), one physical
-surface per TF (tag = TF id + 1) whose area equals the TF's (from `meshbrep extract --json` of the
-input), and the remeshing loop holds: extract(output) gives the same BRep as extract(input) (counts,
+surface per input surface tag and per region pair of the TFs without one, whose area equals its
+TFs' (from `meshbrep extract --json` of the input), and the remeshing loop holds: extract(output) gives the same BRep as extract(input) (counts,
 region tags and volumes, the same TF partition of the boundary triangles), and remesh(output)
 again gives the same BRep. Surface inputs give one region per bounded cell.
 
@@ -133,12 +133,27 @@ def volume_case(name, path, only_loop=False):
         got = s["regions"].get(str(t), {}).get("volume", 0.0)
         check(abs(got - v) <= 1e-9 * abs(v), f"{name}: tag {t} volume {got} vs input {v}")
         check(s["regions"].get(str(t), {}).get("negative", 1) == 0, f"{name}: tag {t} has non-positive tets")
+    # Physical surfaces: the input's surface tags, and one generated tag per region pair of the TFs
+    # without one (above the input's, in the order of the pairs), each with the area of its TFs.
     areas = tf_areas(bin_)
+    want_area = {}
+    side = [r["tag"] if r["tag"] is not None else i + 1 for i, r in enumerate(bin_["regions"])]
+    inf = float("inf")
+    pairs = {}
+    for f, face in enumerate(bin_["faces"]):
+        if face["surface_tag"] is not None:
+            want_area[face["surface_tag"]] = want_area.get(face["surface_tag"], 0.0) + areas[f]
+        else:
+            ab = tuple(sorted(side[r] if r is not None else inf for r in (face["front_region"], face["back_region"])))
+            pairs[ab] = pairs.get(ab, 0.0) + areas[f]
+    top = max([t for t in want_area] + [0])
+    for k, ab in enumerate(sorted(pairs)):
+        want_area[top + 1 + k] = pairs[ab]
     surf_tags = sorted(int(t) for t in s["surfaces"])
-    check(surf_tags == list(range(1, len(areas) + 1)), f"{name}: physical surfaces {surf_tags[:5]}... vs {len(areas)} TFs")
+    check(surf_tags == sorted(t for t in want_area if t > 0), f"{name}: physical surfaces {surf_tags[:8]}... vs {sorted(want_area)[:8]}...")
     for t in surf_tags:
-        got, want = s["surfaces"][str(t)]["area"], areas[t - 1]
-        check(abs(got - want) <= 1e-9 * want, f"{name}: TF {t - 1} area {got} vs {want}")
+        got, want = s["surfaces"][str(t)]["area"], want_area.get(t, 0.0)
+        check(abs(got - want) <= 1e-9 * want, f"{name}: surface {t} area {got} vs {want}")
     # The remeshing loop.
     bout = extract_json(out, name + ".out")
     same_brep(bin_, bout, f"{name}: extract(remesh(input)) vs extract(input)")

@@ -3,7 +3,7 @@
 {"reader", "regions": {tag: {"tets", "volume", "negative"}}, "surfaces": {tag: {"triangles", "area"}}}.
 
 .msh is opened by Gmsh's own reader (gmsh.open; physical groups of dimension 3 and 2), .vtu/.mesh
-/.node/.ele by meshio (cell data `region`/`face`, Medit refs, TetGen attributes). Volumes and areas are
+/.node/.ele by meshio (cell data `region`/`surface_tag`, Medit refs, TetGen attributes). Volumes and areas are
 computed here with numpy from the coordinates, independently of meshbrep.
 Usage: remesh_summary.py FILE
 """
@@ -71,7 +71,7 @@ def summary_meshio(path):
                     break
             key, cname, mname, fn = "regions", "tets", "volume", tet_volumes
         elif block.type == "triangle":
-            for n in ("face", "medit:ref", "tetgen:ref"):
+            for n in ("surface_tag", "medit:ref", "tetgen:ref"):
                 if n in m.cell_data:
                     data = m.cell_data[n][i]
                     break

@@ -191,13 +191,18 @@ TEST_CASE("remesh keeps tags, volumes and patches, and maps new triangles to TFs
     }
     for (double a : area) CHECK(a == Approx(1).epsilon(1e-12));
 
-    // Patch tag 101 carried to the new triangles of the x = 0 TF, only there; others get TF + 1.
+    // Patch tag 101 carried to the new triangles of the x = 0 TF, only there; the others get the
+    // tags generated above it per region pair: (7, 8) 102, (7, outside) 103, (8, outside) 104.
     const auto patch = faces_with_surface_tag(out.brep, 101);
     REQUIRE(patch.size() == 1);
     for (std::uint32_t f = 0; f < out.mesh.num_facets(); ++f) {
         const FaceId tf = out.facet_face[FacetId(f)];
-        CHECK(out.mesh.facet_tag[FacetId(f)] == (tf == patch[0] ? 101 : Tag(tf.value + 1)));
+        const auto [a, b] = face_side_tags(out.brep, tf);
+        const Tag want = tf == patch[0] ? 101 : a != kNoTag && b != kNoTag ? 102 : (a == 7 || b == 7) ? 103 : 104;
+        CHECK(out.mesh.facet_tag[FacetId(f)] == want);
     }
+    CHECK(out.mesh.surface_names.at(102) == "7|8");
+    CHECK(out.mesh.surface_names.at(104) == "8|outside");
 
     // As arrays, 1-based.
     const MeshArrays a = to_arrays(out, 1);

@@ -34,3 +34,11 @@ add_test(NAME test_gmsh_remesh_data COMMAND ${MESHBREP_PYTHON} ${HERE}/test_gmsh
   ${OUTPUTS_CLI}_remesh ${OUTPUTS_REMESH_CASES})
 set_tests_properties(test_gmsh_entities_data test_vtu_meshio_data test_gmsh_remesh_data
   PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The surface tags and the BRep in every output format of `meshbrep remesh`, against the input
+# read with Gmsh: a multi-region mesh without surface tags, a cad-truth case, and one with them.
+add_test(NAME test_remesh_tags COMMAND ${MESHBREP_PYTHON} ${HERE}/test_remesh_tags.py
+  --cli ${MESHBREP_CLI_EXE} --out ${CMAKE_CURRENT_BINARY_DIR}/outputs_cli_remesh_tags
+  ${MESHBREP_TEST_DATA_DIR}/volume/t5.msh ${MESHBREP_TEST_DATA_DIR}/cad-truth/two_cubes/volume.msh
+  ${MESHBREP_TEST_DATA_DIR}/volume/indheat.msh)
+set_tests_properties(test_remesh_tags PROPERTIES TIMEOUT 900)

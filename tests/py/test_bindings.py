@@ -206,3 +206,23 @@ def test_errors_are_typed(tmp_path):
     with pytest.raises(meshbrep.InvalidInput, match=r"cell 0 \(block 0, tet 0\): node 4 out of range \[0, 3\]"):
         meshbrep.extract(bad)
     assert issubclass(meshbrep.InvalidInput, ValueError)
+
+
+def test_failed_verification_raises_remesh_error():
+    # t5 with the surface refined to quality 1.5: TetGen's mesh no longer covers every TF exactly.
+    with pytest.raises(meshbrep.RemeshError, match="remesh failed verification") as err:
+        meshbrep.remesh(os.path.join(DATA, "volume", "t5.msh"), refine_surface=True, quality=1.5)
+    assert issubclass(meshbrep.RemeshError, RuntimeError)
+    assert not issubclass(meshbrep.RemeshError, meshbrep.InvalidInput)
+    assert any("not covered exactly" in p for p in err.value.problems)
+
+
+def test_remesh_guards():
+    cube = os.path.join(DATA, "cad-truth", "cube", "surface.stl")
+    with pytest.raises(meshbrep.InvalidInput, match=r"--quality: .* at least 1\.0"):
+        meshbrep.remesh(cube, quality=0.5)
+    with pytest.raises(meshbrep.InvalidInput, match=r"at least 1000000 tets.*--max-tets 1000 allows"):
+        meshbrep.remesh(cube, max_volume=1e-6, max_tets=1000)
+    with pytest.raises(meshbrep.TetgenError, match=r"TetGen needed more memory than --max-tets 1000 allows"):
+        meshbrep.remesh(cube, tetgen="a1e-7", max_tets=1000)
+    assert len(meshbrep.remesh(cube, max_volume=0.01, max_tets=100000).cells[0][1]) > 100

@@ -1,15 +1,19 @@
 // remesh on hand-built BReps: TetGen in a child process, region tags and TF markers mapped back,
-// verification; TetGen failures become TetgenError and never kill the caller.
+// the surface tags and the TE chains in the output, verification; TetGen failures become
+// TetgenError and never kill the caller.
 #include <catch2/catch.hpp>
 
 #include <signal.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <stdexcept>
 #include <set>
+#include <string>
 
 #include "meshbrep/errors.hpp"
+#include "meshbrep/extract.hpp"
 #include "meshbrep/remesh.hpp"
 #include "remesh_fixtures.hpp"
 #include "remesh/tetgen_run.hpp"
@@ -33,9 +37,14 @@ TEST_CASE("a cube keeps its 12 boundary triangles, its tag and its volume", "[re
     CHECK(r.mesh.num_cells() >= 5);  // a cube needs 5 or 6 tets without inner points
     for (Tag t : r.mesh.cell_tag) CHECK(t == 7);
     REQUIRE(r.mesh.num_facets() == 12);
-    std::set<Tag> markers(r.mesh.facet_tag.begin(), r.mesh.facet_tag.end());
-    CHECK(markers == std::set<Tag>{1, 2, 3, 4, 5, 6});
-    for (std::uint32_t f = 0; f < 12; ++f) CHECK(r.facet_face[FacetId(f)].value + 1 == std::uint32_t(r.mesh.facet_tag[FacetId(f)]));
+    // No input surface tags: every side is a boundary of region 7, one generated tag "7|outside".
+    std::set<std::uint32_t> faces;
+    for (FacetId f : r.mesh.facet_ids()) {
+        CHECK(r.mesh.facet_tag[f] == 1);
+        faces.insert(r.facet_face[f].value);
+    }
+    CHECK(faces == std::set<std::uint32_t>{0, 1, 2, 3, 4, 5});
+    CHECK(r.mesh.surface_names == std::map<Tag, std::string>{{1, "7|outside"}});
     REQUIRE(r.report.regions.size() == 1);
     CHECK(r.report.regions[0].volume == Approx(1.0).epsilon(1e-12));
     CHECK(r.report.regions[0].tets == r.mesh.num_cells());
@@ -192,16 +201,19 @@ TEST_CASE("remesh: with_mesh gets the tagged mesh beside the verification; what 
     RemeshOptions o;
     std::size_t tets = 0;
     bool tagged = false;
-    o.with_mesh = [&](VolumeMesh& m) {
+    o.with_mesh = [&](const RemeshResult& res) {
+        const VolumeMesh& m = res.mesh;
         tets = m.num_cells();
-        tagged = std::all_of(m.cell_tag.begin(), m.cell_tag.end(), [](Tag t) { return t == 7; });  // cube_brep's tag
+        tagged = std::all_of(m.cell_tag.begin(), m.cell_tag.end(), [](Tag t) { return t == 7; }) &&  // cube_brep's tag
+                 res.facet_face.size() == m.num_facets() &&
+                 std::all_of(m.facet_tag.begin(), m.facet_tag.end(), [](Tag t) { return t == 1; });
     };
     const RemeshResult r = remesh(test::cube_brep(), o);
     CHECK(r.report.ok());
     CHECK(tets == r.mesh.num_cells());
     CHECK(tets >= 5);
     CHECK(tagged);
-    o.with_mesh = [](VolumeMesh&) { throw IoError("out.msh", 0, "write failed (disk full?)"); };
+    o.with_mesh = [](const RemeshResult&) { throw IoError("out.msh", 0, "write failed (disk full?)"); };
     CHECK_THROWS_AS(remesh(test::cube_brep(), o), IoError);
 }
 
@@ -304,5 +316,138 @@ TEST_CASE("the verification finds broken results: faces shared thrice, unmarked 
         RemeshResult r = good;
         for (auto& x : r.cell_region.raw()) x = RegionId(0);
         CHECK_THAT(verify(r), Contains("output triangles separate other regions than their TF's (first: TF "));
+    }
+}
+
+namespace {
+
+// two_cubes_brep's TFs: 0-4 the sides of region 0 (tag 1), 5-9 those of region 1 (tag 2), 10 the
+// interface. Some sides carry input tags (10 "left", 11 unnamed, 20 "right"), the rest none.
+const std::vector<Tag> kTwoCubesTags = {10, 10, 11, kNoTag, kNoTag, 20, 20, kNoTag, kNoTag, kNoTag, kNoTag};
+const std::map<Tag, std::string> kTwoCubesNames = {{10, "left"}, {20, "right"}};
+
+}  // namespace
+
+TEST_CASE("remesh: the triangles carry the input's surface tags, a TF without one its region pair's", "[remesh][tags]") {
+    const Brep b = test::with_surface_tags(test::two_cubes_brep(2), kTwoCubesTags, kTwoCubesNames);
+    // Generated above the largest input tag (20), in the order of the pairs: (1,2), (1,outside),
+    // (2,outside).
+    const std::vector<Tag> want = {10, 10, 11, 22, 22, 20, 20, 23, 23, 23, 21};
+    for (bool refine : {false, true}) {
+        RemeshOptions o;
+        o.refine_surface = refine;
+        if (refine) o.plc.max_volume = 0.005, o.quality = 1.3;
+        o.region_names = {{1, "steel"}};
+        const RemeshResult r = remesh(b, o);
+        INFO(problems(r.report) << (refine ? "refined" : "kept"));
+        REQUIRE(r.report.ok());
+        REQUIRE(r.face_tag.raw() == want);
+        std::map<Tag, std::size_t> per_tag;
+        for (FacetId f : r.mesh.facet_ids()) {
+            REQUIRE(r.facet_face[f].valid());
+            CHECK(r.mesh.facet_tag[f] == want[r.facet_face[f].value]);
+            ++per_tag[r.mesh.facet_tag[f]];
+        }
+        // 8 MFs per TF with the boundary kept; more with it refined.
+        if (!refine) CHECK(per_tag == std::map<Tag, std::size_t>{{10, 16}, {11, 8}, {20, 16}, {21, 8}, {22, 16}, {23, 24}});
+        else CHECK(r.mesh.num_facets() > 88);
+        CHECK(per_tag.size() == 6);
+        CHECK(r.mesh.surface_names ==
+              std::map<Tag, std::string>{{10, "left"}, {20, "right"}, {21, "1|2"}, {22, "1|outside"}, {23, "2|outside"}});
+        CHECK(r.mesh.region_names == o.region_names);
+        for (CellId c : r.mesh.cell_ids()) CHECK(r.mesh.cell_tag[c] == (r.cell_region[c].value == 0 ? 1 : 2));
+    }
+}
+
+TEST_CASE("remesh: a cavity's interface and an untagged outer boundary get tags of their own", "[remesh][tags]") {
+    // nested_cubes_brep: TFs 0-5 the outer box (region tag 1, outside), 6-11 the cavity (2 in 1).
+    std::vector<Tag> tags(12, kNoTag);
+    tags[0] = 5;  // one outer side tagged, unnamed
+    const Brep b = test::with_surface_tags(test::nested_cubes_brep(), tags);
+    const RemeshResult r = remesh(b);
+    INFO(problems(r.report));
+    REQUIRE(r.report.ok());
+    for (FacetId f : r.mesh.facet_ids()) {
+        const std::uint32_t tf = r.facet_face[f].value;
+        CHECK(r.mesh.facet_tag[f] == (tf == 0 ? 5 : tf < 6 ? 7 : 6));  // (1,2) -> 6, (1,outside) -> 7
+    }
+    CHECK(r.mesh.surface_names == std::map<Tag, std::string>{{6, "1|2"}, {7, "1|outside"}});
+    // Without region tags the pairs are named by TR id + 1, the tags the tets carry.
+    Brep untagged = test::nested_cubes_brep();
+    untagged.region_tag.raw().assign(2, kNoTag);
+    const FaceTags ft = output_face_tags(untagged);
+    CHECK(ft.names == std::map<Tag, std::string>{{1, "1|2"}, {2, "1|outside"}});
+}
+
+TEST_CASE("remesh: the TVs and TE chains in the output's points, the boundary kept or refined", "[remesh][edges]") {
+    // Two unit cubes of 6 tets each, tags 1 and 2: 12 TVs, 20 TEs, 11 TFs.
+    VolumeMesh vm;
+    auto node = [](int i, int j, int k) { return MeshVertexId(std::uint32_t((k * 2 + j) * 3 + i)); };
+    for (int k = 0; k <= 1; ++k)
+        for (int j = 0; j <= 1; ++j)
+            for (int i = 0; i <= 2; ++i) vm.points.push_back({double(i), double(j), double(k)});
+    // Each cube in 6 tets around its diagonal (Kuhn), positively oriented.
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    const bool odd[6] = {false, true, true, false, false, true};
+    for (int i = 0; i < 2; ++i)
+        for (int q = 0; q < 6; ++q) {
+            int c[3] = {i, 0, 0};
+            std::vector<MeshVertexId> nodes{node(c[0], c[1], c[2])};
+            for (int s = 0; s < 3; ++s) {
+                c[perms[q][s]] += 1;
+                nodes.push_back(node(c[0], c[1], c[2]));
+            }
+            if (odd[q]) std::swap(nodes[2], nodes[3]);
+            vm.cell_type.push_back(CellType::tet);
+            vm.cell_nodes.push_row(nodes);
+            vm.cell_tag.push_back(Tag(i + 1));
+        }
+    const ExtractResult ex = extract_volume(vm);
+    const Brep& b = ex.brep;
+    REQUIRE(b.num_vertices() == 12);
+    REQUIRE(b.num_edges() == 20);
+    for (bool refine : {false, true}) {
+        RemeshOptions o;
+        o.refine_surface = refine;
+        if (refine) o.plc.max_volume = 0.002, o.quality = 1.2;
+        const RemeshResult r = remesh(b, o);
+        INFO(problems(r.report) << (refine ? "refined" : "kept"));
+        REQUIRE(r.report.ok());
+        REQUIRE(r.vertex_node.size() == b.num_vertices());
+        REQUIRE(r.edge_nodes.size() == b.num_edges());
+        const auto& P = r.mesh.points;
+        for (VertexId v : b.vertex_mesh_vertex.ids()) {
+            REQUIRE(r.vertex_node[v].valid());
+            CHECK(P[r.vertex_node[v]] == b.mesh.points[b.vertex_mesh_vertex[v]]);
+        }
+        // The output triangles' edges, to find each chain's pieces among them.
+        std::set<std::pair<std::uint32_t, std::uint32_t>> tri_edges;
+        for (FacetId f : r.mesh.facet_ids()) {
+            const auto c = r.mesh.facet_nodes[f];
+            for (int k = 0; k < 3; ++k)
+                tri_edges.insert(std::minmax(c[k].value, c[(k + 1) % 3].value));
+        }
+        std::size_t pieces = 0;
+        for (EdgeId e : b.edge_ends.ids()) {
+            const auto chain = r.edge_nodes[e];
+            const auto mv = b.edge_chain[e];
+            REQUIRE(chain.size() >= mv.size());
+            if (!refine) CHECK(chain.size() == mv.size());
+            pieces += chain.size() - 1;
+            CHECK(chain.front() == r.vertex_node[b.edge_ends[e][0]]);
+            CHECK(chain.back() == r.vertex_node[b.edge_ends[e][1]]);
+            // Each piece an edge of an output triangle; together as long as the TE (a straight line
+            // of length 1 here), every point on it.
+            const Point a = b.mesh.points[mv.front()], d = sub(b.mesh.points[mv.back()], a);
+            double length = 0;
+            for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+                CHECK(tri_edges.count(std::minmax(chain[i].value, chain[i + 1].value)) == 1);
+                length += norm(sub(P[chain[i + 1]], P[chain[i]]));
+                CHECK(norm(cross(sub(P[chain[i]], a), d)) < 1e-12);
+            }
+            CHECK(length == Approx(norm(d)).epsilon(1e-12));
+        }
+        if (refine) CHECK(pieces > b.num_edges());  // TetGen split some of the TEs' MEs
+        else CHECK(pieces == b.num_edges());
     }
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "catalogue.hpp"
@@ -81,6 +82,13 @@ struct BoxBrepBuilder {
         return b;
     }
 };
+
+// Gives TF i the surface tag tags[i] (kNoTag: none) and the tags their names.
+inline Brep with_surface_tags(Brep b, const std::vector<Tag>& tags, const std::map<Tag, std::string>& names = {}) {
+    for (std::size_t f = 0; f < tags.size() && f < b.face_surface_tag.size(); ++f) b.face_surface_tag[FaceId(std::uint32_t(f))] = tags[f];
+    b.mesh.tag_names = names;
+    return b;
+}
 
 // Unit cube [0,1]^3, one region with tag 7, one TF per side.
 inline Brep cube_brep(Tag tag = 7) {

@@ -1,6 +1,9 @@
 // Gmsh MSH 2.2 and 4.1 reader, ASCII and binary (either endianness): nodes, cells and tagged
 // surface elements, physical tags preferred over elementary ones, $PhysicalNames. O(file size).
+#include <algorithm>
+#include <array>
 #include <bit>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -85,7 +88,14 @@ public:
         if (!have_nodes_) sc_.fail("no $Nodes section");
         if (!have_elements_) sc_.fail("no $Elements section");
         std::string format = std::string("msh-") + (v4_ ? "4.1" : version_text_) + (binary_ ? "-binary" : "-ascii");
-        return b_.finish(format, std::move(notes_));
+        if (!curve_nodes_.empty())
+            notes_.push_back(std::to_string(curve_nodes_.size()) + " line elements on curve entities, read as feature curves");
+        if (!point_nodes_.empty())
+            notes_.push_back(std::to_string(point_nodes_.size()) + " point elements on point entities, read as feature vertices");
+        NodeFeatures features = entity_features();
+        MeshInput in = b_.finish(format, std::move(notes_));
+        if (auto* vm = std::get_if<VolumeMesh>(&in.mesh)) vm->features = std::move(features);
+        return in;
     }
 
 private:
@@ -575,6 +585,50 @@ private:
         end_binary();
     }
 
+    void feature_element(int dim, std::int64_t, const std::uint32_t* nodes) {
+        if (dim == 0) point_nodes_.push_back(MeshVertexId(nodes[0]));
+        else curve_nodes_.push_back({MeshVertexId(std::min(nodes[0], nodes[1])), MeshVertexId(std::max(nodes[0], nodes[1]))});
+    }
+
+    // The features the $Entities give (empty without them, or when no facet is on a surface
+    // entity): each facet's triangles (a quad split along the diagonal from its smallest node, as
+    // the boundary extraction splits it) on the dense index of its surface entity.
+    NodeFeatures entity_features() {
+        NodeFeatures f;
+        if (!have_entities_ || facet_entity_.empty()) return f;
+        std::vector<int> entities;
+        for (int e : facet_entity_)
+            if (e != kNoEntity) entities.push_back(e);
+        if (entities.empty()) return f;
+        std::sort(entities.begin(), entities.end());
+        entities.erase(std::unique(entities.begin(), entities.end()), entities.end());
+        const auto& rows = b_.mesh.facet_nodes;
+        auto push = [&](MeshVertexId a, MeshVertexId b, MeshVertexId c, std::uint32_t face) {
+            std::array<MeshVertexId, 3> t{a, b, c};
+            std::sort(t.begin(), t.end());
+            f.triangles.push_back(t);
+            f.triangle_face.push_back(face);
+        };
+        for (FacetId i : rows.ids()) {
+            const int e = facet_entity_[i.value];
+            if (e == kNoEntity) continue;
+            const auto face = static_cast<std::uint32_t>(std::lower_bound(entities.begin(), entities.end(), e) - entities.begin());
+            const auto v = rows[i];
+            if (v.size() == 3) {
+                push(v[0], v[1], v[2], face);
+            } else {
+                const int s = int(std::min_element(v.begin(), v.end()) - v.begin());
+                push(v[s], v[(s + 1) % 4], v[(s + 2) % 4], face);
+                push(v[s], v[(s + 2) % 4], v[(s + 3) % 4], face);
+            }
+        }
+        f.curve_edges = std::move(curve_nodes_);
+        f.corners = std::move(point_nodes_);
+        f.source = "the entities of " + file_;
+        f.strict = false;
+        return f;
+    }
+
     Tag block_tag(int dim, std::int64_t entity) const {
         auto it = entity_phys_.find({dim, static_cast<int>(entity)});
         if (it != entity_phys_.end()) return it->second;
@@ -620,6 +674,11 @@ private:
                 throw IoError(file_, binary_ ? section_line_ : sc_.line(), "element blocks hold more elements than the $Elements header says");
             ElementKind k = msh_kind(type);
             Tag tag = block_tag(static_cast<int>(dim), entity);
+            // With $Entities, line elements on curves and point elements on points are the BRep's
+            // TEs and TVs (features.hpp): their corner nodes are kept, and they count as read.
+            const bool feature_elements = have_entities_ && k.cls == ElementClass::skipped && k.nodes > 0 &&
+                                          ((dim == 1 && k.nodes >= 2 && type != 15) || (dim == 0 && type == 15));
+            if (feature_elements) k.corners = type == 15 ? 1 : 2;
             if (binary_) {
                 if (k.nodes == 0) bin_fail("unsupported element type " + std::to_string(type) + " in binary $Elements (its node count is unknown)");
                 std::uint64_t per = 1 + static_cast<std::uint64_t>(k.nodes);
@@ -636,7 +695,8 @@ private:
                             bin_fail("element " + std::to_string(id) + " references undefined node " + std::to_string(ref));
                         if (j < k.corners) nodes[j] = ix;
                     }
-                    b_.add(k, nodes, tag);
+                    if (feature_elements) feature_element(static_cast<int>(dim), entity, nodes);
+                    else b_.add(k, nodes, tag);
                 }
             } else if (k.nodes == 0) {
                 sc_.rest_of_line();
@@ -656,9 +716,15 @@ private:
                 }
                 for (std::uint64_t e = 0; e < n; ++e) {
                     element4(sc_, k, nodes);
-                    b_.add(k, nodes, tag);
+                    if (feature_elements) feature_element(static_cast<int>(dim), entity, nodes);
+                    else b_.add(k, nodes, tag);
                 }
             }
+            if (feature_elements) b_.count(ElementKind{ElementClass::facet, CellType::tet, k.corners, k.nodes, k.name}, n);
+            if (have_entities_ && dim == 2)
+                facet_entity_.resize(b_.mesh.facet_tag.size(), static_cast<int>(entity));
+            else
+                facet_entity_.resize(b_.mesh.facet_tag.size(), kNoEntity);
             total += n;
         }
         if (binary_) end_binary();
@@ -676,6 +742,12 @@ private:
     std::size_t bp_ = 0;              // binary read position
     std::uint64_t section_line_ = 0;  // line of the current section's header (binary errors)
     std::map<std::pair<int, int>, Tag> entity_phys_;
+    // The classification by $Entities: the surface entity of each facet (kNoEntity: not on a
+    // surface entity), the corner nodes of the line elements and the point elements.
+    static constexpr int kNoEntity = std::numeric_limits<int>::min();
+    std::vector<int> facet_entity_;
+    std::vector<std::array<MeshVertexId, 2>> curve_nodes_;
+    std::vector<MeshVertexId> point_nodes_;
     NodeMap nodes_;
     VolumeBuilder b_;
     std::vector<std::string> notes_;

@@ -1,4 +1,5 @@
-# Writers: the BRep (JSON, MSH 4.1 with $Entities, VTU) and tet meshes (MSH, Medit, VTU, TetGen .poly).
+# Writers: the BRep (JSON, MSH 4.1 with $Entities, VTU) and tet meshes (MSH, Medit, VTU, TetGen .poly),
+# the remesh output with its BRep as MSH 4.1 $Entities.
 target_sources(meshbrep PRIVATE
   json_writer.cpp
   msh_brep_writer.cpp
@@ -6,6 +7,8 @@ target_sources(meshbrep PRIVATE
   brep_output_common.cpp
   brep_output_common.hpp
   mesh_writers.cpp
+  msh_remesh_writer.cpp
+  msh_remesh_writer.hpp
   poly_writer.cpp
   text_out.hpp
 )

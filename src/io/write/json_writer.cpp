@@ -97,6 +97,7 @@ void write_brep_json(std::ostream& out, const Brep& b, const JsonOptions& option
     w.raw("{\"schema_version\":1,\"options\":{\"crease_deg\":").num(options.crease_deg);
     w.raw(",\"corner_deg\":").num(options.corner_deg);
     if (options.triangle_polygon) w.raw(",\"order\":").str(order_name(options.order));
+    if (!options.features.empty() && options.features != "angles") w.raw(",\"features\":").str(options.features);
     w.raw("},\n");
     w.raw("\"summary\":{\"tv\":").num(std::uint64_t{sm.tv}).raw(",\"te\":").num(std::uint64_t{sm.te});
     w.raw(",\"tl\":").num(std::uint64_t{sm.tl}).raw(",\"tf\":").num(std::uint64_t{sm.tf});

@@ -1,5 +1,6 @@
 // Volume-mesh writers for remesh output: Gmsh MSH 4.1 / 2.2 (physical volume = cell tag, physical
-// surface = facet tag), Medit .mesh (refs), VTU (cell data region / face), TetGen .node/.ele/.face.
+// surface = facet tag), Medit .mesh (refs), VTU (cell data region / surface_tag, and face with the
+// BRep), TetGen .node/.ele/.face; write_remesh adds the BRep (MSH 4.1 $Entities: msh_remesh_writer).
 // One pass over the tables, streamed to the file through a small buffer; O(size of the mesh).
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,10 @@
 #include "io/cell_kinds.hpp"
 #include "io/read/file_bytes.hpp"
 #include "util/huge_pages.hpp"
+#include "io/write/msh_remesh_writer.hpp"
 #include "io/write/text_out.hpp"
 #include "meshbrep/errors.hpp"
+#include "meshbrep/remesh.hpp"
 #include "meshbrep/write.hpp"
 
 namespace meshbrep {
@@ -266,7 +269,8 @@ void write_medit(const std::string& path, const VolumeMesh& m) {
     o.save();
 }
 
-void write_vtu(const std::string& path, const VolumeMesh& m) {
+// facet_face, when given: the TF of each facet, as cell data `face`.
+void write_vtu(const std::string& path, const VolumeMesh& m, const IdVector<FacetId, FaceId>* facet_face = nullptr) {
     TextOut o(path, text_bytes(m));
     const std::size_t nc = m.num_cells(), nf = m.num_facets();
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
@@ -294,9 +298,17 @@ void write_vtu(const std::string& path, const VolumeMesh& m) {
       << "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";
     for (std::uint32_t c = 0; c < nc; ++c) o << m.cell_tag[CellId(c)] << '\n';
     for (std::uint32_t f = 0; f < nf; ++f) o << "0\n";
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"face\" format=\"ascii\">\n";
+    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"surface_tag\" format=\"ascii\">\n";
     for (std::uint32_t c = 0; c < nc; ++c) o << "0\n";
     for (std::uint32_t f = 0; f < nf; ++f) o << m.facet_tag[FacetId(f)] << '\n';
+    if (facet_face) {
+        o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"face\" format=\"ascii\">\n";
+        for (std::uint32_t c = 0; c < nc; ++c) o << "-1\n";
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const FaceId tf = f < facet_face->size() ? (*facet_face)[FacetId(f)] : FaceId();
+            o << (tf.valid() ? long(tf.value) : -1L) << '\n';
+        }
+    }
     o << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     o.save();
 }
@@ -342,6 +354,16 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
 }
 
 }  // namespace
+
+void write_remesh(const std::string& path, const Brep& brep, const RemeshResult& result, const WriteOptions& options) {
+    const VolumeMesh& m = result.mesh;
+    const std::string f = format_of(path, options);
+    const bool msh4 = f == "msh" && (options.msh_version == "4.1" || options.msh_version == "4");
+    if (msh4 || f == "vtu") check_mesh(path, m);
+    if (msh4 && io::write_msh4_remesh(path, brep, result)) return;
+    if (f == "vtu") return write_vtu(path, m, &result.facet_face);
+    write_volume_mesh(path, m, options);
+}
 
 bool is_volume_output(const std::string& path) {
     const std::string f = format_of(path, {});
