@@ -17,6 +17,7 @@
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
+#include "meshbrep/api.hpp"
 #include "meshbrep/remesh.hpp"
 #include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_remesh.hpp"
@@ -217,6 +218,15 @@ void add_remesh_command(CLI::App& app) {
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
                     b.num_edges(), b.num_loops(), b.num_faces(), b.num_shells(), b.num_regions(), t_extract);
         std::printf("%s\n", features_line(ex, a.extract).c_str());
+        if (in.is_volume()) {
+            // The input's tets, to compare with the output's quality line.
+            const Quality q = tet_quality(std::get<VolumeMesh>(in.mesh));
+            if (q.tets)
+                std::printf("input quality: %zu tets; dihedral min %.2f deg (median of the tets' smallest %.2f); "
+                            "radius-edge median %.3f max %.3g%s\n",
+                            q.tets, q.min_dihedral, q.median_min_dihedral, q.median_radius_edge, q.max_radius_edge,
+                            q.inverted ? (", " + std::to_string(q.inverted) + " inverted").c_str() : "");
+        }
         for (const auto& n : ex.notes) std::printf("note: %s\n", n.c_str());
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
