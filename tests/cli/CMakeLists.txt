@@ -16,6 +16,9 @@ add_test(NAME remesh_bad COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_bad.py ${CLI}
 # Option values TetGen cannot meet, --max-tets before / during / after TetGen, unknown region tags,
 # a void named, and no output left by a run that fails its verification.
 add_test(NAME remesh_guards COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_guards.py ${CLI} ${DATA} ${OUT}/remesh_guards)
+if(MESHBREP_SANITIZE)
+  set_tests_properties(remesh_guards PROPERTIES ENVIRONMENT MESHBREP_SANITIZED=1)
+endif()
 add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT}/robust_cli)
 # The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
 add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)

@@ -69,9 +69,14 @@ expect_error("--max-tets before TetGen", ["remesh", CUBE, "-o", out, "--max-volu
              1, ["cube/surface.stl", "at least 1000000 tets", "--max-tets 1000 allows", "raise --max-tets"], out,
              seconds=20)
 # (b) during TetGen: the bound hidden from the estimate in a raw switch; TetGen would take GBs.
-expect_error("--max-tets during TetGen", ["remesh", CUBE, "-o", out, "--tetgen", "a1e-7", "--max-tets", "1000"], 1,
-             ["cube/surface.stl", "TetGen needed more memory than --max-tets 1000 allows (about ",
-              "raise --max-tets or coarsen the sizes"], out, seconds=120)
+# Not with the AddressSanitizer build: its shadow memory is address space the child's RLIMIT_AS
+# budget cannot account for, so the limit does not stop TetGen there.
+if os.environ.get("MESHBREP_SANITIZED") == "1":
+    print("skip --max-tets during TetGen: RLIMIT_AS does not bound an AddressSanitizer process")
+else:
+    expect_error("--max-tets during TetGen", ["remesh", CUBE, "-o", out, "--tetgen", "a1e-7", "--max-tets", "1000"], 1,
+                 ["cube/surface.stl", "TetGen needed more memory than --max-tets 1000 allows (about ",
+                  "raise --max-tets or coarsen the sizes"], out, seconds=120)
 # (c) after TetGen: more tets than allowed, though within the memory.
 expect_error("--max-tets after TetGen", ["remesh", CUBE, "-o", out, "--tetgen", "a0.0001", "--max-tets", "1000"], 1,
              ["cube/surface.stl", "tets, more than --max-tets 1000 allows"], out)

@@ -87,6 +87,12 @@ TEST_CASE("max_tets before TetGen: the volume bounds already need more tets", "[
 TEST_CASE("max_tets during TetGen: a runaway run ends at its memory limit", "[remesh][guards][tetgen]") {
     // The raw switch hides the volume bound from the estimate: TetGen would make some 1e7 tets
     // (gigabytes) and runs into the address-space limit of 1000 tets instead.
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's shadow memory is address space the child's RLIMIT_AS budget cannot
+    // account for: under it the limit does not stop TetGen (a known limit of the guard).
+    WARN("skipped under AddressSanitizer: RLIMIT_AS does not bound an instrumented process");
+    return;
+#endif
     RemeshOptions o;
     o.refine_surface = true;  // TetGen may split the 12 boundary triangles too
     o.tetgen = "a1e-7";
