@@ -17,7 +17,8 @@ from benchlib import inputs, report as bench_report, runs  # noqa: E402
 doc = os.path.join(out, "benchmarks.md")  # the docs page, here beside the JSON (not docs/ in the sources)
 if os.path.exists(doc):
     os.unlink(doc)
-# --min-seconds 0.02: the tiny part's runs take far less, so its one-thread extract runs on past --runs 1
+# --min-seconds 0.02: runs go on past --runs 1 until their sum reaches it (checked per input below,
+# whatever the build's speed)
 command = ["--sizes", "tiny", "--runs", "1", "--min-seconds", "0.02", "--no-gmsh", "--build", build, "--out", out,
            "--doc", doc]
 p = subprocess.run([sys.executable, bench] + command, capture_output=True, text=True, timeout=120)
@@ -97,7 +98,6 @@ for r in results:
         n = len(times)
         check(1 <= n <= 50 and (sum(times) >= 0.02 or n == 50) and (n == 1 or sum(times[:-1]) < 0.02),
               f"{r['name']}: {n} {kind} runs adding up to {sum(times):.4f} s")
-check(len(part["extract"]["runs"]) > 1, f"the tiny part's extract ran {len(part['extract']['runs'])} times")
 check(report["warmup"] == 1 and report["min_seconds"] == 0.02, "warm-up and --min-seconds in the report")
 check(report.get("spread") == {}, f"one size per family: no spread, got {report.get('spread')}")
 # spreads() on made-up results: 1.0 and 1.5 us per element (medians), 0.8 and 1.0 (fastest runs)
