@@ -8,16 +8,11 @@
 #include <cstdio>
 
 #include "meshbrep/boundary.hpp"
+#include "util/number_text.hpp"
 #include "util/vec3.hpp"
 
 namespace meshbrep {
 namespace {
-
-std::string fmt(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
 
 void log(const Options& o, std::string_view stage, const std::string& msg) {
     if (o.log) o.log(stage, msg);

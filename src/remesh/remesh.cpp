@@ -25,16 +25,11 @@
 #include "util/huge_pages.hpp"
 #include "util/small_sort.hpp"
 #include "meshbrep/errors.hpp"
+#include "util/number_text.hpp"
 #include "util/vec3.hpp"
 
 namespace meshbrep {
 namespace {
-
-std::string fmt(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
 
 bool valid_switch_chars(const std::string& s) {
     for (char c : s)

@@ -2,6 +2,7 @@
 # stopwatch and CPU clocks, huge pages, vector arithmetic.
 target_sources(meshbrep PRIVATE
   huge_pages.hpp
+  number_text.hpp
   parallel.hpp
   small_sort.hpp
   stopwatch.hpp
