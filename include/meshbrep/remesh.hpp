@@ -70,6 +70,11 @@ struct RemeshOptions {
     // volume bounds already need more; TetGen runs with the memory that many tets take
     // (tetgen_memory_budget) and is stopped when it needs more; a result with more is refused.
     std::size_t max_tets = 0;
+    // Smallest dihedral angle the tets should have, in degrees (0: no improvement). After TetGen,
+    // flips of inside faces and edges and smoothing of inside points raise every tet outside
+    // [bound, 180 - bound] as far as they can; the boundary and interface triangles stay as they
+    // are. The report says how many tets are still outside and why.
+    double min_dihedral = 10;
     // Names of the region tags (e.g. the input's $PhysicalNames of dimension 3): the output mesh's
     // region_names. Surface names come from the BRep's mesh (tag_names) and the generated tags.
     std::map<Tag, std::string> region_names;
@@ -97,10 +102,26 @@ struct RemeshTimings {
     double seconds_check_beside = 0, seconds_check_after = 0;
     // with_mesh's own wall and CPU time (it runs beside the verification, inside seconds_verify).
     double seconds_with_mesh = 0, cpu_with_mesh = 0;
+    double seconds_improve = 0, cpu_improve = 0;  // the improvement after TetGen
     // CPU time: TetGen's (in its child) and meshbrep's around it (this process during remesh();
     // TetGen runs in the child, so all of it is "around").
     double cpu_tetgen = 0, cpu_around = 0;
     double cpu_plc = 0, cpu_check = 0, cpu_transfer = 0, cpu_verify = 0;  // parts of cpu_around
+};
+
+// What the improvement after TetGen did (RemeshOptions::min_dihedral).
+struct ImprovementReport {
+    double bound = 0;  // degrees; 0: not run
+    std::size_t bad_before = 0, bad_after = 0;  // tets with a dihedral angle outside [bound, 180 - bound]
+    double min_sine_before = 1, min_sine_after = 1;  // the smallest sine of a dihedral angle
+    std::size_t edge_removals = 0, face_flips = 0, smoothed = 0, inserted = 0;
+    std::size_t bad_fixed_corners = 0;  // bad tets left with all four corners on output triangles
+    // When some are left: the body's smallest angle at an edge of the boundary / interface
+    // triangles within one region (degrees; the sum of its tets' dihedral angles there), and the bad
+    // tets on an edge whose angle is under the bound, which no tet mesh of the body can avoid.
+    double smallest_wedge = 0;
+    std::size_t bad_at_wedges = 0;
+    int passes = 0;
 };
 
 struct RemeshReport {
@@ -111,6 +132,9 @@ struct RemeshReport {
     // dihedral angles in degrees.
     double min_radius_edge = 0, median_radius_edge = 0, max_radius_edge = 0;
     double min_dihedral = 0, max_dihedral = 0;
+    std::size_t tets_under_10 = 0;     // tets whose smallest dihedral angle is under 10 degrees
+    std::size_t tets_under_bound = 0;  // ... under RemeshOptions::min_dihedral
+    ImprovementReport improvement;
     std::vector<std::string> checks;    // checks that passed, one line each
     std::vector<std::string> problems;  // verification failures, naming the TFs / TRs / tets
     std::vector<std::string> notes;

@@ -20,6 +20,7 @@
 #include "meshbrep/api.hpp"
 #include "meshbrep/remesh.hpp"
 #include "meshbrep/resurface.hpp"
+#include "util/number_text.hpp"
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/write.hpp"
 #include "util/stopwatch.hpp"
@@ -103,6 +104,34 @@ private:
     std::vector<std::pair<std::string, std::string>> files_;  // (temporary, final)
 };
 
+// The improvement after TetGen, one line.
+void print_improvement(const RemeshReport& rep, const RemeshTimings& t) {
+    const ImprovementReport& im = rep.improvement;
+    if (!(im.bound > 0)) return;
+    auto deg = [](double sine) { return sine > 0 ? std::asin(std::min(sine, 1.0)) * 180 / M_PI : 0.0; };
+    std::printf("improve: %zu tets outside [%g, %g] deg -> %zu (smallest sine %.3f -> %.3f, i.e. %.2f -> %.2f deg): "
+                "%zu edge removals, %zu face flips, %zu points moved, %zu points inserted, %d passes, %.3f s\n",
+                im.bad_before, im.bound, 180 - im.bound, im.bad_after, im.min_sine_before, im.min_sine_after,
+                deg(im.min_sine_before), deg(im.min_sine_after), im.edge_removals, im.face_flips, im.smoothed,
+                im.inserted, im.passes, t.seconds_improve);
+}
+
+// Whether the --min-dihedral bound holds, and if not, why (a warning; the mesh is still written).
+void print_bound(const RemeshReport& rep) {
+    const ImprovementReport& im = rep.improvement;
+    if (!(im.bound > 0) || im.bad_after == 0) return;
+    std::string why;
+    if (im.bad_at_wedges)
+        why += std::to_string(im.bad_at_wedges) + " lie on an edge where the body's own angle is under the bound "
+               "(smallest " + fmt(im.smallest_wedge) + " deg), which no tet mesh of it can avoid; ";
+    why += std::to_string(im.bad_fixed_corners) + " have all four corners on the boundary or interface triangles, "
+           "which the improvement keeps as they are (a finer --size gives it more room)";
+    std::fprintf(stderr,
+                 "meshbrep: warning: --min-dihedral %g not met: %zu of %zu tets have a dihedral angle outside "
+                 "[%g, %g] deg (smallest dihedral %.2f deg): %s\n",
+                 im.bound, im.bad_after, rep.tets, im.bound, 180 - im.bound, rep.min_dihedral, why.c_str());
+}
+
 }  // namespace
 
 void add_remesh_command(CLI::App& app) {
@@ -114,7 +143,7 @@ void add_remesh_command(CLI::App& app) {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, size, surface;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false;
-        double quality = 0, max_volume = 0;
+        double quality = 0, max_volume = 0, min_dihedral = 10;
         std::size_t max_tets = 0;
         ExtractOptions extract;
         ReadOptions read;
@@ -138,6 +167,10 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--quality", args->quality,
                     "radius-edge ratio bound for the tets (TetGen -q), e.g. 1.5: 0 (none, the default) or at least 1.0, "
                     "below which TetGen does not terminate reliably");
+    cmd->add_option("--min-dihedral", args->min_dihedral,
+                    "smallest dihedral angle in degrees the tets should have (default 10; 0: leave TetGen's tets "
+                    "as they are): after TetGen, flips, smoothing and new inside points raise every tet outside "
+                    "[DEG, 180 - DEG] as far as they can without touching the boundary; the report says if it was met");
     cmd->add_option("--max-volume", args->max_volume, "maximum tet volume (TetGen -a), > 0 (default 0: none)");
     cmd->add_option("--max-tets", args->max_tets,
                     "the most tets the output may have (default: what fits in half the available memory at " +
@@ -188,6 +221,7 @@ void add_remesh_command(CLI::App& app) {
         RemeshOptions o;
         o.refine_surface = surface == "refine";
         o.quality = a.quality;
+        o.min_dihedral = a.min_dihedral;
         o.tetgen = a.tetgen;
         o.check = !a.no_check;
         o.plc.max_volume = a.max_volume;
@@ -287,9 +321,12 @@ void add_remesh_command(CLI::App& app) {
         for (const auto& rr : rep.regions)
             std::printf("%8u %10g %10zu %16.10g %16.10g\n", rr.region.value, rr.attribute, rr.tets, rr.volume,
                         rr.brep_volume);
-        std::printf("quality: radius-edge min %.3f median %.3f max %.3f; dihedral min %.2f max %.2f deg\n",
+        print_improvement(rep, rep.timings);
+        std::printf("quality: radius-edge min %.3f median %.3f max %.3f; dihedral min %.2f max %.2f deg; %zu tets "
+                    "(%.3g%%) under 10 deg\n",
                     rep.min_radius_edge, rep.median_radius_edge, rep.max_radius_edge, rep.min_dihedral,
-                    rep.max_dihedral);
+                    rep.max_dihedral, rep.tets_under_10, rep.tets ? 100.0 * double(rep.tets_under_10) / double(rep.tets) : 0.0);
+        print_bound(rep);
         for (const auto& c : rep.checks) std::printf("check: %s: ok\n", c.c_str());
         // The write runs beside the verification: "verify" is their joint wall time.
         const double around = rep.timings.seconds_plc + rep.timings.seconds_check + (rep.timings.seconds_tetgen_total - rep.timings.seconds_tetgen) +

@@ -5,6 +5,8 @@ target_sources(meshbrep PRIVATE
   self_intersections.hpp
   tetgen_run.cpp
   tetgen_run.hpp
+  improve.cpp
+  improve.hpp
   remesh.cpp
   surface_remesh.cpp
 )

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "util/stopwatch.hpp"
+#include "remesh/improve.hpp"
 #include "remesh/tetgen_run.hpp"
 #include "util/huge_pages.hpp"
 #include "util/small_sort.hpp"
@@ -148,6 +149,10 @@ std::string remesh_options_problem(const RemeshOptions& options) {
     if (!(options.quality == 0 || (options.quality >= 1.0 && std::isfinite(options.quality))))
         return "--quality: the radius-edge bound must be 0 (none) or at least 1.0 (TetGen does not terminate "
                "reliably below), got " + fmt(options.quality);
+    // A tet's smallest dihedral angle is at most the regular tet's 70.5 degrees; bounds near it are
+    // out of reach, 60 is already far beyond what any mesher guarantees.
+    if (!(options.min_dihedral >= 0 && options.min_dihedral <= 60))
+        return "--min-dihedral: the bound must be an angle from 0 (none) to 60 degrees, got " + fmt(options.min_dihedral);
     if (!(options.plc.max_volume >= 0 && std::isfinite(options.plc.max_volume)))
         return "--max-volume: the maximum tet volume must be positive and finite (0: none), got " +
                fmt(options.plc.max_volume);
@@ -291,6 +296,24 @@ detail::TetgenArrays place_in_mesh(VolumeMesh& m, io::MappedArray<double>& attr,
     static_assert(sizeof(MeshVertexId) == 4 && sizeof(Tag) == sizeof(int) && sizeof(Point) == 24);
     return detail::TetgenArrays{m.points.raw().data(), items.data(), attr.data(), fitems.data(),
                                 m.facet_tag.raw().data()};
+}
+
+// The improvement after TetGen (improve.hpp) on the tets as TetGen gave them, before they are
+// mapped: the counts and attributes follow the new tets. Not run with several attributes per tet
+// (remesh gives TetGen one) or without bad tets.
+void improve_mesh(VolumeMesh& m, io::MappedArray<double>& attr, detail::TetgenCounts& counts,
+                  const RemeshOptions& options, RemeshReport& rep) {
+    const std::size_t na = counts.attributes;
+    if (!(options.min_dihedral > 0) || na > 1 || counts.tets == 0) return;
+    std::vector<double> region(na ? counts.tets : 0);
+    for (std::size_t t = 0; t < region.size(); ++t) region[t] = attr[t];
+    rep.improvement = detail::improve_tets(m.points.raw(), m.cell_nodes.items(), region, m.facet_nodes.items(),
+                                           {.min_dihedral = options.min_dihedral});
+    counts.tets = m.cell_nodes.items().size() / 4;
+    if (na) {
+        attr = io::MappedArray<double>(counts.tets);
+        std::copy(region.begin(), region.end(), attr.data());
+    }
 }
 
 // Tets: type, CSR offsets, and from the region attribute (TR index + 1) the TR and its tag; an
@@ -598,6 +621,10 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
     t.seconds_tetgen_total = tm.timings.total;
 
     watch.restart();
+    improve_mesh(result.mesh, attr, tm.counts, options, rep);
+    t.seconds_improve = watch.lap();
+    t.cpu_improve = cpu_now() - c1;
+    c1 = cpu_now();
     map_tets(brep, plc, tm.counts, attr, result);
     map_facets(brep, tm.counts, result);
     tag_facets(brep, options, result);
@@ -783,6 +810,11 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
     const io::MappedArray<double> rer_buf(nt);
     const std::span<double> rer(rer_buf.data(), nt);
     double scos_min = 1, scos_max = -1;
+    // Smallest dihedral angle under A <=> its sign(cos) cos^2 above cos^2 A (A < 90 degrees).
+    const double kCos10Squared = std::pow(std::cos(10 * M_PI / 180), 2);
+    const double bound = rep.improvement.bound;
+    const double bound_scos = bound > 0 ? std::pow(std::cos(bound * M_PI / 180), 2) : 2.0;
+    std::size_t under10 = 0, under_bound = 0;
     std::size_t nonpositive = 0;
     std::uint32_t first_bad = 0;
     std::vector<double> reg_vol(brep.num_regions(), 0.0);
@@ -804,6 +836,8 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         const RegionId r = result.cell_region[CellId(std::uint32_t(t))];
         if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
         rer[t] = q.radius_edge;
+        under10 += q.max_scos > kCos10Squared;
+        under_bound += q.max_scos > bound_scos;
         scos_min = std::min(scos_min, q.min_scos);
         scos_max = std::max(scos_max, q.max_scos);
     }
@@ -821,6 +855,8 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         rep.min_dihedral = degrees_of(cos_of(scos_max));
         rep.max_dihedral = degrees_of(cos_of(scos_min));
     }
+    rep.tets_under_10 = under10;
+    rep.tets_under_bound = under_bound;
 
     // 2. Region volumes against the BRep's (from its shells).
     const auto bvol = region_volumes_from_surface(brep);
