@@ -114,7 +114,7 @@ struct ImprovementReport {
     double bound = 0;  // degrees; 0: not run
     std::size_t bad_before = 0, bad_after = 0;  // tets with a dihedral angle outside [bound, 180 - bound]
     double min_sine_before = 1, min_sine_after = 1;  // the smallest sine of a dihedral angle
-    std::size_t edge_removals = 0, face_flips = 0, smoothed = 0, inserted = 0;
+    std::size_t edge_removals = 0, face_flips = 0, smoothed = 0, inserted = 0, collapsed = 0;
     std::size_t bad_fixed_corners = 0;  // bad tets left with all four corners on output triangles
     // When some are left: the body's smallest angle at an edge of the boundary / interface
     // triangles within one region (degrees; the sum of its tets' dihedral angles there), and the bad

@@ -110,10 +110,10 @@ void print_improvement(const RemeshReport& rep, const RemeshTimings& t) {
     if (!(im.bound > 0)) return;
     auto deg = [](double sine) { return sine > 0 ? std::asin(std::min(sine, 1.0)) * 180 / M_PI : 0.0; };
     std::printf("improve: %zu tets outside [%g, %g] deg -> %zu (smallest sine %.3f -> %.3f, i.e. %.2f -> %.2f deg): "
-                "%zu edge removals, %zu face flips, %zu points moved, %zu points inserted, %d passes, %.3f s\n",
+                "%zu edge removals, %zu face flips, %zu points moved, %zu inserted, %zu removed, %d passes, %.3f s\n",
                 im.bad_before, im.bound, 180 - im.bound, im.bad_after, im.min_sine_before, im.min_sine_after,
                 deg(im.min_sine_before), deg(im.min_sine_after), im.edge_removals, im.face_flips, im.smoothed,
-                im.inserted, im.passes, t.seconds_improve);
+                im.inserted, im.collapsed, im.passes, t.seconds_improve);
 }
 
 // Whether the --min-dihedral bound holds, and if not, why (a warning; the mesh is still written).

@@ -10,6 +10,7 @@
 // - face removal: the 2-3 flip of an inside face;
 // - smoothing: an inside point moved along the gradient of its worst tet's quality (a line search
 //   on the smallest quality of its star), or to the centroid of its neighbours;
+// - collapse: an inside point that the above leave bad moved onto a neighbour and removed;
 // - insertion: an inside edge of a tet that the above leave bad split at its midpoint, the new
 //   point smoothed (undone unless it pays).
 // Each replacement is checked to keep the volume of what it replaces (to rounding), so a wrong
@@ -24,6 +25,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "remesh/tet_quality.hpp"
 #include "util/small_sort.hpp"
 #include "util/vec3.hpp"
 
@@ -60,13 +62,22 @@ double det4(const Point& a, const Point& b, const Point& c, const Point& d) {
 class Improver {
 public:
     Improver(std::vector<Point>& p, std::vector<MeshVertexId>& nodes, std::vector<double>& region,
-             std::span<const MeshVertexId> triangles, const ImproveOptions& o)
-        : P_(p), region_(region), goal_(std::sin(o.min_dihedral * M_PI / 180)), goal_deg_(o.min_dihedral), passes_(o.passes) {
+             const std::vector<MeshVertexId>& triangles, const ImproveOptions& o)
+        : P_(p), region_(region), goal_(std::sin(o.min_dihedral * M_PI / 180)), goal_deg_(o.min_dihedral),
+          max_radius_edge_(o.max_radius_edge), passes_(o.passes) {
         const std::size_t nt = nodes.size() / 4;
         T_.resize(nt);
         for (std::size_t t = 0; t < nt; ++t)
             for (int k = 0; k < 4; ++k) T_[t][k] = nodes[4 * t + k].value;
         if (region_.size() != nt) region_.assign(nt, 0.0);
+        // The radius-edge limit holds where TetGen met it; where its kept boundary forced tets over
+        // it, the dihedral bound alone rules (a ratio already broken is not worth a sliver).
+        if (max_radius_edge_ > 0)
+            for (const Tet& t : T_)
+                if (tet_quality(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]).radius_edge > max_radius_edge_) {
+                    max_radius_edge_ = 0;
+                    break;
+                }
         q_.resize(nt);
         for (std::size_t t = 0; t < nt; ++t) q_[t] = quality(T_[t]);
         fixed_.assign(P_.size(), 0);
@@ -148,13 +159,26 @@ public:
         return std::acos(std::clamp(dot(u, v) / (norm(u) * norm(v)), -1.0, 1.0)) * 180 / M_PI;
     }
 
-    // The live tets back into the caller's arrays, in their order (new tets at the end).
-    void write_back(std::vector<MeshVertexId>& nodes) const {
+    // The live tets back into the caller's arrays, in their order (new tets at the end), and the
+    // points without the collapsed ones (on no tet and no triangle), the others in their order.
+    void write_back(std::vector<MeshVertexId>& nodes, std::vector<MeshVertexId>& triangles) {
+        std::vector<char> used(fixed_.begin(), fixed_.end());
+        for (std::uint32_t t = 0; t < T_.size(); ++t)
+            if (alive(t))
+                for (auto v : T_[t]) used[v] = 1;
+        std::vector<std::uint32_t> renumber(P_.size());
+        std::uint32_t next = 0;
+        for (std::size_t v = 0; v < P_.size(); ++v) {
+            renumber[v] = next;
+            if (used[v]) P_[next++] = P_[v];
+        }
+        P_.resize(next);
+        for (auto& v : triangles) v = MeshVertexId(renumber[v.value]);
         nodes.clear();
         std::vector<double> region;
         for (std::uint32_t t = 0; t < T_.size(); ++t) {
             if (!alive(t)) continue;
-            for (auto v : T_[t]) nodes.push_back(MeshVertexId(v));
+            for (auto v : T_[t]) nodes.push_back(MeshVertexId(renumber[v]));
             region.push_back(region_[t]);
         }
         region_.swap(region);
@@ -165,7 +189,15 @@ private:
         return a < b ? std::uint64_t(a) << 32 | b : std::uint64_t(b) << 32 | a;
     }
     bool alive(std::uint32_t t) const { return q_[t] != kDead; }
-    double quality(const Tet& t) const { return min_dihedral_sine(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]); }
+    // The smallest dihedral sine; a tet over the radius-edge limit scores as if flat, so that no
+    // operation makes one.
+    double quality(const Tet& t) const {
+        const double q = min_dihedral_sine(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]);
+        if (max_radius_edge_ > 0 && q > 0 &&
+            tet_quality(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]).radius_edge > max_radius_edge_)
+            return -0.5;
+        return q;
+    }
     double volume(const Tet& t) const { return det4(P_[t[0]], P_[t[1]], P_[t[2]], P_[t[3]]); }
 
     double min_quality() const {
@@ -239,6 +271,8 @@ private:
             if (!fixed_[v] && smooth(v)) ++moved;
         st.smoothed += moved;
         if (q_[t] >= goal_) return moved;
+        for (auto v : tet)
+            if (!fixed_[v] && collapse(v)) return ++st.collapsed, 1;
         // Insertion: the tet's inside edges split at their midpoint, longest first; the new point is
         // then smoothed. What a kept boundary leaves to a tet with all four corners on it.
         std::array<std::pair<double, int>, 6> by_length;
@@ -248,6 +282,46 @@ private:
         for (const auto& [len, i] : by_length)
             if (split_edge(tet[kEdges[i][0]], tet[kEdges[i][1]])) return ++st.inserted, 1;
         return moved;
+    }
+
+    // Removes the inside point v by moving it onto a neighbour u: the tets on edge (v, u) go, the
+    // rest of v's star takes u for v. Kept when every new tet is positive and the worst beats v's
+    // star's; the best neighbour wins. v is left on no tet (dropped in write_back).
+    bool collapse(std::uint32_t v) {
+        const std::vector<std::uint32_t> star = star_[v];
+        double old_q = 1;
+        for (auto t : star) old_q = std::min(old_q, q_[t]);
+        std::vector<std::uint32_t> link;
+        for (auto t : star)
+            for (auto u : T_[t])
+                if (u != v && std::find(link.begin(), link.end(), u) == link.end()) link.push_back(u);
+        double best = old_q + 1e-12;
+        std::uint32_t best_u = UINT32_MAX;
+        for (auto u : link) {
+            double m = 1;
+            for (auto t : star) {
+                const Tet& x = T_[t];
+                if (std::find(x.begin(), x.end(), u) != x.end()) continue;
+                Tet y = x;
+                *std::find(y.begin(), y.end(), v) = u;
+                m = std::min(m, quality(y));
+                if (m <= best) break;
+            }
+            if (m > best) best = m, best_u = u;
+        }
+        if (best_u == UINT32_MAX) return false;
+        const double region = region_[star[0]];
+        std::vector<Tet> fresh;
+        for (auto t : star) {
+            if (region_[t] != region) return false;
+            Tet y = T_[t];
+            if (std::find(y.begin(), y.end(), best_u) != y.end()) continue;
+            *std::find(y.begin(), y.end(), v) = best_u;
+            fresh.push_back(y);
+        }
+        for (auto t : star) kill(t);
+        for (const Tet& y : fresh) insert(y, region, quality(y));
+        return true;
     }
 
     // Splits the inside edge (a, b) at its midpoint m (each tet around it in two) and smooths m;
@@ -461,18 +535,18 @@ private:
     std::vector<std::vector<std::uint32_t>> star_;
     std::unordered_set<std::array<std::uint32_t, 3>, TriangleHash> faces_;
     std::unordered_set<std::uint64_t> edges_;
-    double goal_, goal_deg_;
+    double goal_, goal_deg_, max_radius_edge_;
     int passes_;
 };
 
 }  // namespace
 
 ImproveStats improve_tets(std::vector<Point>& points, std::vector<MeshVertexId>& tet_nodes,
-                          std::vector<double>& tet_region, std::span<const MeshVertexId> triangle_nodes,
+                          std::vector<double>& tet_region, std::vector<MeshVertexId>& triangle_nodes,
                           const ImproveOptions& options) {
     Improver im(points, tet_nodes, tet_region, triangle_nodes, options);
     const ImproveStats st = im.run();
-    im.write_back(tet_nodes);
+    im.write_back(tet_nodes, triangle_nodes);
     return st;
 }
 

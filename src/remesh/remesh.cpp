@@ -22,6 +22,7 @@
 
 #include "util/stopwatch.hpp"
 #include "remesh/improve.hpp"
+#include "remesh/tet_quality.hpp"
 #include "remesh/tetgen_run.hpp"
 #include "util/huge_pages.hpp"
 #include "util/small_sort.hpp"
@@ -37,40 +38,6 @@ bool valid_switch_chars(const std::string& s) {
         if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '/' || c == '-' || c == '+'))
             return false;
     return true;
-}
-
-// Signed volume (x 6), radius-edge ratio (circumradius / shortest edge) and the extreme dihedral
-// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet).
-struct TetQuality {
-    double det, radius_edge, min_scos, max_scos;
-};
-
-TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Point& d) {
-    const Point ab = sub(b, a), ac = sub(c, a), ad = sub(d, a);
-    const Point x1 = cross(ac, ad), x2 = cross(ad, ab), x3 = cross(ab, ac);
-    const double det = dot(ab, x1);
-    // Circumcentre offset from a: (|ab|^2 (ac x ad) + |ac|^2 (ad x ab) + |ad|^2 (ab x ac)) / (2 det)
-    const double l1 = dot(ab, ab), l2 = dot(ac, ac), l3 = dot(ad, ad);
-    Point o{};
-    for (int k = 0; k < 3; ++k) o[k] = l1 * x1[k] + l2 * x2[k] + l3 * x3[k];
-    const Point bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
-    const double e2 = std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)});
-    // Face normals opposite a, b, c, d, all outward (or all inward): bc x bd, -x1, -x2, -x3. The
-    // dihedral angle at an edge is pi minus the angle between the normals of its two faces.
-    const Point n0 = cross(bc, bd);
-    const Point* n[4] = {&n0, &x1, &x2, &x3};
-    const double sign[4] = {1, -1, -1, -1};
-    double inv[4];
-    for (int i = 0; i < 4; ++i) inv[i] = 1.0 / dot(*n[i], *n[i]);
-    double smin = 1, smax = -1;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) {
-            const double dp = -sign[i] * sign[j] * dot(*n[i], *n[j]);
-            const double sc = dp * std::abs(dp) * inv[i] * inv[j];
-            smin = std::min(smin, sc);
-            smax = std::max(smax, sc);
-        }
-    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax};
 }
 
 double cos_of(double scos) { return std::copysign(std::sqrt(std::abs(scos)), scos); }
@@ -308,8 +275,9 @@ void improve_mesh(VolumeMesh& m, io::MappedArray<double>& attr, detail::TetgenCo
     std::vector<double> region(na ? counts.tets : 0);
     for (std::size_t t = 0; t < region.size(); ++t) region[t] = attr[t];
     rep.improvement = detail::improve_tets(m.points.raw(), m.cell_nodes.items(), region, m.facet_nodes.items(),
-                                           {.min_dihedral = options.min_dihedral});
+                                           {.min_dihedral = options.min_dihedral, .max_radius_edge = options.quality});
     counts.tets = m.cell_nodes.items().size() / 4;
+    counts.points = m.points.size();
     if (na) {
         attr = io::MappedArray<double>(counts.tets);
         std::copy(region.begin(), region.end(), attr.data());
@@ -827,7 +795,7 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         const auto c = m.cell_nodes[CellId(std::uint32_t(t))];
         const Point a = sub(P[c[0]], origin), b = sub(P[c[1]], origin), cc = sub(P[c[2]], origin),
                  d = sub(P[c[3]], origin);
-        const TetQuality q = tet_quality(a, b, cc, d);
+        const detail::TetQuality q = detail::tet_quality(a, b, cc, d);
         const double v = q.det / 6.0;
         if (!(v > 0)) {
             if (!nonpositive) first_bad = std::uint32_t(t);
