@@ -26,4 +26,11 @@ SurfaceFeatures classify_surface(const NodeFeatures& features, const SurfaceMesh
 // as corner nodes. strict is set.
 NodeFeatures features_of(const ExtractResult& reference, const std::string& source);
 
+// `--features-from`: extracts REFERENCE's BRep (from its own entities where it has them, else by
+// OPTIONS' angles), checks it, and sets MESH's features to it. The two must have the same node
+// count (their node ids are what they share). INPUT and REFERENCE_NAME name them in messages.
+// Throws InvalidInput naming INPUT or REFERENCE_NAME. O(extract of REFERENCE).
+void lend_features(VolumeMesh& mesh, const std::string& input, const VolumeMesh& reference,
+                   const std::string& reference_name, const ExtractOptions& options);
+
 }  // namespace meshbrep

@@ -24,19 +24,7 @@ void lend_features(const std::string& reference, const std::string& input, MeshI
                            reference + ")");
     MeshInput ref = read_input(reference, read);
     if (!ref.is_volume()) throw InvalidInput(reference + ": --features-from needs a volume mesh (node ids)");
-    const VolumeMesh& ref_mesh = std::get<VolumeMesh>(ref.mesh);
-    VolumeMesh& mesh = std::get<VolumeMesh>(in.mesh);
-    if (ref_mesh.points.size() != mesh.points.size())
-        throw InvalidInput(input + ": has " + std::to_string(mesh.points.size()) + " nodes, " + reference + " has " +
-                           std::to_string(ref_mesh.points.size()) + ": --features-from needs the same node ids");
-    ExtractResult r;
-    try {
-        r = extract_volume(ref_mesh, options);
-    } catch (const InvalidInput& e) {
-        throw InvalidInput(reference + ": " + e.what());
-    }
-    if (!r.verify.ok()) throw InvalidInput(reference + ": its BRep fails verification: " + r.verify.problems.front());
-    mesh.features = features_of(r, reference);
+    meshbrep::lend_features(std::get<VolumeMesh>(in.mesh), input, std::get<VolumeMesh>(ref.mesh), reference, options);
 }
 
 std::string features_line(const ExtractResult& result, const ExtractOptions& options) {

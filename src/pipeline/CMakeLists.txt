@@ -3,4 +3,5 @@ target_sources(meshbrep PRIVATE
   extract.cpp
   api.cpp
   resurface.cpp
+  lend_features.cpp
 )

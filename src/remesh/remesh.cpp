@@ -39,9 +39,10 @@ bool valid_switch_chars(const std::string& s) {
 }
 
 // Signed volume (x 6), radius-edge ratio (circumradius / shortest edge) and the extreme dihedral
-// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet).
+// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet),
+// and its longest edge squared (for the rounding bound of its volume).
 struct TetQuality {
-    double det, radius_edge, min_scos, max_scos;
+    double det, radius_edge, min_scos, max_scos, max_e2;
 };
 
 TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -53,7 +54,8 @@ TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Poi
     Point o{};
     for (int k = 0; k < 3; ++k) o[k] = l1 * x1[k] + l2 * x2[k] + l3 * x3[k];
     const Point bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
-    const double e2 = std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)});
+    const double m1 = dot(bc, bc), m2 = dot(bd, bd), m3 = dot(cd, cd);
+    const double e2 = std::min({l1, l2, l3, m1, m2, m3});
     // Face normals opposite a, b, c, d, all outward (or all inward): bc x bd, -x1, -x2, -x3. The
     // dihedral angle at an edge is pi minus the angle between the normals of its two faces.
     const Point n0 = cross(bc, bd);
@@ -69,7 +71,7 @@ TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Poi
             smin = std::min(smin, sc);
             smax = std::max(smax, sc);
         }
-    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax};
+    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax, std::max({l1, l2, l3, m1, m2, m3})};
 }
 
 double cos_of(double scos) { return std::copysign(std::sqrt(std::abs(scos)), scos); }
@@ -80,7 +82,11 @@ double degrees_of(double cosv) { return std::acos(std::clamp(cosv, -1.0, 1.0)) *
 
 std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
     std::string s = "pzQA";
+    // Refining, TetGen would merge adjacent facets of one marker that are nearly coplanar and
+    // retriangulate them, which moves a curved TF (and the volumes it bounds) off the BRep: M keeps
+    // every facet, so the boundary triangles are only ever split.
     if (!options.refine_surface) s += "Y";
+    else s += "M";
     // Appended piecewise: `"q" + fmt(...)` trips GCC 12's false -Wrestrict (bug 105329).
     if (options.quality > 0) s.append("q").append(fmt(options.quality));
     if (plc.max_volume > 0) s.append("a").append(fmt(plc.max_volume));
@@ -785,7 +791,7 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
     double scos_min = 1, scos_max = -1;
     std::size_t nonpositive = 0;
     std::uint32_t first_bad = 0;
-    std::vector<double> reg_vol(brep.num_regions(), 0.0);
+    std::vector<double> reg_vol(brep.num_regions(), 0.0), reg_e2(brep.num_regions(), 0.0);
     std::vector<std::size_t> reg_tets(brep.num_regions(), 0);
     Point origin = P.empty() ? Point{0, 0, 0} : P.raw()[0];
     constexpr std::size_t kAhead = 8;  // tets whose corners are fetched ahead (they are scattered)
@@ -802,7 +808,7 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
             ++nonpositive;
         }
         const RegionId r = result.cell_region[CellId(std::uint32_t(t))];
-        if (r.valid()) reg_vol[r.value] += v, ++reg_tets[r.value];
+        if (r.valid()) reg_vol[r.value] += v, reg_e2[r.value] += q.max_e2, ++reg_tets[r.value];
         rer[t] = q.radius_edge;
         scos_min = std::min(scos_min, q.min_scos);
         scos_max = std::max(scos_max, q.max_scos);
@@ -822,53 +828,112 @@ void verify_remesh(const Brep& brep, const Plc& plc, bool boundary_kept, RemeshR
         rep.max_dihedral = degrees_of(cos_of(scos_min));
     }
 
+    // Rounding bounds (u = 2^-53; D the diagonal of the output's bounding box, which holds both
+    // origins the volumes are summed about; M the largest coordinate). In exact arithmetic TetGen's
+    // tets fill exactly the surface of its boundary triangles, and these are the PLC's facets or
+    // pieces of them (facets are never merged: M with refine), so what is left is rounding:
+    //  - a tet's det from coordinates rounded by 2uD after the shift to the origin: <= 16 u D l^2
+    //    (l its longest edge); n tets summed add <= n u V (all positive);
+    //  - the BRep's volume: each triangle's a.(b x c) about the box centre is rounded by <= 4 u |a||b||c|,
+    //    and n of them summed add <= n u sum |a.(b x c)|;
+    //  - a point TetGen puts on a facet or a TE is off it by <= u M, which moves <= u M times the area
+    //    of the triangles around it: <= 3 u M A over a region of boundary area A;
+    //  - a triangle's area from coordinates rounded by u M: <= 6 u M l, n summed add <= n u A.
+    // The factor 2 covers the constants dropped in these estimates. These scale with the mesh, so
+    // millions of split triangles pass, while a boundary that really moved (by far more than u M)
+    // does not.
+    constexpr double u = std::numeric_limits<double>::epsilon() / 2;
+    double D = 0, M = 0;
+    if (!P.empty()) {
+        Point lo = P.raw()[0], hi = lo;
+        for (const Point& p : P)
+            for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+        D = norm(sub(hi, lo));
+        for (int k = 0; k < 3; ++k) M = std::max({M, std::abs(lo[k]), std::abs(hi[k])});
+    }
+    std::vector<double> tf_area(brep.num_faces(), 0.0), out_area(brep.num_faces(), 0.0), tf_len(brep.num_faces(), 0.0);
+    std::vector<std::size_t> tf_n(brep.num_faces(), 0);
+    std::vector<double> reg_area(brep.num_regions(), 0.0), reg_cone(brep.num_regions(), 0.0),
+        reg_cone_err(brep.num_regions(), 0.0);
+    std::vector<std::size_t> reg_facets(brep.num_regions(), 0);
+    std::vector<bool> tf_kept(brep.num_faces(), false);
+    {
+        Point centre{0, 0, 0};
+        if (!plc.points.empty()) {
+            Point lo = plc.points.raw()[0], hi = lo;
+            for (const Point& p : plc.points)
+                for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+            centre = mul(add(lo, hi), 0.5);
+        }
+        for (std::size_t i = 0; i < plc.facets.size(); ++i) {
+            const auto& f = plc.facets[i];
+            const std::size_t tf = std::size_t(plc.facet_marker[i] - 1);
+            const Point &p0 = plc.points[f[0]], &p1 = plc.points[f[1]], &p2 = plc.points[f[2]];
+            const double area = 0.5 * norm(cross(sub(p1, p0), sub(p2, p0)));
+            tf_kept[tf] = true;
+            tf_area[tf] += area;
+            tf_len[tf] += std::sqrt(std::max({dot(sub(p1, p0), sub(p1, p0)), dot(sub(p2, p1), sub(p2, p1)),
+                                              dot(sub(p0, p2), sub(p0, p2))}));
+            ++tf_n[tf];
+            const Point a = sub(p0, centre), b = sub(p1, centre), c = sub(p2, centre);
+            const double cone = std::abs(dot(a, cross(b, c))) / 6, err = 4 * norm(a) * norm(b) * norm(c);
+            const RegionPair rp = brep.face_regions[FaceId(std::uint32_t(tf))];
+            for (RegionId r : {rp.front, rp.back})
+                if (r.valid()) reg_area[r.value] += area, reg_cone[r.value] += cone, reg_cone_err[r.value] += err, ++reg_facets[r.value];
+        }
+    }
+
     // 2. Region volumes against the BRep's (from its shells).
     const auto bvol = region_volumes_from_surface(brep);
-    const double tol = boundary_kept ? 1e-9 : 1e-7;
     bool vol_ok = true;
+    double worst_tol = 0;  // the largest relative tolerance used, for the report
     rep.regions.clear();
     for (const auto& pr : plc.regions) {
         RegionReport rr;
+        const std::uint32_t r = pr.region.value;
         rr.region = pr.region;
         rr.attribute = pr.attribute;
-        rr.tets = reg_tets[pr.region.value];
-        rr.volume = reg_vol[pr.region.value];
+        rr.tets = reg_tets[r];
+        rr.volume = reg_vol[r];
         rr.brep_volume = bvol[pr.region];
         rep.regions.push_back(rr);
-        if (!(std::abs(rr.volume - rr.brep_volume) <= tol * std::abs(rr.brep_volume))) {
+        const double tol = 2 * u *
+                           (double(reg_tets[r]) * std::abs(rr.volume) + 16 * D * reg_e2[r] / 6 + reg_cone_err[r] +
+                            double(reg_facets[r]) * reg_cone[r] + 3 * M * reg_area[r]);
+        if (rr.brep_volume != 0) worst_tol = std::max(worst_tol, tol / std::abs(rr.brep_volume));
+        if (!(std::abs(rr.volume - rr.brep_volume) <= tol)) {
             vol_ok = false;
-            rep.problems.push_back("region " + std::to_string(pr.region.value) + " (tag " + fmt(pr.attribute) +
-                                   "): tets' volume " + fmt(rr.volume) + " differs from the BRep's " +
-                                   fmt(rr.brep_volume));
+            rep.problems.push_back("region " + std::to_string(r) + " (tag " + fmt(pr.attribute) + "): tets' volume " +
+                                   fmt(rr.volume) + " differs from the BRep's " + fmt(rr.brep_volume) + " by " +
+                                   fmt(std::abs(rr.volume - rr.brep_volume)) + ", more than rounding (" + fmt(tol) + ")");
         }
     }
-    if (vol_ok) rep.checks.push_back("each region's volume equals its BRep volume (" + fmt(tol) + " relative)");
+    if (vol_ok)
+        rep.checks.push_back("each region's volume equals its BRep volume (to rounding, at most " + fmt(worst_tol) +
+                             " relative)");
 
     // 3. TF coverage by area.
-    std::vector<double> tf_area(brep.num_faces(), 0.0), out_area(brep.num_faces(), 0.0);
-    std::vector<bool> tf_kept(brep.num_faces(), false);
-    for (std::size_t i = 0; i < plc.facets.size(); ++i) {
-        const auto& f = plc.facets[i];
-        const std::size_t tf = std::size_t(plc.facet_marker[i] - 1);
-        tf_kept[tf] = true;
-        tf_area[tf] += 0.5 * norm(cross(sub(plc.points[f[1]], plc.points[f[0]]), sub(plc.points[f[2]], plc.points[f[0]])));
-    }
     for (FacetId f : m.facet_ids()) {
         const FaceId tf = result.facet_face[f];
         if (!tf.valid()) continue;
         const auto c = m.facet_nodes[f];
-        out_area[tf.value] += 0.5 * norm(cross(sub(P[c[1]], P[c[0]]), sub(P[c[2]], P[c[0]])));
+        const Point e0 = sub(P[c[1]], P[c[0]]), e1 = sub(P[c[2]], P[c[1]]), e2 = sub(P[c[0]], P[c[2]]);
+        out_area[tf.value] += 0.5 * norm(cross(e0, sub(P[c[2]], P[c[0]])));
+        tf_len[tf.value] += std::sqrt(std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)}));
+        ++tf_n[tf.value];
     }
     std::vector<std::uint32_t> uncovered;
-    for (std::size_t tf = 0; tf < brep.num_faces(); ++tf)
-        if ((tf_kept[tf] || out_area[tf] > 0) && !(std::abs(out_area[tf] - tf_area[tf]) <= 1e-9 * tf_area[tf]))
+    for (std::size_t tf = 0; tf < brep.num_faces(); ++tf) {
+        const double tol = 2 * u * (double(tf_n[tf]) * tf_area[tf] + 6 * M * tf_len[tf]);
+        if ((tf_kept[tf] || out_area[tf] > 0) && !(std::abs(out_area[tf] - tf_area[tf]) <= tol))
             uncovered.push_back(std::uint32_t(tf));
-    if (uncovered.empty()) rep.checks.push_back("every TF is covered by its output triangles (area)");
+    }
+    if (uncovered.empty()) rep.checks.push_back("every TF is covered by its output triangles (area, to rounding)");
     else {
         std::string s = std::to_string(uncovered.size()) + " TFs not covered exactly by their output triangles:";
         for (std::size_t i = 0; i < uncovered.size() && i < 6; ++i)
             s += " TF " + std::to_string(uncovered[i]) + " (" + fmt(out_area[uncovered[i]]) + " of " +
-                 fmt(tf_area[uncovered[i]]) + ")";
+                 fmt(tf_area[uncovered[i]]) + ", off by " + fmt(out_area[uncovered[i]] - tf_area[uncovered[i]]) + ")";
         rep.problems.push_back(s);
     }
 

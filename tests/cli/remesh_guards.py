@@ -103,14 +103,14 @@ else:
     if not ok:
         failures.append("void skipped")
 
-# Nothing half-written: t5 with the surface refined to quality 1.5 fails the verification (a TF
-# not covered exactly); no output is left under any output name, nor a temporary.
-for name in ("t5_fail.msh", "t5_fail.vtu", "t5_fail.mesh", "t5_fail.node"):
-    fail_out = os.path.join(WORK, name)
-    expect_error(f"verification failure leaves no {name}",
-                 ["remesh", T5, "-o", fail_out, "--refine-surface", "--quality", "1.5",
-                  "--poly", os.path.join(WORK, "t5_fail.poly")], 1,
-                 [name, "remesh verification failed", "not covered exactly"], fail_out, seconds=300)
+# t5 with the surface refined to quality 1.5 passes the verification (TetGen splits the curved
+# interfaces' triangles but merges none of them) and its output appears under its name.
+r = subprocess.run([CLI, "remesh", T5, "-o", os.path.join(WORK, "t5_refined.msh"), "--refine-surface", "--quality", "1.5"],
+                   capture_output=True, text=True)
+ok = r.returncode == 0 and os.path.exists(os.path.join(WORK, "t5_refined.msh")) and "-pzQAMq1.5" in r.stdout
+print(("ok  " if ok else "FAIL") + f" t5 refined: rc={r.returncode} {r.stderr.strip()}")
+if not ok:
+    failures.append("t5 refined")
 # The same output with the boundary kept passes, and only then appears (with --poly).
 r = subprocess.run([CLI, "remesh", T5, "-o", os.path.join(WORK, "t5_fail.node"), "--poly",
                     os.path.join(WORK, "t5_fail.poly")], capture_output=True, text=True)

@@ -208,13 +208,13 @@ def test_errors_are_typed(tmp_path):
     assert issubclass(meshbrep.InvalidInput, ValueError)
 
 
-def test_failed_verification_raises_remesh_error():
-    # t5 with the surface refined to quality 1.5: TetGen's mesh no longer covers every TF exactly.
-    with pytest.raises(meshbrep.RemeshError, match="remesh failed verification") as err:
-        meshbrep.remesh(os.path.join(DATA, "volume", "t5.msh"), refine_surface=True, quality=1.5)
+def test_refined_curved_surface_passes_verification():
+    # t5 with the surface refined to quality 1.5: TetGen splits the curved interfaces' triangles
+    # and merges none, so every region keeps its volume (RemeshError would say otherwise).
+    out = meshbrep.remesh(os.path.join(DATA, "volume", "t5.msh"), refine_surface=True, quality=1.5)
+    assert len(out.cells[0][1]) > 13391
     assert issubclass(meshbrep.RemeshError, RuntimeError)
     assert not issubclass(meshbrep.RemeshError, meshbrep.InvalidInput)
-    assert any("not covered exactly" in p for p in err.value.problems)
 
 
 def test_remesh_guards():
