@@ -16,3 +16,7 @@
 #include "meshbrep/write_brep.hpp"
 #include "meshbrep/json.hpp"
 #include "meshbrep/api.hpp"
+#include "meshbrep/features.hpp"
+#include "meshbrep/surface_remesh.hpp"
+#include "meshbrep/surface_distance.hpp"
+#include "meshbrep/resurface.hpp"

@@ -1,13 +1,16 @@
 // The BRep on a remeshed surface (the remeshing loop): the new triangles of remesh_surface take
 // the old BRep's TFs, TEs and TVs as given features, the BRep is rebuilt on them and verified, and
 // it must be the old one: the same counts, every new TF on the regions and surface tag of its old
-// TF. The regions keep their tags; their volumes are those the new shells enclose.
+// TF. The regions keep their tags; their volumes are those the new shells enclose. How far the new
+// surface is from the old one is measured per TF (surface_distance.hpp), and each region's volume
+// change must stay within what boundaries that close allow.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "meshbrep/extract.hpp"
+#include "meshbrep/surface_distance.hpp"
 #include "meshbrep/surface_remesh.hpp"
 
 namespace meshbrep {
@@ -16,10 +19,35 @@ struct Resurfaced {
     ExtractResult result;                       // the BRep on the new surface, verified
     IdVector<FaceId, FaceId> old_face;          // the old TF of each new TF
     std::vector<double> region_volume_change;   // per TR: new volume / old - 1
+    // Per old TF: the two-sided Hausdorff distance (an upper bound) between its new and old triangles.
+    std::vector<FaceDistance> face_distance;
+    double max_distance = 0;
+    FaceId max_distance_face;  // the old TF where it is largest (none without TFs)
+    // Per TR: its volume before and after, and the most it may change: 2 x the sum over its TFs of
+    // distance x area (resurface.cpp says why).
+    struct RegionChange {
+        double old_volume = 0, new_volume = 0, bound = 0;
+    };
+    std::vector<RegionChange> region_change;
+    double size = 0;                 // the edge length the TFs were remeshed to (resurface)
+    std::size_t old_triangles = 0;   // the old surface's triangle count (resurface)
+    std::vector<std::string> notes;  // TFs that kept their old triangles, and why (remesh_surface)
 };
 
-// Throws InvalidInput when the rebuilt BRep is not the old one (naming what differs).
+// Throws InvalidInput when the rebuilt BRep is not the old one (naming what differs), or when a
+// region's volume changed by more than its bound (naming the region).
 Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options);
+
+// `--size H|auto` (the CLI and the Python module): every TF of BREP remeshed to edge length SIZE
+// (0: auto, the median edge length) by remesh_surface, and the BRep rebuilt on it. Same errors.
+Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options);
+
+// remesh's options for the surface, checked as the CLI checks them: SIZE is "" (none), "auto" or a
+// length > 0 (returned; 0 for auto and none); SURFACE "" (the default: keep, or remesh with a size),
+// "keep", "remesh" or "refine"; REFINE_SURFACE the same as "refine". Throws InvalidInput with the
+// CLI's message ("--size: must be ...", "--surface remesh: needs --size H (or auto)", ...).
+double surface_size(const std::string& size);
+std::string surface_mode(const std::string& surface, bool refine_surface, const std::string& size);
 
 // The median length of the MEs of a BRep's surface (the size of `--size auto`).
 double median_edge_length(const Brep& brep);

@@ -22,6 +22,7 @@
 #include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/write.hpp"
+#include "util/number_text.hpp"
 #include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
@@ -170,20 +171,13 @@ void add_remesh_command(CLI::App& app) {
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.crease_deg));
         if (!(a.extract.corner_deg >= 0 && a.extract.corner_deg <= 180))
             throw CLI::ValidationError("--corner", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.corner_deg));
-        std::string surface = a.surface.empty() ? (a.refine_surface ? "refine" : a.size.empty() ? "keep" : "remesh") : a.surface;
-        if (a.refine_surface && surface != "refine")
-            throw CLI::ValidationError("--refine-surface", "contradicts --surface " + surface);
-        if (surface == "remesh" && a.size.empty()) throw CLI::ValidationError("--surface remesh", "needs --size H (or auto)");
+        std::string surface;
         double size = 0;
-        if (!a.size.empty() && a.size != "auto") {
-            std::size_t used = 0;
-            try {
-                size = std::stod(a.size, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != a.size.size() || !(size > 0) || !std::isfinite(size))
-                throw CLI::ValidationError("--size", "must be a length > 0 or auto, got '" + a.size + "'");
+        try {
+            surface = surface_mode(a.surface, a.refine_surface, a.size);
+            size = surface_size(a.size);
+        } catch (const InvalidInput& e) {
+            throw CLI::ValidationError(e.what());
         }
         RemeshOptions o;
         o.refine_surface = surface == "refine";
@@ -233,17 +227,25 @@ void add_remesh_command(CLI::App& app) {
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
             const Stopwatch surface_watch;
-            const double h = size > 0 ? size : median_edge_length(b);
-            const std::size_t before = b.mesh.num_triangles();
-            const RemeshedSurface rs = remesh_surface(b, {.size = h, .threads = a.extract.threads});
-            Resurfaced re = rebuild_on_surface(rs, b, a.extract);
-            for (const auto& n : rs.notes) std::printf("note: surface: %s\n", n.c_str());
-            double worst = 0;
-            for (double c : re.region_volume_change) worst = std::max(worst, std::abs(c));
+            Resurfaced re;
+            try {
+                re = resurface(b, size, a.extract);
+            } catch (const InvalidInput& e) {
+                throw InvalidInput(a.input + ": " + e.what());
+            }
+            for (const auto& n : re.notes) std::printf("note: surface: %s\n", n.c_str());
             ex.brep = std::move(re.result.brep);
-            std::printf("surface: remeshed to edge length %.6g (%zu -> %zu triangles, same BRep; region volumes within "
-                        "%.3g%%) in %.3f s\n",
-                        h, before, b.mesh.num_triangles(), 100 * worst, surface_watch.seconds());
+            std::printf("surface: remeshed to edge length %.6g (%zu -> %zu triangles, same BRep) in %.3f s; distance "
+                        "to the old surface at most %.3g (TF %u)\n",
+                        re.size, re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
+                        re.max_distance_face.value);
+            for (RegionId r : b.region_ids()) {
+                const Resurfaced::RegionChange& c = re.region_change[r.value];
+                std::printf("surface: region %u (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r.value,
+                            fmt(region_attribute(b, r)).c_str(), c.old_volume, c.new_volume,
+                            c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
+                            c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
+            }
         }
         // A tag the input does not have is a mistake on the command line (status 2).
         if (b.num_regions() > 0)

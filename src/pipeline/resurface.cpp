@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <string>
 
 #include "meshbrep/errors.hpp"
+#include "meshbrep/plc.hpp"
 #include "meshbrep/shell_checks.hpp"
+#include "util/number_text.hpp"
 #include "util/vec3.hpp"
 
 namespace meshbrep {
@@ -56,12 +60,68 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const E
     if (b.num_regions() != old.num_regions()) throw InvalidInput("surface remeshing changed the region count");
     b.region_tag = old.region_tag;
     b.region_volume.resize(b.num_regions());
+    out.face_distance = face_distances(old, s.mesh, s.triangle_face, options.threads);
+    for (FaceId f : old.face_ids())
+        if (out.face_distance[f.value].hausdorff() > out.max_distance || !out.max_distance_face.valid())
+            out.max_distance = out.face_distance[f.value].hausdorff(), out.max_distance_face = f;
+    // A boundary that moves by at most d sweeps at most d x its area, up to the growth of the area
+    // of the offset surfaces, (1 + d k)^2 for curvature k; a chord of length H on a curve of radius
+    // 1/k is d = H^2 k / 8 from it, so d k = 8 (d / H)^2: the factor 2 covers d up to H / 3, and
+    // the larger of the two areas is used. The rounding of the two volume sums (some 1e-15 of them)
+    // is far inside it.
+    std::vector<double> bound(b.num_regions(), 0.0);
+    for (FaceId f : old.face_ids()) {
+        const FaceDistance& d = out.face_distance[f.value];
+        const double swept = 2 * d.hausdorff() * std::max(d.old_area, d.new_area);
+        for (RegionId r : {old.face_regions[f].front, old.face_regions[f].back})
+            if (r.valid() && r.value < bound.size()) bound[r.value] += swept;
+    }
     for (RegionId r : b.region_ids()) {
         b.region_volume[r] = region_volume_from_shells(b, r);
         const double was_volume = old.region_volume.size() > r.value ? old.region_volume[r] : 0.0;
         out.region_volume_change.push_back(was_volume != 0 ? b.region_volume[r] / was_volume - 1 : 0.0);
+        const double tol = bound[r.value] + 1e-12 * std::abs(was_volume);
+        out.region_change.push_back({was_volume, b.region_volume[r], tol});
+        if (!(std::abs(b.region_volume[r] - was_volume) <= tol))
+            throw InvalidInput("TR " + std::to_string(r.value) + " (tag " + fmt(region_attribute(b, r)) +
+                               "): surface remeshing changed its volume from " + fmt(was_volume) + " to " +
+                               fmt(b.region_volume[r]) + ", more than its boundary's distance allows (" + fmt(tol) + ")");
     }
     return out;
+}
+
+Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options) {
+    const double h = size > 0 ? size : median_edge_length(brep);
+    const RemeshedSurface rs = remesh_surface(brep, {.size = h, .threads = options.threads});
+    Resurfaced out = rebuild_on_surface(rs, brep, options);
+    out.size = h;
+    out.old_triangles = brep.mesh.num_triangles();
+    out.notes = rs.notes;
+    return out;
+}
+
+double surface_size(const std::string& size) {
+    if (size.empty() || size == "auto") return 0;
+    std::size_t used = 0;
+    double h = 0;
+    try {
+        h = std::stod(size, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != size.size() || !(h > 0) || !std::isfinite(h))
+        throw InvalidInput("--size: must be a length > 0 or auto, got '" + size + "'");
+    return h;
+}
+
+std::string surface_mode(const std::string& surface, bool refine_surface, const std::string& size) {
+    if (!surface.empty() && surface != "keep" && surface != "remesh" && surface != "refine")
+        throw InvalidInput("--surface: must be keep, remesh or refine, got '" + surface + "'");
+    const std::string mode = surface.empty() ? (refine_surface ? "refine" : size.empty() ? "keep" : "remesh") : surface;
+    if (refine_surface && mode != "refine") throw InvalidInput("--refine-surface: contradicts --surface " + mode);
+    if (mode == "remesh" && size.empty()) throw InvalidInput("--surface remesh: needs --size H (or auto)");
+    surface_size(size);
+    return mode;
 }
 
 double median_edge_length(const Brep& brep) {

@@ -3,4 +3,5 @@ target_sources(meshbrep PRIVATE
   verify.cpp
   shell_checks.cpp
   conservation.cpp
+  surface_distance.cpp
 )
