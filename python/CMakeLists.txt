@@ -17,7 +17,8 @@ target_link_libraries(meshbrep_python PRIVATE meshbrep meshbrep_build_flags)
 set(MESHBREP_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "where the built module is")
 if(MESHBREP_TESTS)
   add_test(NAME python_bindings
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/py/test_bindings.py)
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/py/test_bindings.py
+    ${PROJECT_SOURCE_DIR}/tests/py/test_remesh_loop.py)
   set_tests_properties(python_bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MESHBREP_CLI=$<TARGET_FILE:meshbrep_cli>;MESHBREP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

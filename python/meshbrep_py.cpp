@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
+#include <map>
 #include <memory>
 
 #include "meshbrep/meshbrep.hpp"
@@ -291,6 +293,86 @@ MeshData remesh_out(RemeshOutput&& out) {
     return d;
 }
 
+
+// A number in a note, as the CLI prints it (6 significant digits).
+std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+// meshbrep.remesh: the steps of `meshbrep remesh` (features lent, BRep extracted and verified, the
+// surface remeshed, TetGen), through the same library functions as the CLI.
+MeshData remesh_py(py::object mesh, const std::string& tag, double crease, double corner, double quality,
+                   double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
+                   const std::string& order, std::size_t max_tets, py::object log, py::object size_arg,
+                   const std::string& surface_arg, py::object features_from, const std::map<Tag, double>& region_max_volume,
+                   const std::vector<Tag>& only_regions, const std::vector<Tag>& skip_regions) {
+    const std::string size_text = size_arg.is_none() ? "" : py::str(size_arg).cast<std::string>();
+    const std::string surface = surface_mode(surface_arg, refine_surface, size_text);
+    const double size = surface_size(size_text);
+    Options o = options_from(crease, corner, quality, max_volume, surface == "refine", tetgen, log);
+    o.remesh.max_tets = max_tets;
+    o.remesh.plc.only_regions = only_regions;
+    o.remesh.plc.skip_regions = skip_regions;
+    for (const auto& [t, v] : region_max_volume) o.remesh.plc.region_max_volume.push_back({t, v});
+    if (const std::string problem = remesh_options_problem(o.remesh); !problem.empty()) throw InvalidInput(problem);
+    o.carry_surface_tags = carry_surface_tags;
+    o.extract.order = triangle_order(order);
+    const std::string input = py::isinstance<py::str>(mesh) ? mesh.cast<std::string>() : std::string("mesh");
+    Brep brep;
+    std::vector<std::string> notes;
+    if (py::isinstance<PyBrep>(mesh)) {
+        if (!features_from.is_none()) throw InvalidInput("features_from: needs a mesh, not a Brep");
+        brep = mesh.cast<const PyBrep&>().result.brep;
+    } else {
+        Input in = mesh_from(mesh, tag);
+        ExtractResult e;
+        if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) {
+            if (!features_from.is_none()) {
+                const std::string ref_name =
+                    py::isinstance<py::str>(features_from) ? features_from.cast<std::string>() : std::string("features_from");
+                Input ref = mesh_from(features_from, tag);
+                auto* rv = std::get_if<VolumeMesh>(&ref.mesh);
+                if (!rv) throw InvalidInput(ref_name + ": --features-from needs a volume mesh (node ids)");
+                lend_features(*v, input, *rv, ref_name, o.extract);
+            }
+            if (o.remesh.region_names.empty()) o.remesh.region_names = v->region_names;
+            e = extract(*v, o);
+        } else {
+            if (!features_from.is_none())
+                throw InvalidInput(input + ": --features-from needs a volume mesh input (its node ids are what it shares with the reference)");
+            e = std::holds_alternative<SurfaceMesh>(in.mesh) ? extract(std::get<SurfaceMesh>(in.mesh), o)
+                                                             : extract_soup(std::get<PolygonSoup>(in.mesh), o.extract);
+        }
+        if (!e.verify.ok()) throw InvalidInput(input + ": the BRep fails verification: " + e.verify.problems.front());
+        brep = std::move(e.brep);
+        notes = std::move(e.notes);
+    }
+    if (surface == "remesh") {
+        Resurfaced re;
+        try {
+            re = resurface(brep, size, o.extract);
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(input + ": " + e.what());
+        }
+        brep = std::move(re.result.brep);
+        for (const auto& n : re.notes) notes.push_back("surface: " + n);
+        notes.push_back("surface: remeshed to edge length " + fmt(re.size) + " (" + std::to_string(re.old_triangles) +
+                        " -> " + std::to_string(brep.mesh.num_triangles()) + " triangles); distance to the old surface at most " +
+                        fmt(re.max_distance) + " (TF " + std::to_string(re.max_distance_face.value) + ")");
+        for (RegionId r : brep.region_ids()) {
+            const auto& c = re.region_change[r.value];
+            notes.push_back("surface: region " + std::to_string(r.value) + " (tag " + fmt(region_attribute(brep, r)) +
+                            "): volume " + fmt(c.old_volume) + " -> " + fmt(c.new_volume) + ", tolerance " + fmt(c.bound));
+        }
+    }
+    RemeshOutput out = remesh_brep(std::move(brep), o);
+    MeshData d = remesh_out(std::move(out));
+    d.notes.insert(d.notes.begin(), notes.begin(), notes.end());
+    return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(meshbrep, m) {
@@ -450,28 +532,21 @@ PYBIND11_MODULE(meshbrep, m) {
           "its order): 'auto' (the default: 'morton'), 'morton' (sort the triangles along a Morton curve "
           "first, as meshbrep extract --order; triangle_polygon maps back) or 'input' (keep the file's order). log: callable(stage, "
           "message). Raises InvalidInput, IoError.");
-    m.def("remesh", [](py::object mesh, const std::string& tag, double crease, double corner, double quality,
-                       double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
-                       const std::string& order, std::size_t max_tets, py::object log) {
-        Options o = options_from(crease, corner, quality, max_volume, refine_surface, tetgen, log);
-        o.remesh.max_tets = max_tets;
-        o.carry_surface_tags = carry_surface_tags;
-        o.extract.order = triangle_order(order);
-        if (py::isinstance<PyBrep>(mesh)) return remesh_out(remesh_brep(mesh.cast<const PyBrep&>().result.brep, o));
-        Input in = mesh_from(mesh, tag);
-        if (auto* v = std::get_if<VolumeMesh>(&in.mesh)) return remesh_out(remesh_volume(*v, o));
-        ExtractResult e = std::holds_alternative<SurfaceMesh>(in.mesh) ? extract(std::get<SurfaceMesh>(in.mesh), o)
-                                                                       : extract_soup(std::get<PolygonSoup>(in.mesh), o.extract);
-        return remesh_out(remesh_brep(std::move(e.brep), o));
-    }, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
+    m.def("remesh", &remesh_py, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0, py::arg("corner") = 45.0,
        py::arg("quality") = 0.0, py::arg("max_volume") = 0.0, py::arg("refine_surface") = false,
        py::arg("tetgen") = "", py::arg("carry_surface_tags") = true, py::arg("order") = "auto",
-       py::arg("max_tets") = 0, py::arg("log") = py::none(),
+       py::arg("max_tets") = 0, py::arg("log") = py::none(), py::arg("size") = py::none(),
+       py::arg("surface") = "", py::arg("features_from") = py::none(), py::arg("region_max_volume") = py::dict(),
+       py::arg("only_regions") = std::vector<Tag>{}, py::arg("skip_regions") = std::vector<Tag>{},
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
        "tets). order: as for extract (a Brep given keeps its own). quality: 0 (no bound) or >= 1.0. max_tets: "
        "the most tets TetGen may make (0: what fits in half the available memory); TetGen runs with the "
-       "memory that many tets take. Raises InvalidInput (bad input or options, or more tets than max_tets), "
+       "memory that many tets take. The options of meshbrep remesh: size (a length or 'auto': every TF "
+       "remeshed to that edge length first, as --size), surface ('keep', 'remesh' or 'refine', as --surface), "
+       "features_from (a path or a mesh with the same node ids, as --features-from), region_max_volume "
+       "({tag: volume}), only_regions / skip_regions (lists of region tags); notes gets the 'surface:' "
+       "lines. Raises InvalidInput (bad input or options, or more tets than max_tets), "
        "TetgenError (TetGen failed, or needed more memory than max_tets allows), RemeshError (the mesh fails "
        "the verification; its `problems` attribute lists what failed).");
 }
