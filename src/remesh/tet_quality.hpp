@@ -10,9 +10,10 @@
 namespace meshbrep::detail {
 
 // Signed volume (x 6), radius-edge ratio (circumradius / shortest edge) and the extreme dihedral
-// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet).
+// angles of a tet, the latter as sign(cos) cos^2 (monotone in the cosine: no square root per tet),
+// and its longest edge squared (for the rounding bound of its volume).
 struct TetQuality {
-    double det, radius_edge, min_scos, max_scos;
+    double det, radius_edge, min_scos, max_scos, max_e2;
 };
 
 inline TetQuality tet_quality(const Point& a, const Point& b, const Point& c, const Point& d) {
@@ -24,7 +25,8 @@ inline TetQuality tet_quality(const Point& a, const Point& b, const Point& c, co
     Point o{};
     for (int k = 0; k < 3; ++k) o[k] = l1 * x1[k] + l2 * x2[k] + l3 * x3[k];
     const Point bc = sub(c, b), bd = sub(d, b), cd = sub(d, c);
-    const double e2 = std::min({l1, l2, l3, dot(bc, bc), dot(bd, bd), dot(cd, cd)});
+    const double m1 = dot(bc, bc), m2 = dot(bd, bd), m3 = dot(cd, cd);
+    const double e2 = std::min({l1, l2, l3, m1, m2, m3});
     // Face normals opposite a, b, c, d, all outward (or all inward): bc x bd, -x1, -x2, -x3. The
     // dihedral angle at an edge is pi minus the angle between the normals of its two faces.
     const Point n0 = cross(bc, bd);
@@ -40,7 +42,7 @@ inline TetQuality tet_quality(const Point& a, const Point& b, const Point& c, co
             smin = std::min(smin, sc);
             smax = std::max(smax, sc);
         }
-    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax};
+    return {det, std::sqrt(dot(o, o) / (4 * det * det * e2)), smin, smax, std::max({l1, l2, l3, m1, m2, m3})};
 }
 
 }  // namespace meshbrep::detail
