@@ -53,6 +53,8 @@ struct Plc {
 // A tag in only_regions, skip_regions or region_max_volume that no TR has (region_attribute), as a
 // message naming the option, the tag and the tags there are; empty when every tag is a TR's.
 std::string region_tags_problem(const Brep& brep, const PlcOptions& options);
+// The same for one option's list of TAGS: the first that no TR has, named with OPTION.
+std::string region_tag_problem(const Brep& brep, const std::string& option, const std::vector<Tag>& tags);
 
 // Builds the PLC; throws InvalidInput when a tag of the options is no TR's (region_tags_problem),
 // when there is nothing to mesh (no TR, or every TR left out) or when no seed can be found inside a TR. O(#MF) plus the seed search (a few rays per TR, each

@@ -206,29 +206,33 @@ IdVector<RegionId, double> region_volumes_from_surface(const Brep& brep) {
     return vol;
 }
 
-std::string region_tags_problem(const Brep& brep, const PlcOptions& options) {
+std::string region_tag_problem(const Brep& brep, const std::string& option, const std::vector<Tag>& tags) {
     std::vector<Tag> have;
     for (RegionId r : brep.region_ids()) have.push_back(Tag(region_attribute(brep, r)));
     std::sort(have.begin(), have.end());
     have.erase(std::unique(have.begin(), have.end()), have.end());
-    auto unknown = [&](const char* option, Tag tag) {
+    for (Tag tag : tags) {
+        if (std::binary_search(have.begin(), have.end(), tag)) continue;
         std::string list;
         for (std::size_t i = 0; i < have.size() && i < 20; ++i) list += (i ? ", " : "") + std::to_string(have[i]);
         if (have.size() > 20) list += ", ... (" + std::to_string(have.size()) + " in all)";
         const bool untagged = brep.region_tag.empty() ||
                               std::all_of(brep.region_tag.begin(), brep.region_tag.end(), [](Tag t) { return t == kNoTag; });
-        return std::string(option) + ": no region has tag " + std::to_string(tag) + " (the regions' tags: " +
+        return option + ": no region has tag " + std::to_string(tag) + " (the regions' tags: " +
                (have.empty() ? std::string("none") : list) +
                (untagged && !have.empty() ? "; the input has no region tags, so a region's tag is its id + 1" : "") +
                ")";
-    };
-    auto known = [&](Tag t) { return std::binary_search(have.begin(), have.end(), t); };
-    for (Tag t : options.only_regions)
-        if (!known(t)) return unknown("--only-regions", t);
-    for (Tag t : options.skip_regions)
-        if (!known(t)) return unknown("--skip-regions", t);
-    for (const auto& [t, v] : options.region_max_volume)
-        if (!known(t)) return unknown("--region-max-volume", t);
+    }
+    return "";
+}
+
+std::string region_tags_problem(const Brep& brep, const PlcOptions& options) {
+    std::vector<Tag> volume_tags;
+    for (const auto& [t, v] : options.region_max_volume) volume_tags.push_back(t);
+    for (const auto& [option, tags] : {std::pair<const char*, const std::vector<Tag>&>{"--only-regions", options.only_regions},
+                                       {"--skip-regions", options.skip_regions},
+                                       {"--region-max-volume", volume_tags}})
+        if (std::string problem = region_tag_problem(brep, option, tags); !problem.empty()) return problem;
     return "";
 }
 
