@@ -1,8 +1,9 @@
 // Surface remeshing of a BRep ("The remeshing loop" of DESIGN.md): every TF remeshed to an edge
-// length of about H inside its own loops, the BRep kept as the invariant. Each TE is resampled once
-// (uniform in arc length, TVs kept exactly where they are) and shared by every TF it bounds; each TF
-// is remeshed inside its own loops (split, collapse, flip, tangential relaxation with projection
-// back onto the old TF); a vertex never leaves its TF or TE, a triangle never crosses a TE.
+// length of about H (or its own size) inside its own loops, the BRep kept as the invariant. Each TE
+// is resampled once (uniform in arc length, or graded from its ends' sizes; TVs kept exactly where
+// they are) and shared by every TF it bounds; each TF is remeshed inside its own loops (split,
+// collapse, flip, tangential relaxation with projection back onto the old TF); a vertex never
+// leaves its TF or TE, a triangle never crosses a TE.
 #pragma once
 
 #include <string>
@@ -11,11 +12,13 @@
 #include "meshbrep/brep.hpp"
 #include "meshbrep/ids.hpp"
 #include "meshbrep/mesh.hpp"
+#include "meshbrep/surface_sizing.hpp"
 
 namespace meshbrep {
 
 struct SurfaceRemeshOptions {
-    double size = 0;       // target edge length H (> 0)
+    double size = 0;       // target edge length H (> 0) where SIZES is empty
+    SurfaceSizes sizes;    // per TF, TE and TV (surface_sizes); empty: SIZE everywhere
     int iterations = 3;    // isotropic remeshing iterations per TF
     unsigned threads = 1;  // TFs remeshed in parallel (0: every hardware thread); same result for any count
 };
@@ -33,8 +36,8 @@ struct RemeshedSurface {
     std::vector<std::string> notes;
 };
 
-// Throws InvalidInput when OPTIONS.size is not positive, or naming the TF whose boundary cannot be
-// made to match the resampled TEs (e.g. a TF that is not a manifold patch).
+// Throws InvalidInput when OPTIONS.size (without sizes) or a size is not positive, or naming the TF
+// whose boundary cannot be made to match the resampled TEs (e.g. a TF that is not a manifold patch).
 RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& options);
 
 }  // namespace meshbrep

@@ -7,4 +7,5 @@ target_sources(meshbrep PRIVATE
   tetgen_run.hpp
   remesh.cpp
   surface_remesh.cpp
+  surface_sizing.cpp
 )

@@ -13,7 +13,11 @@
 //
 //  1. Each TE is resampled once, globally, before any TF is touched: its polyline (brep.edge_chain
 //     on brep.mesh.points) is cut into n = max(1, round(length / H)) pieces of equal arc length
-//     (a cycle: at least 3, so that it stays a non-degenerate polygon). The TVs at its ends are kept
+//     (a cycle: at least 3, so that it stays a non-degenerate polygon). With sizes, H is the TE's
+//     size in its middle; where a TV's size h_v is smaller, h(s) = h_v + s ln(gradation) near it,
+//     n = round(integral of ds / h(s)) pieces of equal share of that integral (so each piece is
+//     about the gradation times the one before), and no piece is longer than the TE's cap. The
+//     TVs at its ends are kept
 //     bit for bit; every new point lies on the old polyline (a point within 1e-9 of an old MV, in
 //     segment parameter, is that MV exactly). Every new point gets its one global MV id here, so
 //     every TF the TE bounds refers to the same points: the new mesh is conforming across
@@ -25,7 +29,8 @@
 //     (Euler::collapse_edge, after the link condition and a no-fold check of the triangles around
 //     it), so that the TE chain in the patch is the new chain and nothing else. The patch is then
 //     remeshed by isotropic_remeshing to target length H with the TE edges (border edges and any
-//     seam TE inside the TF) constrained and protected and the TE points constrained. A TF without
+//     seam TE inside the TF) constrained and protected and the TE points constrained (H: the TF's
+//     size when there are sizes). A TF without
 //     loops (a closed sphere-like TF) has no constraint: it is remeshed whole.
 //     A patch that is not a manifold (add_face refuses it) or whose TE chain cannot be rebuilt
 //     (collapse refused) cannot have its boundary matched: InvalidInput names the TF. If
@@ -90,11 +95,51 @@ double dist(const Point& a, const Point& b) {
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// Arc-length positions of the inner points of a TE of length L: size H in its middle, growing from
+// H0 and H1 at its ends by at most SLOPE per unit of length, at least MIN_PIECES pieces, none longer
+// than CAP. Equal pieces when the size is H all along.
+std::vector<double> resample_positions(double L, double H, double h0, double h1, double slope, double cap,
+                                       int min_pieces) {
+    h0 = std::min(h0, H);
+    h1 = std::min(h1, H);
+    std::vector<double> out;
+    if ((h0 >= H && h1 >= H) || !(L > 0) || !(slope > 0)) {
+        int n = std::max({1, static_cast<int>(std::lround(L / H)), min_pieces});
+        if (std::isfinite(cap) && L > 0) n = std::max(n, static_cast<int>(std::ceil(L / cap)));
+        for (int k = 1; k < n; ++k) out.push_back(L * k / n);
+        return out;
+    }
+    // F(t), the integral of 1 / h(s) up to t (the pieces up to t), tabulated in steps of h / 32.
+    auto size_at = [&](double t) { return std::min({H, h0 + slope * t, h1 + slope * (L - t)}); };
+    std::vector<double> ts{0.0}, F{0.0};
+    double peak = 0;
+    for (double t = 0; t < L;) {
+        const double h = size_at(t), t2 = std::min(L, t + h / 32), h2 = size_at(t2);
+        F.push_back(F.back() + (t2 - t) * 0.5 * (1 / h + 1 / h2));
+        ts.push_back(t2);
+        peak = std::max({peak, h, h2});
+        t = t2;
+    }
+    // A piece spans F / n of the integral, so it is at most peak * F / n long.
+    const double total = F.back();
+    int n = std::max({1, static_cast<int>(std::lround(total)), min_pieces});
+    if (std::isfinite(cap)) n = std::max(n, static_cast<int>(std::ceil(total * peak / cap)));
+    std::size_t j = 0;
+    for (int k = 1; k < n; ++k) {
+        const double target = total * k / n;
+        while (j + 2 < F.size() && F[j + 1] <= target) ++j;
+        const double span = F[j + 1] - F[j];
+        const double u = span > 0 ? std::clamp((target - F[j]) / span, 0.0, 1.0) : 0.0;
+        out.push_back(ts[j] + u * (ts[j + 1] - ts[j]));
+    }
+    return out;
+}
+
 class PatchRemesher {
 public:
     PatchRemesher(const Brep& brep, const std::vector<std::vector<Sample>>& samples,
-                  const std::vector<Point>& gpoints, const SurfaceRemeshOptions& options)
-        : brep_(brep), samples_(samples), gpoints_(gpoints), options_(options) {}
+                  const std::vector<Point>& gpoints, const SurfaceRemeshOptions& options, const SurfaceSizes& sizes)
+        : brep_(brep), samples_(samples), gpoints_(gpoints), options_(options), sizes_(sizes) {}
 
     PatchResult run(FaceId f) const {
         PatchResult out;
@@ -239,7 +284,7 @@ private:
         Mesh before = mesh;
         bool remeshed = false;
         try {
-            PMP::isotropic_remeshing(mesh.faces(), options_.size, mesh,
+            PMP::isotropic_remeshing(mesh.faces(), sizes_.face_size[f], mesh,
                                      CGAL::parameters::number_of_iterations(options_.iterations)
                                          .edge_is_constrained_map(ecm)
                                          .vertex_is_constrained_map(vcm)
@@ -293,13 +338,25 @@ private:
     const std::vector<std::vector<Sample>>& samples_;
     const std::vector<Point>& gpoints_;
     const SurfaceRemeshOptions& options_;
+    const SurfaceSizes& sizes_;
 };
 
 }  // namespace
 
 RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& options) {
-    const double H = options.size;
-    if (!(H > 0) || !std::isfinite(H)) throw InvalidInput("surface remeshing: the size must be positive");
+    const bool given = !options.sizes.face_size.empty();
+    if (!given && (!(options.size > 0) || !std::isfinite(options.size)))
+        throw InvalidInput("surface remeshing: the size must be positive");
+    const SurfaceSizes sizes = given ? options.sizes : uniform_sizes(brep, options.size);
+    if (sizes.face_size.size() != brep.num_faces() || sizes.edge_size.size() != brep.num_edges() ||
+        sizes.edge_cap.size() != brep.num_edges() || sizes.vertex_size.size() != brep.num_vertices())
+        throw InvalidInput("surface remeshing: the sizes are not those of this BRep");
+    auto bad = [](const auto& v) {
+        return std::any_of(v.begin(), v.end(), [](double h) { return !(h > 0) || !std::isfinite(h); });
+    };
+    if (bad(sizes.face_size) || bad(sizes.edge_size) || bad(sizes.vertex_size) ||
+        std::any_of(sizes.edge_cap.begin(), sizes.edge_cap.end(), [](double c) { return !(c > 0); }))
+        throw InvalidInput("surface remeshing: every size must be positive and finite");
     RemeshedSurface out;
     std::vector<Point> gpoints;
 
@@ -319,8 +376,10 @@ RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& opt
         for (std::size_t i = 0; i < m; ++i)
             s[i + 1] = s[i] + dist(brep.mesh.points[chain[i]], brep.mesh.points[chain[i + 1]]);
         const double L = s[m];
-        int n = std::max(1, static_cast<int>(std::lround(L / H)));
-        if (cycle) n = std::max(n, 3);
+        const auto ends = brep.edge_ends[e];
+        const std::vector<double> at =
+            resample_positions(L, sizes.edge_size[e], sizes.vertex_size[ends[0]], sizes.vertex_size[ends[1]],
+                               std::log(sizes.gradation), sizes.edge_cap[e], cycle ? 3 : 1);
         auto end_gid = [&](MeshVertexId mv) {
             VertexId tv = brep.mesh_vertex_vertex[mv];
             if (tv.valid()) return out.vertex_mesh_vertex[tv].value;
@@ -331,8 +390,7 @@ RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& opt
         std::uint32_t g0 = end_gid(chain.front());
         smp.push_back({g0, 0, 0.0});
         std::size_t i = 0;
-        for (int k = 1; k < n; ++k) {
-            double t = L * k / n;
+        for (double t : at) {
             while (i + 1 < m && s[i + 1] <= t) ++i;
             double len = s[i + 1] - s[i];
             double u = len > 0 ? (t - s[i]) / len : 0.0;
@@ -363,7 +421,7 @@ RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& opt
     // 2. Every TF remeshed inside its loops, on THREADS threads.
     const std::size_t nf = brep.num_faces();
     std::vector<PatchResult> results(nf);
-    PatchRemesher remesher(brep, samples, gpoints, options);
+    PatchRemesher remesher(brep, samples, gpoints, options, sizes);
     unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(nf, 1)));
     std::atomic<std::uint32_t> next{0};
