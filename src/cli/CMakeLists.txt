@@ -8,6 +8,8 @@ add_executable(meshbrep_cli
   features.cpp
   features.hpp
   remesh.cpp
+  sizing.cpp
+  sizing.hpp
   brep_report.cpp
   brep_report.hpp
   memory.cpp

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
 #include "cli/memory.hpp"
+#include "cli/sizing.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
@@ -22,6 +24,7 @@
 #include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/write.hpp"
+#include "util/number_text.hpp"
 #include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
@@ -43,20 +46,6 @@ std::vector<Tag> parse_tags(const std::string& what, const std::string& list) {
         }
     }
     return out;
-}
-
-std::pair<Tag, double> parse_region_volume(const std::string& s) {
-    const auto eq = s.find('=');
-    try {
-        if (eq == std::string::npos) throw std::invalid_argument(s);
-        std::size_t u1 = 0, u2 = 0;
-        const long tag = std::stol(s.substr(0, eq), &u1);
-        const double v = std::stod(s.substr(eq + 1), &u2);
-        if (u1 != eq || u2 != s.size() - eq - 1 || !(v > 0) || !std::isfinite(v)) throw std::invalid_argument(s);
-        return {Tag(tag), v};
-    } catch (const std::exception&) {
-        throw CLI::ValidationError("--region-max-volume", "expected TAG=VOLUME with a finite VOLUME > 0, got '" + s + "'");
-    }
 }
 
 // The outputs, written under temporary names beside their own (so that the rename stays in one
@@ -111,7 +100,8 @@ void add_remesh_command(CLI::App& app) {
                   "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
                   "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
     struct Args {
-        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, size, surface;
+        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
+        SizingArgs sizing;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false;
         double quality = 0, max_volume = 0;
@@ -127,13 +117,11 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--msh-version", args->msh_version, "MSH version of a .msh output: 4.1 (default) or 2.2")
         ->check(CLI::IsMember({"4.1", "2.2"}));
     cmd->add_flag("--refine-surface", args->refine_surface, "the same as --surface refine");
-    cmd->add_option("--size", args->size,
-                    "H or auto: remesh every TF to edge length H before TetGen (auto: the input's median edge "
-                    "length), each TE resampled once and shared by the TFs it bounds, every TV kept; the BRep stays "
-                    "the input's");
+    add_sizing_options(cmd, args->sizing);
     cmd->add_option("--surface", args->surface,
                     "what happens to the boundary and interface triangles: keep (exactly, TetGen -Y; the default "
-                    "without --size), remesh (to --size; the default with it), refine (TetGen may split them)")
+                    "without --size, --region-size or --hausdorff), remesh (to the sizes; the default with them), "
+                    "refine (TetGen may split them)")
         ->check(CLI::IsMember({"keep", "remesh", "refine"}));
     cmd->add_option("--quality", args->quality,
                     "radius-edge ratio bound for the tets (TetGen -q), e.g. 1.5: 0 (none, the default) or at least 1.0, "
@@ -170,21 +158,14 @@ void add_remesh_command(CLI::App& app) {
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.crease_deg));
         if (!(a.extract.corner_deg >= 0 && a.extract.corner_deg <= 180))
             throw CLI::ValidationError("--corner", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.corner_deg));
-        std::string surface = a.surface.empty() ? (a.refine_surface ? "refine" : a.size.empty() ? "keep" : "remesh") : a.surface;
+        const Sizing sizing = parse_sizing(a.sizing);
+        std::string surface = a.surface.empty() ? (a.refine_surface ? "refine" : sizing.remesh ? "remesh" : "keep") : a.surface;
         if (a.refine_surface && surface != "refine")
             throw CLI::ValidationError("--refine-surface", "contradicts --surface " + surface);
-        if (surface == "remesh" && a.size.empty()) throw CLI::ValidationError("--surface remesh", "needs --size H (or auto)");
-        double size = 0;
-        if (!a.size.empty() && a.size != "auto") {
-            std::size_t used = 0;
-            try {
-                size = std::stod(a.size, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != a.size.size() || !(size > 0) || !std::isfinite(size))
-                throw CLI::ValidationError("--size", "must be a length > 0 or auto, got '" + a.size + "'");
-        }
+        if (surface == "remesh" && !sizing.remesh)
+            throw CLI::ValidationError("--surface remesh", "needs --size H (or auto), --region-size or --hausdorff");
+        if (surface != "remesh" && !sizing.only_remesh.empty())
+            throw CLI::ValidationError(sizing.only_remesh, "applies only when the surface is remeshed, not with --surface " + surface);
         RemeshOptions o;
         o.refine_surface = surface == "refine";
         o.quality = a.quality;
@@ -193,7 +174,7 @@ void add_remesh_command(CLI::App& app) {
         o.plc.max_volume = a.max_volume;
         o.plc.only_regions = parse_tags("--only-regions", a.only);
         o.plc.skip_regions = parse_tags("--skip-regions", a.skip);
-        for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_region_volume(s));
+        for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_tag_value("--region-max-volume", "VOLUME", s));
         o.max_tets = a.max_tets;
         if (const std::string problem = remesh_options_problem(o); !problem.empty()) throw CLI::ValidationError(problem);
 
@@ -233,17 +214,28 @@ void add_remesh_command(CLI::App& app) {
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
             const Stopwatch surface_watch;
-            const double h = size > 0 ? size : median_edge_length(b);
+            SurfaceSizingOptions so = sizing.options;
+            so.size = sizing.size > 0 ? sizing.size : median_edge_length(b);
+            if (const std::string problem = surface_sizing_problem(b, so); !problem.empty())
+                throw CLI::ValidationError(a.input + ": " + problem);
+            const SurfaceSizes sizes = surface_sizes(b, so);
+            const auto [hmin, hmax] = std::minmax_element(sizes.face_size.begin(), sizes.face_size.end());
+            if (!so.region_size.empty() || so.hausdorff > 0) std::printf("%s\n", sizes_line(b, so, sizes).c_str());
+            const double h = so.size;
             const std::size_t before = b.mesh.num_triangles();
-            const RemeshedSurface rs = remesh_surface(b, {.size = h, .threads = a.extract.threads});
+            const RemeshedSurface rs = remesh_surface(b, {.size = h, .sizes = sizes, .threads = a.extract.threads});
             Resurfaced re = rebuild_on_surface(rs, b, a.extract);
             for (const auto& n : rs.notes) std::printf("note: surface: %s\n", n.c_str());
             double worst = 0;
             for (double c : re.region_volume_change) worst = std::max(worst, std::abs(c));
             ex.brep = std::move(re.result.brep);
-            std::printf("surface: remeshed to edge length %.6g (%zu -> %zu triangles, same BRep; region volumes within "
+            const std::string lengths =
+                hmin == sizes.face_size.end() || *hmin == *hmax ? "edge length " + fmt(hmin == sizes.face_size.end() ? h : *hmin)
+                                                                : "edge lengths " + fmt(*hmin) + " to " + fmt(*hmax);
+            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep; region volumes within "
                         "%.3g%%) in %.3f s\n",
-                        h, before, b.mesh.num_triangles(), 100 * worst, surface_watch.seconds());
+                        lengths.c_str(), before, b.mesh.num_triangles(), 100 * worst, surface_watch.seconds());
+            if (sizing.volumes && b.num_regions() > 0) std::printf("%s\n", add_region_volumes(b, so, o.plc).c_str());
         }
         // A tag the input does not have is a mistake on the command line (status 2).
         if (b.num_regions() > 0)

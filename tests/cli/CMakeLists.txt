@@ -19,6 +19,9 @@ add_test(NAME remesh_guards COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_guards.py 
 if(MESHBREP_SANITIZE)
   set_tests_properties(remesh_guards PROPERTIES ENVIRONMENT MESHBREP_SANITIZED=1)
 endif()
+# Sizing of the surface remeshing, measured on the written mesh: --region-size per TF, the tets'
+# volume bound, --hausdorff on a cylinder of known radius, bad values.
+add_test(NAME remesh_sizing COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_sizing.py ${CLI} ${DATA} ${OUT}/remesh_sizing)
 add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT}/robust_cli)
 # The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
 add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)
