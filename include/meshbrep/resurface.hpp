@@ -12,6 +12,7 @@
 #include "meshbrep/extract.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "meshbrep/surface_remesh.hpp"
+#include "meshbrep/surface_sizing.hpp"
 
 namespace meshbrep {
 
@@ -29,7 +30,8 @@ struct Resurfaced {
         double old_volume = 0, new_volume = 0, bound = 0;
     };
     std::vector<RegionChange> region_change;
-    double size = 0;                 // the edge length the TFs were remeshed to (resurface)
+    double size = 0;                 // the base edge length the TFs were remeshed to (resurface)
+    SurfaceSizes sizes;              // the size of every TF, TE and TV (resurface)
     std::size_t old_triangles = 0;   // the old surface's triangle count (resurface)
     std::vector<std::string> notes;  // TFs that kept their old triangles, and why (remesh_surface)
 };
@@ -41,6 +43,9 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, c
 // `--size H|auto` (the CLI and the Python module): every TF of BREP remeshed to edge length SIZE
 // (0: auto, the median edge length) by remesh_surface, and the BRep rebuilt on it. Same errors.
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options);
+// The same with sizes per TF and TE (surface_sizes): per region, a Hausdorff bound, a gradation;
+// SIZING.size 0 is auto. Throws InvalidInput on sizing options out of range too.
+Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options);
 
 // remesh's options for the surface, checked as the CLI checks them: SIZE is "" (none), "auto" or a
 // length > 0 (returned; 0 for auto and none); SURFACE "" (the default: keep, or remesh with a size),

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
 #include "cli/memory.hpp"
+#include "cli/sizing.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
@@ -45,20 +47,6 @@ std::vector<Tag> parse_tags(const std::string& what, const std::string& list) {
         }
     }
     return out;
-}
-
-std::pair<Tag, double> parse_region_volume(const std::string& s) {
-    const auto eq = s.find('=');
-    try {
-        if (eq == std::string::npos) throw std::invalid_argument(s);
-        std::size_t u1 = 0, u2 = 0;
-        const long tag = std::stol(s.substr(0, eq), &u1);
-        const double v = std::stod(s.substr(eq + 1), &u2);
-        if (u1 != eq || u2 != s.size() - eq - 1 || !(v > 0) || !std::isfinite(v)) throw std::invalid_argument(s);
-        return {Tag(tag), v};
-    } catch (const std::exception&) {
-        throw CLI::ValidationError("--region-max-volume", "expected TAG=VOLUME with a finite VOLUME > 0, got '" + s + "'");
-    }
 }
 
 // The outputs, written under temporary names beside their own (so that the rename stays in one
@@ -141,7 +129,8 @@ void add_remesh_command(CLI::App& app) {
                   "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
                   "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
     struct Args {
-        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, size, surface;
+        std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
+        SizingArgs sizing;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false;
         double quality = 0, max_volume = 0, min_dihedral = 10;
@@ -157,13 +146,11 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--msh-version", args->msh_version, "MSH version of a .msh output: 4.1 (default) or 2.2")
         ->check(CLI::IsMember({"4.1", "2.2"}));
     cmd->add_flag("--refine-surface", args->refine_surface, "the same as --surface refine");
-    cmd->add_option("--size", args->size,
-                    "H or auto: remesh every TF to edge length H before TetGen (auto: the input's median edge "
-                    "length), each TE resampled once and shared by the TFs it bounds, every TV kept; the BRep stays "
-                    "the input's");
+    add_sizing_options(cmd, args->sizing);
     cmd->add_option("--surface", args->surface,
                     "what happens to the boundary and interface triangles: keep (exactly, TetGen -Y; the default "
-                    "without --size), remesh (to --size; the default with it), refine (TetGen may split them)")
+                    "without --size, --region-size or --hausdorff), remesh (to the sizes; the default with them), "
+                    "refine (TetGen may split them)")
         ->check(CLI::IsMember({"keep", "remesh", "refine"}));
     cmd->add_option("--quality", args->quality,
                     "radius-edge ratio bound for the tets (TetGen -q), e.g. 1.5: 0 (none, the default) or at least 1.0, "
@@ -204,14 +191,14 @@ void add_remesh_command(CLI::App& app) {
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.crease_deg));
         if (!(a.extract.corner_deg >= 0 && a.extract.corner_deg <= 180))
             throw CLI::ValidationError("--corner", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.corner_deg));
-        std::string surface;
-        double size = 0;
-        try {
-            surface = surface_mode(a.surface, a.refine_surface, a.size);
-            size = surface_size(a.size);
-        } catch (const InvalidInput& e) {
-            throw CLI::ValidationError(e.what());
-        }
+        const Sizing sizing = parse_sizing(a.sizing);
+        std::string surface = a.surface.empty() ? (a.refine_surface ? "refine" : sizing.remesh ? "remesh" : "keep") : a.surface;
+        if (a.refine_surface && surface != "refine")
+            throw CLI::ValidationError("--refine-surface", "contradicts --surface " + surface);
+        if (surface == "remesh" && !sizing.remesh)
+            throw CLI::ValidationError("--surface remesh", "needs --size H (or auto), --region-size or --hausdorff");
+        if (surface != "remesh" && !sizing.only_remesh.empty())
+            throw CLI::ValidationError(sizing.only_remesh, "applies only when the surface is remeshed, not with --surface " + surface);
         RemeshOptions o;
         o.refine_surface = surface == "refine";
         o.quality = a.quality;
@@ -221,7 +208,7 @@ void add_remesh_command(CLI::App& app) {
         o.plc.max_volume = a.max_volume;
         o.plc.only_regions = parse_tags("--only-regions", a.only);
         o.plc.skip_regions = parse_tags("--skip-regions", a.skip);
-        for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_region_volume(s));
+        for (const auto& s : a.region_volumes) o.plc.region_max_volume.push_back(parse_tag_value("--region-max-volume", "VOLUME", s));
         o.max_tets = a.max_tets;
         if (const std::string problem = remesh_options_problem(o); !problem.empty()) throw CLI::ValidationError(problem);
 
@@ -261,17 +248,26 @@ void add_remesh_command(CLI::App& app) {
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
             const Stopwatch surface_watch;
+            SurfaceSizingOptions so = sizing.options;
+            so.size = sizing.size > 0 ? sizing.size : median_edge_length(b);
+            if (const std::string problem = surface_sizing_problem(b, so); !problem.empty())
+                throw CLI::ValidationError(a.input + ": " + problem);
             Resurfaced re;
             try {
-                re = resurface(b, size, a.extract);
+                re = resurface(b, so, a.extract);
             } catch (const InvalidInput& e) {
                 throw InvalidInput(a.input + ": " + e.what());
             }
+            if (!so.region_size.empty() || so.hausdorff > 0) std::printf("%s\n", sizes_line(b, so, re.sizes).c_str());
             for (const auto& n : re.notes) std::printf("note: surface: %s\n", n.c_str());
+            const auto [hmin, hmax] = std::minmax_element(re.sizes.face_size.begin(), re.sizes.face_size.end());
+            const std::string lengths =
+                hmin == re.sizes.face_size.end() || *hmin == *hmax ? "edge length " + fmt(hmin == re.sizes.face_size.end() ? so.size : *hmin)
+                                                                   : "edge lengths " + fmt(*hmin) + " to " + fmt(*hmax);
             ex.brep = std::move(re.result.brep);
-            std::printf("surface: remeshed to edge length %.6g (%zu -> %zu triangles, same BRep) in %.3f s; distance "
-                        "to the old surface at most %.3g (TF %u)\n",
-                        re.size, re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
+            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep) in %.3f s; distance to the old "
+                        "surface at most %.3g (TF %u)\n",
+                        lengths.c_str(), re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
                         re.max_distance_face.value);
             for (RegionId r : b.region_ids()) {
                 const Resurfaced::RegionChange& c = re.region_change[r.value];
@@ -280,6 +276,7 @@ void add_remesh_command(CLI::App& app) {
                             c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
                             c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
             }
+            if (sizing.volumes && b.num_regions() > 0) std::printf("%s\n", add_region_volumes(b, so, o.plc).c_str());
         }
         // A tag the input does not have is a mistake on the command line (status 2).
         if (b.num_regions() > 0)

@@ -91,9 +91,17 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const E
 }
 
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options) {
-    const double h = size > 0 ? size : median_edge_length(brep);
-    const RemeshedSurface rs = remesh_surface(brep, {.size = h, .threads = options.threads});
+    return resurface(brep, SurfaceSizingOptions{.size = size}, options);
+}
+
+Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options) {
+    if (!(sizing.size > 0)) sizing.size = median_edge_length(brep);
+    if (const std::string problem = surface_sizing_problem(brep, sizing); !problem.empty()) throw InvalidInput(problem);
+    SurfaceSizes sizes = surface_sizes(brep, sizing);
+    const RemeshedSurface rs = remesh_surface(brep, {.size = sizing.size, .sizes = sizes, .threads = options.threads});
     Resurfaced out = rebuild_on_surface(rs, brep, options);
+    out.sizes = std::move(sizes);
+    const double h = sizing.size;
     out.size = h;
     out.old_triangles = brep.mesh.num_triangles();
     out.notes = rs.notes;

@@ -9,4 +9,5 @@ target_sources(meshbrep PRIVATE
   improve.hpp
   remesh.cpp
   surface_remesh.cpp
+  surface_sizing.cpp
 )
