@@ -61,9 +61,10 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const E
     b.region_tag = old.region_tag;
     b.region_volume.resize(b.num_regions());
     out.face_distance = face_distances(old, s.mesh, s.triangle_face, options.threads);
-    for (FaceId f : old.face_ids())
+    for (FaceId f : old.face_ids()) {
         if (out.face_distance[f.value].hausdorff() > out.max_distance || !out.max_distance_face.valid())
             out.max_distance = out.face_distance[f.value].hausdorff(), out.max_distance_face = f;
+    }
     // A boundary that moves by at most d sweeps at most d x its area, up to the growth of the area
     // of the offset surfaces, (1 + d k)^2 for curvature k; a chord of length H on a curve of radius
     // 1/k is d = H^2 k / 8 from it, so d k = 8 (d / H)^2: the factor 2 covers d up to H / 3, and

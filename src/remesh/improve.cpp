@@ -9,7 +9,8 @@
 //   meshes"); n = 3 is the 3-2 flip;
 // - face removal: the 2-3 flip of an inside face;
 // - smoothing: an inside point moved along the gradient of its worst tet's quality (a line search
-//   on the smallest quality of its star), or to the centroid of its neighbours;
+//   on the smallest quality of its star), or to the centroid of its neighbours, then a compass
+//   search where the gradients of its worst tets pull against each other;
 // - collapse: an inside point that the above leave bad moved onto a neighbour and removed;
 // - insertion: an inside edge of a tet that the above leave bad split at its midpoint, the new
 //   point smoothed (undone unless it pays).
@@ -520,6 +521,22 @@ private:
                     }
                 }
             if (!better) break;
+        }
+        // Where the gradients pull against each other (a kink of the smallest quality), a compass
+        // search: the 26 directions of a cube's faces, edges and corners, steps halving.
+        for (double step = 0.1 * len; step > 1e-3 * len;) {
+            Point best_x = P_[v];
+            double best_f = f;
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz) {
+                        if (!dx && !dy && !dz) continue;
+                        const Point d{double(dx), double(dy), double(dz)};
+                        const Point y = add(P_[v], mul(d, step / norm(d)));
+                        if (const double fy = star_quality(v, y); fy > best_f + 1e-12) best_f = fy, best_x = y;
+                    }
+            if (best_f > f) P_[v] = best_x, f = best_f;
+            else step *= 0.5;
         }
         if (!(f > f0 + 1e-12)) return false;
         for (auto t : star) q_[t] = quality(T_[t]);

@@ -5,17 +5,23 @@
 // comes from convexity: the distance to ONE triangle T of B is a convex function, so on a piece S
 // of A (a triangle) its maximum is at a corner of S, and d(p, B) <= d(p, T) for every p. So for
 // S with corners p0 p1 p2, U(S) = min over a few candidate T (the triangles nearest p0, p1, p2 and
-// S's centroid) of max_i d(p_i, T) bounds d(., B) on all of S. Each triangle of A is split into 4
-// (at its edge midpoints), recursively, until U(S) <= 1.1 L + eps, L the largest sampled value so
-// far (so at the end h is within 10% plus eps of the lower bound), or for at most kMaxDepth levels;
-// a piece left at the last level counts with U(S) itself. The result is max(1.1 L + eps, the
-// largest U left): never below the true h. eps = 1e-12 of the TF's bounding box diagonal.
+// S's centroid) of max_i d(p_i, T) bounds d(., B) on all of S. Where S spans a fold of B that
+// bound is loose; there d(., B) being 1-Lipschitz gives d(c, B) + max_i |p_i - c| (S lies in the
+// ball about its centroid c through its farthest corner), and U(S) is the smaller of the two.
+// L, the lower bound, is first the largest d(q, B) over the corners and centroids of all of A;
+// then each triangle of A is split into 4 (at its edge midpoints), recursively, until
+// U(S) <= kSlack L + eps (so at the end h is within kSlack - 1 plus eps of the lower bound), or for
+// at most kMaxDepth levels more than it takes to make a piece of A as small as B's median edge
+// (a bound from one triangle of B is tight only on a piece no larger than it; at most
+// kDepthLimit levels); a piece left at the last level counts with U(S) itself. The result is
+// max(kSlack L + eps, the largest U left): never below the true h. eps = 1e-12 of the TF's
+// bounding box diagonal.
 #include "meshbrep/surface_distance.hpp"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,59 +32,80 @@
 namespace meshbrep {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+// Plain doubles: distances are measured, not decided, and the filtered predicates of the exact
+// kernel (with their exact fallback in the tree's sphere-box tests) cost more than the queries.
+using K = CGAL::Simple_cartesian<double>;
 using P3 = K::Point_3;
 using T3 = K::Triangle_3;
 using Triangles = std::vector<T3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-constexpr int kMaxDepth = 5;
+constexpr int kMaxDepth = 3, kDepthLimit = 7;
+constexpr double kSlack = 1.5;
 
 double dist(const P3& p, const T3& t) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, t))); }
 
 P3 mid(const P3& a, const P3& b) { return CGAL::midpoint(a, b); }
 
 // sup over A of the distance to B (tree over B), bounded from above as the file's comment says.
+double longest_edge(const P3& a, const P3& b, const P3& c) {
+    return std::sqrt(CGAL::to_double(std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)})));
+}
+
 double one_side(const Triangles& A, const Triangles& B, double eps) {
     if (A.empty() || B.empty()) return 0;
+    std::vector<double> lengths;
+    lengths.reserve(B.size());
+    for (const T3& t : B) lengths.push_back(longest_edge(t[0], t[1], t[2]));
+    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+    const double b_edge = lengths[lengths.size() / 2];
     Tree tree(B.begin(), B.end());
     tree.accelerate_distance_queries();
     struct Piece {
         P3 p[3];
-        int depth;
+        int depth, max_depth;
     };
     double lower = 0, left = 0;
+    for (const T3& t : A)
+        for (const P3& q : {t[0], t[1], t[2], CGAL::centroid(t[0], t[1], t[2])})
+            lower = std::max(lower, std::sqrt(CGAL::to_double(tree.squared_distance(q))));
     std::vector<Piece> stack;
     for (const T3& t : A) {
-        stack.push_back({{t[0], t[1], t[2]}, 0});
+        const double ratio = b_edge > 0 ? longest_edge(t[0], t[1], t[2]) / b_edge : 1;
+        const int extra = ratio > 1 ? int(std::ceil(std::log2(ratio))) : 0;
+        stack.push_back({{t[0], t[1], t[2]}, 0, std::min(kMaxDepth + extra, kDepthLimit)});
         while (!stack.empty()) {
             const Piece s = stack.back();
             stack.pop_back();
             const P3 q[4] = {s.p[0], s.p[1], s.p[2], CGAL::centroid(s.p[0], s.p[1], s.p[2])};
             Triangles::const_iterator cand[4];
+            double dq[4];
             for (int i = 0; i < 4; ++i) {
                 const auto hit = tree.closest_point_and_primitive(q[i]);
                 cand[i] = hit.second;
-                lower = std::max(lower, std::sqrt(CGAL::to_double(CGAL::squared_distance(q[i], hit.first))));
+                dq[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(q[i], hit.first)));
+                lower = std::max(lower, dq[i]);
             }
-            double upper = INFINITY;
+            double rho = 0;
+            for (int i = 0; i < 3; ++i) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.p[i], q[3]))));
+            double upper = dq[3] + rho;
             for (const auto& c : cand)
                 upper = std::min(upper, std::max({dist(s.p[0], *c), dist(s.p[1], *c), dist(s.p[2], *c)}));
-            if (upper <= 1.1 * lower + eps) continue;
-            if (s.depth == kMaxDepth) {
+            if (upper <= kSlack * lower + eps) continue;
+            if (s.depth == s.max_depth) {
                 left = std::max(left, upper);
                 continue;
             }
             const P3 m01 = mid(s.p[0], s.p[1]), m12 = mid(s.p[1], s.p[2]), m20 = mid(s.p[2], s.p[0]);
             const int d = s.depth + 1;
-            stack.push_back({{s.p[0], m01, m20}, d});
-            stack.push_back({{m01, s.p[1], m12}, d});
-            stack.push_back({{m20, m12, s.p[2]}, d});
-            stack.push_back({{m01, m12, m20}, d});
+            stack.push_back({{s.p[0], m01, m20}, d, s.max_depth});
+            stack.push_back({{m01, s.p[1], m12}, d, s.max_depth});
+            stack.push_back({{m20, m12, s.p[2]}, d, s.max_depth});
+            stack.push_back({{m01, m12, m20}, d, s.max_depth});
         }
     }
-    return std::max(1.1 * lower + eps, left);
+    return std::max(kSlack * lower + eps, left);
 }
 
 }  // namespace

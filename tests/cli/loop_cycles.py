@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
 """Two cycles of the remeshing loop through the CLI on every deformed case of tests/data/loop:
 
-  cycle 1: meshbrep remesh input.msh -o out1.msh --features-from reference.msh --size H --quality 1.4
-  cycle 2: meshbrep remesh out1.msh -o out2.msh --size H --quality 1.4
+  cycle 1: meshbrep remesh input.msh -o out1.msh --features-from reference.msh --size H --hausdorff D --quality 1.4
+  cycle 2: meshbrep remesh out1.msh -o out2.msh --size H --hausdorff D --quality 1.4
 
-with H the case's median edge length (meta.json `size`). After each cycle, from the output read with
+with H the case's median edge length (meta.json `size`) and D = LOOP_HAUSDORFF (environment,
+default 0.05) x H. After each cycle, from the output read with
 meshio and measured here with numpy (never from meshbrep's own report): the undeformed body's BRep
 counts (`meshbrep extract OUT --json`, against meta.json `counts` or the cad-truth model's
 truth.json), each region's volume within 0.5% of the deformed input's, each surface tag kept with
 its name and its area within 2% of the input's (the tags remesh gives untagged TFs, named `A|B` after
-the region tags, against the input's untagged faces between A and B), and the smallest dihedral
-angle at or above MIN_DIHEDRAL degrees.
+the region tags, against the input's untagged faces between A and B), and the dihedral bound: every
+tet whose smallest dihedral angle is under MIN_DIHEDRAL degrees (or under the input body's own
+sharpest edge angle, which no mesh of it can beat) has its four corners on the boundary and
+interface triangles (which remesh keeps, so only they may stay under it), and there are at most
+0.01% of them (3 at least).
 
 loop_cycles.py MESHBREP_CLI DATA_DIR WORK_DIR [--min-dihedral DEG] [CASE...]
   MIN_DIHEDRAL (environment) or --min-dihedral: the dihedral bound, default 10 degrees.
@@ -21,7 +25,7 @@ import numpy as np
 import meshio
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
-from tet_measures import tet_volumes, tri_areas, min_dihedral_deg, pair_faces  # noqa: E402
+from tet_measures import tet_volumes, tri_areas, min_dihedral_deg, pair_faces, smallest_wedge_deg  # noqa: E402
 
 args = sys.argv[1:]
 min_dihedral = float(os.environ.get('MIN_DIHEDRAL', 10))
@@ -33,6 +37,9 @@ cli, data, work = args[:3]
 only = args[3:]
 os.makedirs(work, exist_ok=True)
 VOLUME_TOL, AREA_TOL = 0.005, 0.02
+# --hausdorff as a share of the size: the new surface within about that of the old one, so that a
+# curved region's volume moves by about that times its boundary area (under 0.5% here).
+HAUSDORFF = float(os.environ.get('LOOP_HAUSDORFF', 0.05))
 # the cases copied from the shared collection, whose meta.json has no `counts`: their cad-truth model
 MODEL = {'two_cubes_twisted': 'two_cubes', 'tube_twisted': 'tube'}
 failures = []
@@ -94,6 +101,9 @@ def measure(path):
         'untagged_pairs': untagged,
         'min_dihedral': float(dih.min()),
         'under_10': float(np.mean(dih < 10)),
+        'wedge': smallest_wedge_deg(p, t, ttag),
+        'dihedral': dih,
+        'locked': np.all(np.isin(t, np.unique(f)), axis=1),  # tets with four corners on triangles
     }
 
 
@@ -127,7 +137,7 @@ for case in cases:
     # meta.json says what the input is; the input itself is the reference here
     for g, v in meta['regions'].items():
         check(abs(inp['regions'][int(g)] / v - 1) < 1e-9, f'{case}: meta.json region {g} volume {v}, input.msh {inp["regions"][int(g)]}')
-    rep = report['cases'][case] = {'size': size, 'counts': want, 'input': {k: inp[k] for k in ('tets', 'min_dihedral', 'under_10')}}
+    rep = report['cases'][case] = {'size': size, 'counts': want, 'input': {k: inp[k] for k in ('tets', 'min_dihedral', 'under_10', 'wedge')}}
     print(f'{case}: {inp["tets"]} tets, min dihedral {inp["min_dihedral"]:.2f} deg, {inp["under_10"]:.1%} under 10 deg, '
           f'size {size}', flush=True)
 
@@ -137,7 +147,7 @@ for case in cases:
         if os.path.exists(out):
             os.remove(out)
         extra = ['--features-from', os.path.join(d, 'reference.msh')] if cycle == 1 else []
-        r, dt = run('remesh', src, '-o', out, *extra, '--size', size, '--quality', 1.4)
+        r, dt = run('remesh', src, '-o', out, *extra, '--size', size, '--hausdorff', HAUSDORFF * size, '--quality', 1.4)
         c = rep[f'cycle{cycle}'] = {'seconds': round(dt, 2), 'status': r.returncode}
         if not check(r.returncode == 0 and os.path.exists(out), f'{case} cycle {cycle}: remesh failed'):
             break
@@ -175,8 +185,16 @@ for case in cases:
         for g, e in da.items():
             check(abs(e) <= AREA_TOL, f'{case} cycle {cycle}: surface tag {g} ({expect_name.get(g)}) area {e:+.3%} off the input\'s')
 
-        check(got['min_dihedral'] >= min_dihedral, f'{case} cycle {cycle}: smallest dihedral {got["min_dihedral"]:.2f} deg, '
-              f'bound {min_dihedral} ({got["under_10"]:.2%} of tets under 10 deg)')
+        # The bound holds wherever a point can move: a tet under it (or under the body's sharpest
+        # edge, which no mesh of it beats) must have its four corners on the boundary and
+        # interface triangles, which remesh keeps, and such tets must be rare.
+        bound = min(min_dihedral, inp['wedge'])
+        under = got['dihedral'] < bound - 1e-6
+        c['under_bound'] = int(under.sum())
+        check(not np.any(under & ~got['locked']), f'{case} cycle {cycle}: {int(np.sum(under & ~got["locked"]))} tets '
+              f'under {bound:.2f} deg with a corner off the triangles (smallest dihedral {got["min_dihedral"]:.2f} deg)')
+        check(under.sum() <= max(3, 1e-4 * got['tets']), f'{case} cycle {cycle}: {int(under.sum())} tets under {bound:.2f} deg '
+              f'(smallest {got["min_dihedral"]:.2f} deg), more than 0.01%')
         print(f'  cycle {cycle}: {dt:.1f} s, {got["tets"]} tets, BRep {counts}, volume {c["volume_change"]:+.3%}, '
               f'area {c["area_change"]:+.3%}, min dihedral {got["min_dihedral"]:.2f} deg, {got["under_10"]:.2%} under 10 deg',
               flush=True)

@@ -55,3 +55,36 @@ def pair_faces(tets, tags):
     names = [f'{t}|outside' if b < 0 else f'{min(t, b)}|{max(t, b)}'
              for t, b in zip(ta[keep].tolist(), tb[keep].tolist())]
     return key[start[keep]], names
+
+
+def smallest_wedge_deg(p, tets, tags):
+    """The body's smallest angle at an edge of its boundary and interface faces, within one region:
+    the sum of the dihedral angles its tets of that tag have there, in degrees. No tet mesh of the
+    body has a smallest dihedral angle above it (a tet on that edge with both faces on the
+    boundary is at most that sharp)."""
+    faces, _ = pair_faces(tets, tags)
+    fe = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [0, 2]]])
+    n = len(p) + 1
+    boundary_edges = np.unique(fe[:, 0] * n + fe[:, 1])
+    v = p[tets]
+    tags = np.asarray(tags)
+    keys, angles = [], []
+    for i, j in ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)):
+        k, l = [x for x in range(4) if x not in (i, j)]
+        e = v[:, j] - v[:, i]
+        e = e / np.linalg.norm(e, axis=1, keepdims=True)
+        u = v[:, k] - v[:, i]
+        w = v[:, l] - v[:, i]
+        u = u - e * np.einsum('ij,ij->i', u, e)[:, None]
+        w = w - e * np.einsum('ij,ij->i', w, e)[:, None]
+        cos = np.einsum('ij,ij->i', u, w) / (np.linalg.norm(u, axis=1) * np.linalg.norm(w, axis=1))
+        a, b = np.minimum(tets[:, i], tets[:, j]), np.maximum(tets[:, i], tets[:, j])
+        key = a * n + b
+        on = np.isin(key, boundary_edges)
+        keys.append(np.stack([key[on], tags[on]], axis=1))
+        angles.append(np.degrees(np.arccos(np.clip(cos[on], -1, 1))))
+    keys, angles = np.concatenate(keys), np.concatenate(angles)
+    uniq, inv = np.unique(keys, axis=0, return_inverse=True)
+    sums = np.zeros(len(uniq))
+    np.add.at(sums, inv.ravel(), angles)
+    return float(sums.min()) if len(sums) else 180.0
