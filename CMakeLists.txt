@@ -4,6 +4,7 @@ project(meshbrep VERSION 0.1.0 DESCRIPTION "Boundary representation from meshes,
 option(MESHBREP_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(MESHBREP_TESTS "Build the test suite" ON)
 option(MESHBREP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; scripts/fuzz)" OFF)
+option(MESHBREP_BENCH_MESH3 "Build bench/mesh3_compare.cpp (CGAL Mesh_3 beside remesh; scripts/bench-loop --mesh3)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

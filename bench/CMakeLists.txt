@@ -16,3 +16,10 @@ target_link_libraries(meshbrep_bench_first_touch PRIVATE meshbrep_build_flags)
 add_executable(bench_volume_read volume_read.cpp)
 target_include_directories(bench_volume_read PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_volume_read PRIVATE meshbrep meshbrep_build_flags)
+# CGAL Mesh_3 on the surface remesh hands TetGen (scripts/bench-loop --mesh3): off by default, as
+# Mesh_3's templates take a minute or more to compile. -DMESHBREP_BENCH_MESH3=ON.
+if(MESHBREP_BENCH_MESH3)
+  add_executable(meshbrep_bench_mesh3 mesh3_compare.cpp)
+  target_compile_features(meshbrep_bench_mesh3 PRIVATE cxx_std_17)
+  target_link_libraries(meshbrep_bench_mesh3 PRIVATE CGAL::CGAL meshbrep_build_flags)
+endif()

@@ -276,6 +276,29 @@ def doc_page(report, tables_md, run):
     return "\n".join(lines)
 
 
+# Sections of the docs page other scripts write (scripts/bench-loop): kept when the page is rewritten.
+KEPT_SECTIONS = ("## Remeshing loop",)
+
+
+def kept_sections(doc):
+    """The sections KEPT_SECTIONS of the page DOC as it is now (each from its heading to the next
+    "## " heading or the end), to go after the new page; "" when there are none."""
+    try:
+        with open(doc) as f:
+            page = f.read()
+    except OSError:
+        return ""
+    kept = []
+    for heading in KEPT_SECTIONS:
+        start = page.find("\n" + heading + "\n")
+        if start < 0:
+            continue
+        rest = page[start + 1:]
+        nxt = rest.find("\n## ", len(heading))
+        kept.append(rest[:nxt + 1] if nxt >= 0 else rest)
+    return "".join("\n" + k.rstrip("\n") + "\n" for k in kept)
+
+
 def write_report(report, out, doc=None, run=None):
     """Writes REPORT as OUT/bench.json and its tables as OUT/bench.md, prints the tables; with DOC
     also the docs page there (RUN: see doc_page)."""
@@ -288,7 +311,7 @@ def write_report(report, out, doc=None, run=None):
     print(md)
     print(f"bench: JSON {json_path}, Markdown {md_path}")
     if doc:
-        page = doc_page(report, md, dict(run, json=json_path))
+        page = doc_page(report, md, dict(run, json=json_path)).rstrip("\n") + "\n" + kept_sections(doc)
         os.makedirs(os.path.dirname(os.path.abspath(doc)), exist_ok=True)
         with open(doc, "w") as f:
             f.write(page)
