@@ -32,6 +32,7 @@ struct Resurfaced {
     std::vector<RegionChange> region_change;
     double size = 0;                 // the base edge length the TFs were remeshed to (resurface)
     SurfaceSizes sizes;              // the size of every TF, TE and TV (resurface)
+    VolumeKeeping volumes;           // what keep_region_volumes did (resurface; empty when off)
     std::size_t old_triangles = 0;   // the old surface's triangle count (resurface)
     std::vector<std::string> notes;  // TFs that kept their old triangles, and why (remesh_surface)
 };
@@ -45,7 +46,9 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, c
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options);
 // The same with sizes per TF and TE (surface_sizes): per region, a Hausdorff bound, a gradation;
 // SIZING.size 0 is auto. Throws InvalidInput on sizing options out of range too.
-Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options);
+// KEEP_VOLUMES: the regions' volumes restored on the remeshed surface (keep_region_volumes).
+Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options,
+                     bool keep_volumes = true);
 
 // remesh's options for the surface, checked as the CLI checks them: SIZE is "" (none), "auto" or a
 // length > 0 (returned; 0 for auto and none); SURFACE "" (the default: keep, or remesh with a size),

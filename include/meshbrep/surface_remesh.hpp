@@ -41,3 +41,23 @@ struct RemeshedSurface {
 RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& options);
 
 }  // namespace meshbrep
+
+namespace meshbrep {
+
+// What keep_region_volumes did: per TR its volume on the old surface, on the remeshed one before
+// and after; per TF the offset its inside points moved by along their normals (toward the front
+// region of its first triangle).
+struct VolumeKeeping {
+    std::vector<double> old_volume, remeshed_volume, kept_volume;  // per TR
+    std::vector<double> face_offset;                               // per TF
+};
+
+// Gives every region of the remeshed surface its old volume back. The chords of a curved TF cut
+// inside it (a convex region loses volume, a concave one gains), so the points inside the curved
+// TFs move along their normals: per TF one offset, the smallest (in sum of area x offset^2 /
+// flatness) that restores every region's volume, a TF weighted by how far it is from flat
+// (1 - |sum of area x normal| / area: 0 for a plane, which never moves). TVs and TE points stay.
+// Three Newton steps; an offset is at most a tenth of the TF's size (sizes.face_size). O(#MF + R^3).
+VolumeKeeping keep_region_volumes(RemeshedSurface& surface, const Brep& old, const SurfaceSizes& sizes);
+
+}  // namespace meshbrep

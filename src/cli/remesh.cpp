@@ -254,7 +254,7 @@ void add_remesh_command(CLI::App& app) {
                 throw CLI::ValidationError(a.input + ": " + problem);
             Resurfaced re;
             try {
-                re = resurface(b, so, a.extract);
+                re = resurface(b, so, a.extract, sizing.keep_volumes);
             } catch (const InvalidInput& e) {
                 throw InvalidInput(a.input + ": " + e.what());
             }
@@ -269,6 +269,15 @@ void add_remesh_command(CLI::App& app) {
                         "surface at most %.3g (TF %u)\n",
                         lengths.c_str(), re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
                         re.max_distance_face.value);
+            if (!re.volumes.kept_volume.empty()) {
+                double worst = 0, moved = 0;
+                for (std::size_t r = 0; r < re.volumes.old_volume.size(); ++r)
+                    if (re.volumes.old_volume[r] != 0)
+                        worst = std::max(worst, std::abs(re.volumes.remeshed_volume[r] / re.volumes.old_volume[r] - 1));
+                for (double d : re.volumes.face_offset) moved = std::max(moved, std::abs(d));
+                std::printf("surface: volumes kept (--keep-volumes): the chords changed a region's volume by up to %.3g%%; "
+                            "curved TFs moved by at most %.3g along their normals\n", 100 * worst, moved);
+            }
             for (RegionId r : b.region_ids()) {
                 const Resurfaced::RegionChange& c = re.region_change[r.value];
                 std::printf("surface: region %u (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r.value,

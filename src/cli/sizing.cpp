@@ -46,6 +46,12 @@ void add_sizing_options(CLI::App* cmd, SizingArgs& args) {
                         "region bound) is that of the regular tet of its size, H^3 / (6 sqrt 2); --max-volume, and "
                         "--region-max-volume for its tags, replace it")
             ->check(CLI::IsMember({"on", "off"}));
+    args.keep_option =
+        cmd->add_option("--keep-volumes", args.keep_volumes,
+                        "on (default) or off: with the surface remeshed, the points inside each curved TF move "
+                        "along their normals (one offset per TF, planes never) until every region has its old "
+                        "volume back, which the chords of a curved face would otherwise cut")
+            ->check(CLI::IsMember({"on", "off"}));
 }
 
 Sizing parse_sizing(const SizingArgs& a) {
@@ -69,11 +75,13 @@ Sizing parse_sizing(const SizingArgs& a) {
     s.options.hausdorff = hausdorff ? a.hausdorff : 0;
     s.options.gradation = a.gradation;
     s.volumes = a.volume_sizing == "on";
+    s.keep_volumes = a.keep_volumes == "on";
     s.remesh = !a.size.empty() || !a.region_size.empty() || hausdorff;
     if (!a.region_size.empty()) s.only_remesh = "--region-size";
     else if (hausdorff) s.only_remesh = "--hausdorff";
     else if (a.gradation_option && a.gradation_option->count()) s.only_remesh = "--gradation";
     else if (a.volume_option && a.volume_option->count()) s.only_remesh = "--volume-sizing";
+    else if (a.keep_option && a.keep_option->count()) s.only_remesh = "--keep-volumes";
     return s;
 }
 

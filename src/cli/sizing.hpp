@@ -18,10 +18,11 @@ struct SizingArgs {
     std::string size;                      // H, auto or empty
     std::vector<std::string> region_size;  // TAG=H
     double hausdorff = 0, gradation = 2;
-    std::string volume_sizing = "on";
+    std::string volume_sizing = "on", keep_volumes = "on";
     CLI::Option* hausdorff_option = nullptr;
     CLI::Option* gradation_option = nullptr;
     CLI::Option* volume_option = nullptr;
+    CLI::Option* keep_option = nullptr;
 };
 
 void add_sizing_options(CLI::App* cmd, SizingArgs& args);
@@ -36,6 +37,7 @@ struct Sizing {
     double size = 0;            // --size H; 0: auto (the input's median edge length)
     SurfaceSizingOptions options;  // the size is set once the BRep is known
     bool volumes = true;        // --volume-sizing on
+    bool keep_volumes = true;   // --keep-volumes on
 };
 
 // The values checked; a bad one is a CLI::ValidationError naming its option (status 2).

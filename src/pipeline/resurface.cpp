@@ -95,12 +95,15 @@ Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& option
     return resurface(brep, SurfaceSizingOptions{.size = size}, options);
 }
 
-Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options) {
+Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options, bool keep_volumes) {
     if (!(sizing.size > 0)) sizing.size = median_edge_length(brep);
     if (const std::string problem = surface_sizing_problem(brep, sizing); !problem.empty()) throw InvalidInput(problem);
     SurfaceSizes sizes = surface_sizes(brep, sizing);
-    const RemeshedSurface rs = remesh_surface(brep, {.size = sizing.size, .sizes = sizes, .threads = options.threads});
+    RemeshedSurface rs = remesh_surface(brep, {.size = sizing.size, .sizes = sizes, .threads = options.threads});
+    VolumeKeeping kept;
+    if (keep_volumes) kept = keep_region_volumes(rs, brep, sizes);
     Resurfaced out = rebuild_on_surface(rs, brep, options);
+    out.volumes = std::move(kept);
     out.sizes = std::move(sizes);
     const double h = sizing.size;
     out.size = h;

@@ -9,5 +9,6 @@ target_sources(meshbrep PRIVATE
   improve.hpp
   remesh.cpp
   surface_remesh.cpp
+  keep_volumes.cpp
   surface_sizing.cpp
 )

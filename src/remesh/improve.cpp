@@ -272,6 +272,16 @@ private:
             if (!fixed_[v] && smooth(v)) ++moved;
         st.smoothed += moved;
         if (q_[t] >= goal_) return moved;
+        // The edges around the tet's corners: a better ring there changes the stars the corners
+        // are smoothed in (only rings that hold a bad tet).
+        for (auto v : tet) {
+            std::vector<std::uint32_t> others;
+            for (auto s : star_[v])
+                for (auto u : T_[s])
+                    if (u != v && std::find(others.begin(), others.end(), u) == others.end()) others.push_back(u);
+            for (auto u : others)
+                if (remove_edge(v, u, /*only_bad=*/true)) return ++st.edge_removals, 1;
+        }
         for (auto v : tet)
             if (!fixed_[v] && collapse(v)) return ++st.collapsed, 1;
         // Insertion: the tet's inside edges split at their midpoint, longest first; the new point is
@@ -364,7 +374,7 @@ private:
     }
 
     // Edge removal of the inside edge (a, b) with 3 to 7 tets around it.
-    bool remove_edge(std::uint32_t a, std::uint32_t b) {
+    bool remove_edge(std::uint32_t a, std::uint32_t b, bool only_bad = false) {
         if (edges_.count(edge_key(a, b))) return false;
         const auto ring_tets = around(a, b);
         const std::size_t n = ring_tets.size();
@@ -413,6 +423,7 @@ private:
             }
         double old_q = 1;
         for (auto t : ring_tets) old_q = std::min(old_q, q_[t]);
+        if (only_bad && old_q >= goal_) return false;
         if (!(best[0][n - 1] > old_q + 1e-12)) return false;
         std::vector<Tet> fresh;
         std::vector<std::pair<std::size_t, std::size_t>> todo{{0, n - 1}};
