@@ -307,8 +307,15 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
                    double max_volume, bool refine_surface, const std::string& tetgen, bool carry_surface_tags,
                    const std::string& order, std::size_t max_tets, py::object log, py::object size_arg,
                    const std::string& surface_arg, py::object features_from, const std::map<Tag, double>& region_max_volume,
-                   const std::vector<Tag>& only_regions, const std::vector<Tag>& skip_regions) {
-    const std::string size_text = size_arg.is_none() ? "" : py::str(size_arg).cast<std::string>();
+                   const std::vector<Tag>& only_regions, const std::vector<Tag>& skip_regions, double min_dihedral,
+                   const std::map<Tag, double>& region_size, double hausdorff, double gradation, bool volume_sizing,
+                   bool keep_volumes) {
+    std::string size_text = size_arg.is_none() ? "" : py::str(size_arg).cast<std::string>();
+    // As the CLI: a Hausdorff bound or region sizes alone remesh the surface at the auto size.
+    if (size_text.empty() && (hausdorff > 0 || !region_size.empty()) && surface_arg != "keep" && surface_arg != "refine")
+        size_text = "auto";
+    if (!(hausdorff >= 0 && std::isfinite(hausdorff)))
+        throw InvalidInput("--hausdorff: the distance must be positive and finite, got " + fmt(hausdorff));
     const std::string surface = surface_mode(surface_arg, refine_surface, size_text);
     const double size = surface_size(size_text);
     Options o = options_from(crease, corner, quality, max_volume, surface == "refine", tetgen, log);
@@ -316,6 +323,7 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
     o.remesh.plc.only_regions = only_regions;
     o.remesh.plc.skip_regions = skip_regions;
     for (const auto& [t, v] : region_max_volume) o.remesh.plc.region_max_volume.push_back({t, v});
+    o.remesh.min_dihedral = min_dihedral;
     if (const std::string problem = remesh_options_problem(o.remesh); !problem.empty()) throw InvalidInput(problem);
     o.carry_surface_tags = carry_surface_tags;
     o.extract.order = triangle_order(order);
@@ -352,7 +360,13 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
     if (surface == "remesh") {
         Resurfaced re;
         try {
-            re = resurface(brep, size, o.extract);
+            SurfaceSizingOptions so{.size = size, .region_size = {}, .hausdorff = hausdorff, .gradation = gradation};
+            for (const auto& [t, h] : region_size) so.region_size.push_back({t, h});
+            re = resurface(brep, so, o.extract, keep_volumes);
+            if (volume_sizing && re.result.brep.num_regions() > 0) {
+                so.size = re.size;
+                notes.push_back(add_region_volumes(re.result.brep, so, o.remesh.plc));
+            }
         } catch (const InvalidInput& e) {
             throw InvalidInput(input + ": " + e.what());
         }
@@ -538,6 +552,8 @@ PYBIND11_MODULE(meshbrep, m) {
        py::arg("max_tets") = 0, py::arg("log") = py::none(), py::arg("size") = py::none(),
        py::arg("surface") = "", py::arg("features_from") = py::none(), py::arg("region_max_volume") = py::dict(),
        py::arg("only_regions") = std::vector<Tag>{}, py::arg("skip_regions") = std::vector<Tag>{},
+       py::arg("min_dihedral") = 10.0, py::arg("region_size") = std::map<Tag, double>{}, py::arg("hausdorff") = 0.0,
+       py::arg("gradation") = 2.0, py::arg("volume_sizing") = true, py::arg("keep_volumes") = true,
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
        "tets). order: as for extract (a Brep given keeps its own). quality: 0 (no bound) or >= 1.0. max_tets: "
@@ -545,8 +561,10 @@ PYBIND11_MODULE(meshbrep, m) {
        "memory that many tets take. The options of meshbrep remesh: size (a length or 'auto': every TF "
        "remeshed to that edge length first, as --size), surface ('keep', 'remesh' or 'refine', as --surface), "
        "features_from (a path or a mesh with the same node ids, as --features-from), region_max_volume "
-       "({tag: volume}), only_regions / skip_regions (lists of region tags); notes gets the 'surface:' "
-       "lines. Raises InvalidInput (bad input or options, or more tets than max_tets), "
+       "({tag: volume}), only_regions / skip_regions (lists of region tags), min_dihedral (degrees, as "
+       "--min-dihedral; 0: off), region_size ({tag: H}), hausdorff (a distance, 0: none), gradation, "
+       "volume_sizing and keep_volumes (True/False, as --volume-sizing / --keep-volumes on|off); notes gets "
+       "the 'surface:' lines. Raises InvalidInput (bad input or options, or more tets than max_tets), "
        "TetgenError (TetGen failed, or needed more memory than max_tets allows), RemeshError (the mesh fails "
        "the verification; its `problems` attribute lists what failed).");
 }

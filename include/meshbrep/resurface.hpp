@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "meshbrep/extract.hpp"
+#include "meshbrep/plc.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/surface_sizing.hpp"
@@ -56,6 +57,11 @@ Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const Extrac
 // CLI's message ("--size: must be ...", "--surface remesh: needs --size H (or auto)", ...).
 double surface_size(const std::string& size);
 std::string surface_mode(const std::string& surface, bool refine_surface, const std::string& size);
+
+// Adds to PLC each region's maximum tet volume from its size (regular_tet_volume: the volume the
+// surface's size asks for), for the regions whose tag has no region_max_volume, and none at all
+// when PLC has a max_volume (the user's bounds win). Returns the line the report prints.
+std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& options, PlcOptions& plc);
 
 // The median length of the MEs of a BRep's surface (the size of `--size auto`).
 double median_edge_length(const Brep& brep);

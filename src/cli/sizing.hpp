@@ -43,11 +43,6 @@ struct Sizing {
 // The values checked; a bad one is a CLI::ValidationError naming its option (status 2).
 Sizing parse_sizing(const SizingArgs& args);
 
-// Adds to PLC each region's volume bound from its size (regular_tet_volume), for the regions whose
-// tag has no --region-max-volume, and none at all when --max-volume is given (the user's bounds
-// win). Returns the line the report prints.
-std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& options, PlcOptions& plc);
-
 // The report's line on the sizes: their range and what made them smaller than asked.
 std::string sizes_line(const Brep& brep, const SurfaceSizingOptions& options, const SurfaceSizes& sizes);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <string>
 
 #include "meshbrep/errors.hpp"
@@ -89,6 +90,25 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const E
                                fmt(b.region_volume[r]) + ", more than its boundary's distance allows (" + fmt(tol) + ")");
     }
     return out;
+}
+
+std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& options, PlcOptions& plc) {
+    if (plc.max_volume > 0) return "volume: no bound from the sizes (--max-volume given)";
+    const auto size = region_sizes(brep, options);
+    std::map<Tag, double> by_tag;  // one bound per tag (region_sizes is per tag)
+    for (RegionId r : brep.region_ids()) by_tag[Tag(region_attribute(brep, r))] = size[r];
+    std::string line = "volume: maximum tet volume from each region's size, H^3 / (6 sqrt 2):";
+    std::size_t listed = 0;
+    for (const auto& [tag, h] : by_tag) {
+        const bool user = std::any_of(plc.region_max_volume.begin(), plc.region_max_volume.end(),
+                                      [&](const auto& tv) { return tv.first == tag; });
+        if (++listed <= 12)
+            line += (listed > 1 ? ", tag " : " tag ") + std::to_string(tag) + " " +
+                    (user ? "--region-max-volume" : fmt(regular_tet_volume(h)) + " (H " + fmt(h) + ")");
+        if (!user) plc.region_max_volume.push_back({tag, regular_tet_volume(h)});
+    }
+    if (listed > 12) line += ", ... (" + std::to_string(listed) + " tags)";
+    return line;
 }
 
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options) {

@@ -38,14 +38,8 @@ def surface_tags(mesh):
     return {int(t) for (kind, _), tags in zip(mesh.cells, mesh.cell_data["tag"]) if kind == "triangle" for t in tags}
 
 
-# The surface remeshed to the median edge length moves region 107 by 0.6-0.8% (the remeshed TFs
-# are up to a third of the edge length from the old ones, on TF 10): a defect of remesh_surface on
-# this twisted body, not of the binding; the CLI measures the same.
-REMESH_MOVES = pytest.mark.xfail(reason="remesh_surface moves region 107 by 0.6-0.8% here", strict=True)
-
-
-@pytest.mark.parametrize("options", [pytest.param(dict(size="auto"), marks=REMESH_MOVES),
-                                     pytest.param(dict(size=0.12, surface="remesh"), marks=REMESH_MOVES),
+@pytest.mark.parametrize("options", [dict(size="auto"),
+                                     dict(size=0.12, surface="remesh", hausdorff=0.006, min_dihedral=8),
                                      dict(surface="refine", quality=1.5)])
 def test_two_cubes_twisted_keep_volumes_and_tags(options):
     inp = meshbrep.read(INPUT)
@@ -75,5 +69,11 @@ def test_region_options_and_errors():
         meshbrep.remesh(INPUT, surface="keep", refine_surface=True)
     with pytest.raises(ValueError, match=r"--only-regions: no region has tag 5"):
         meshbrep.remesh(INPUT, only_regions=[5])
+    with pytest.raises(ValueError, match=r"--min-dihedral: the bound must be an angle from 0"):
+        meshbrep.remesh(INPUT, min_dihedral=70)
+    with pytest.raises(ValueError, match=r"--hausdorff: the distance must be positive"):
+        meshbrep.remesh(INPUT, features_from=REFERENCE, hausdorff=-1.0)
+    with pytest.raises(ValueError, match=r"--region-size"):
+        meshbrep.remesh(INPUT, features_from=REFERENCE, region_size={5: 0.1})
     with pytest.raises(ValueError, match=r"--features-from needs the same node ids"):
         meshbrep.remesh(INPUT, features_from=os.path.join(DATA, "volume", "t5.msh"))

@@ -7,3 +7,4 @@ meshbrep_add_test(test_surface_remesh test_surface_remesh.cpp ${MESHBREP_TEST_SU
 meshbrep_add_test(test_remesh_guards test_remesh_guards.cpp)
 meshbrep_add_test(test_improve test_improve.cpp)
 meshbrep_add_test(test_surface_sizing test_surface_sizing.cpp ${MESHBREP_TEST_SUPPORT})
+meshbrep_add_test(test_keep_volumes test_keep_volumes.cpp ${MESHBREP_TEST_SUPPORT})
