@@ -61,9 +61,15 @@ add_test(NAME cli_order_morton_duplicates COMMAND ${MESHBREP_PYTHON} ${HERE}/ord
 add_test(NAME features_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/features_cli.py ${CLI} ${DATA} ${OUT}/features_cli)
 # Two cycles of the remeshing loop on every deformed case of tests/data/loop, measured with meshio:
 # the undeformed BRep, volumes, surface tags and areas, and the smallest dihedral angle (MIN_DIHEDRAL,
-# default 10 degrees; set it in the environment of ctest to try another bound).
-add_test(NAME loop_cycles COMMAND ${MESHBREP_PYTHON} ${HERE}/loop_cycles.py ${CLI} ${DATA} ${OUT}/loop_cycles)
-set_tests_properties(loop_cycles PROPERTIES TIMEOUT 300)
+# default 10 degrees; set it in the environment of ctest to try another bound). Under the
+# sanitizers (several times slower) on two cases: one curved with two materials, one flat.
+if(MESHBREP_SANITIZE)
+  set(loop_cases bar_twisted_bent two_cubes_sheared_bent)
+else()
+  set(loop_cases)
+endif()
+add_test(NAME loop_cycles COMMAND ${MESHBREP_PYTHON} ${HERE}/loop_cycles.py ${CLI} ${DATA} ${OUT}/loop_cycles ${loop_cases})
+set_tests_properties(loop_cycles PROPERTIES TIMEOUT 600)
 
 # Any thread count writes the same JSON, MSH and VTU bytes, on inputs the threaded stages split.
 add_test(NAME test_threads_identical_surface COMMAND ${MESHBREP_PYTHON} ${HERE}/threads_identical.py
