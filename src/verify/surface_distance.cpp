@@ -24,6 +24,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 
@@ -62,46 +63,58 @@ double one_side(const Triangles& A, const Triangles& B, double eps) {
     const double b_edge = lengths[lengths.size() / 2];
     Tree tree(B.begin(), B.end());
     tree.accelerate_distance_queries();
+    // A point with its distance to B and the triangle of B nearest it; a piece's corners are
+    // measured once and handed to the pieces it splits into.
+    struct Corner {
+        P3 p;
+        double d;
+        Triangles::const_iterator near;
+    };
+    auto measure = [&](const P3& p) {
+        const auto hit = tree.closest_point_and_primitive(p);
+        return Corner{p, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, hit.first))), hit.second};
+    };
     struct Piece {
-        P3 p[3];
+        Corner k[3];
         int depth, max_depth;
     };
     double lower = 0, left = 0;
-    for (const T3& t : A)
-        for (const P3& q : {t[0], t[1], t[2], CGAL::centroid(t[0], t[1], t[2])})
-            lower = std::max(lower, std::sqrt(CGAL::to_double(tree.squared_distance(q))));
-    std::vector<Piece> stack;
+    std::vector<std::array<Corner, 4>> top;  // corners and centroid of each triangle of A
+    top.reserve(A.size());
     for (const T3& t : A) {
+        top.push_back({measure(t[0]), measure(t[1]), measure(t[2]), measure(CGAL::centroid(t[0], t[1], t[2]))});
+        for (const Corner& c : top.back()) lower = std::max(lower, c.d);
+    }
+    std::vector<Piece> stack;
+    for (std::size_t i = 0; i < A.size(); ++i) {
+        const T3& t = A[i];
         const double ratio = b_edge > 0 ? longest_edge(t[0], t[1], t[2]) / b_edge : 1;
         const int extra = ratio > 1 ? int(std::ceil(std::log2(ratio))) : 0;
-        stack.push_back({{t[0], t[1], t[2]}, 0, std::min(kMaxDepth + extra, kDepthLimit)});
+        stack.push_back({{top[i][0], top[i][1], top[i][2]}, 0, std::min(kMaxDepth + extra, kDepthLimit)});
+        bool first = true;
         while (!stack.empty()) {
             const Piece s = stack.back();
             stack.pop_back();
-            const P3 q[4] = {s.p[0], s.p[1], s.p[2], CGAL::centroid(s.p[0], s.p[1], s.p[2])};
-            Triangles::const_iterator cand[4];
-            double dq[4];
-            for (int i = 0; i < 4; ++i) {
-                const auto hit = tree.closest_point_and_primitive(q[i]);
-                cand[i] = hit.second;
-                dq[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(q[i], hit.first)));
-                lower = std::max(lower, dq[i]);
-            }
+            const Corner c = first ? top[i][3] : measure(CGAL::centroid(s.k[0].p, s.k[1].p, s.k[2].p));
+            first = false;
+            lower = std::max(lower, c.d);
             double rho = 0;
-            for (int i = 0; i < 3; ++i) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.p[i], q[3]))));
-            double upper = dq[3] + rho;
-            for (const auto& c : cand)
-                upper = std::min(upper, std::max({dist(s.p[0], *c), dist(s.p[1], *c), dist(s.p[2], *c)}));
+            for (int j = 0; j < 3; ++j) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.k[j].p, c.p))));
+            double upper = c.d + rho;
+            for (const auto& near : {s.k[0].near, s.k[1].near, s.k[2].near, c.near})
+                upper = std::min(upper, std::max({dist(s.k[0].p, *near), dist(s.k[1].p, *near), dist(s.k[2].p, *near)}));
             if (upper <= kSlack * lower + eps) continue;
             if (s.depth == s.max_depth) {
                 left = std::max(left, upper);
                 continue;
             }
-            const P3 m01 = mid(s.p[0], s.p[1]), m12 = mid(s.p[1], s.p[2]), m20 = mid(s.p[2], s.p[0]);
+            const Corner m01 = measure(mid(s.k[0].p, s.k[1].p)), m12 = measure(mid(s.k[1].p, s.k[2].p)),
+                         m20 = measure(mid(s.k[2].p, s.k[0].p));
+            lower = std::max({lower, m01.d, m12.d, m20.d});
             const int d = s.depth + 1;
-            stack.push_back({{s.p[0], m01, m20}, d, s.max_depth});
-            stack.push_back({{m01, s.p[1], m12}, d, s.max_depth});
-            stack.push_back({{m20, m12, s.p[2]}, d, s.max_depth});
+            stack.push_back({{s.k[0], m01, m20}, d, s.max_depth});
+            stack.push_back({{m01, s.k[1], m12}, d, s.max_depth});
+            stack.push_back({{m20, m12, s.k[2]}, d, s.max_depth});
             stack.push_back({{m01, m12, m20}, d, s.max_depth});
         }
     }
