@@ -106,6 +106,12 @@ struct NodeFeatures {
     bool empty() const { return triangles.empty(); }
 };
 
+// A field the file carried: per node (NodeData / VTU PointData) or per cell (ElementData / CellData).
+struct MeshField {
+    int components = 1;           // values per node or cell
+    std::vector<double> values;   // components x (num nodes or num cells), in the mesh's node / cell order; NaN where the file gave none
+};
+
 // A volume mesh: nodes, cells with one region tag each, and optional tagged surface elements
 // (triangles and quads, corner nodes only) such as Gmsh physical surfaces or MFEM boundary elements.
 struct VolumeMesh {
@@ -118,6 +124,8 @@ struct VolumeMesh {
     std::map<Tag, std::string> region_names;   // e.g. $PhysicalNames of dimension 3
     std::map<Tag, std::string> surface_names;  // dimension 2
     NodeFeatures features;                     // empty unless the file or a reference gave them
+    std::map<std::string, MeshField> node_fields;  // by name
+    std::map<std::string, MeshField> cell_fields;
 
     std::size_t num_cells() const { return cell_type.size(); }
     std::size_t num_facets() const { return facet_tag.size(); }
