@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/cell_kinds.hpp"
+#include "io/read/element_ids.hpp"
 #include "io/read/parallel_lines.hpp"
 #include "io/read/readers.hpp"
 #include "io/read/scanner.hpp"
@@ -82,6 +83,8 @@ public:
             else if (name == "Entities" && v4_) read_entities();
             else if (name == "Nodes") read_nodes();
             else if (name == "Elements") read_elements();
+            else if (name == "NodeData") read_data(false);
+            else if (name == "ElementData") read_data(true);
             else if (name.starts_with("End")) sc_.fail("unexpected '" + Scanner::clip(tok) + "' without its section");
             else skip_section(name);
         }
@@ -92,6 +95,7 @@ public:
             notes_.push_back(std::to_string(curve_nodes_.size()) + " line elements on curve entities, read as feature curves");
         if (!point_nodes_.empty())
             notes_.push_back(std::to_string(point_nodes_.size()) + " point elements on point entities, read as feature vertices");
+        field_notes();
         NodeFeatures features = entity_features();
         MeshInput in = b_.finish(format, std::move(notes_));
         if (auto* vm = std::get_if<VolumeMesh>(&in.mesh)) vm->features = std::move(features);
@@ -388,12 +392,14 @@ private:
         return x;
     }
     // MSH 4.1 element "id node..." of kind K: its corners' points into NODES (every node must exist).
-    void element4(Scanner& sc, const ElementKind& k, std::uint32_t* nodes) const {
+    // Returns the element's tag.
+    std::int64_t element4(Scanner& sc, const ElementKind& k, std::uint32_t* nodes) const {
         const auto id = sc.integer("an element tag");
         for (int j = 0; j < k.nodes; ++j) {
             const auto ix = node_ascii(sc, sc.integer("a node tag"), id);
             if (j < k.corners) nodes[j] = ix;
         }
+        return id;
     }
 
     // ---- ASCII tables on threads (io/parallel_lines.hpp): the same records and errors as the
@@ -447,11 +453,13 @@ private:
         const std::size_t i0 = items.size();
         const auto corners = static_cast<std::size_t>(k.corners);
         items.resize(i0 + static_cast<std::size_t>(n) * corners);
-        const bool done = parse_lines(sc_, n, threads_, [&](unsigned, Scanner& piece, std::uint64_t first, std::uint64_t count) {
+        const auto c0 = static_cast<std::uint32_t>(m.num_cells());
+        std::vector<ElementIds> local_ids(line_pieces(n, threads_));
+        const bool done = parse_lines(sc_, n, threads_, [&](unsigned k_piece, Scanner& piece, std::uint64_t first, std::uint64_t count) {
             MeshVertexId* out = items.data() + i0 + first * corners;
             std::uint32_t nodes[125];
             for (std::uint64_t e = 0; e < count; ++e, out += corners) {
-                element4(piece, k, nodes);
+                local_ids[k_piece].add(element4(piece, k, nodes), static_cast<std::uint32_t>(first + e));
                 for (std::size_t j = 0; j < corners; ++j) out[j] = MeshVertexId(nodes[j]);
             }
         });
@@ -459,6 +467,7 @@ private:
             items.resize(i0);
             return false;
         }
+        for (const ElementIds& ids : local_ids) element_ids_.append(ids, c0);
         auto& offsets = m.cell_nodes.offsets();
         for (std::uint64_t e = 1; e <= n; ++e) offsets.push_back(static_cast<std::uint32_t>(i0 + e * corners));
         m.cell_type.raw().insert(m.cell_type.raw().end(), static_cast<std::size_t>(n), k.cell);
@@ -494,7 +503,7 @@ private:
     }
 
     // One ASCII MSH 2.2 element line "id type ntags tag... node..." from SC into B.
-    void element2(Scanner& sc, VolumeBuilder& b) const {
+    void element2(Scanner& sc, VolumeBuilder& b, ElementIds& ids) const {
         std::uint32_t nodes[125];
         auto id = sc.integer("an element number");
         auto type = sc.integer("an element type");
@@ -505,6 +514,7 @@ private:
             if (k < 2) tags[k] = t;
         }
         ElementKind k = msh_kind(type);
+        ids.add(id, k.cls == ElementClass::cell ? static_cast<std::uint32_t>(b.mesh.num_cells()) : ElementIds::kNotCell);
         if (k.nodes == 0) {
             sc.rest_of_line();
             b.skipped[type_name(type)]++;
@@ -527,12 +537,16 @@ private:
         const unsigned pieces = line_pieces(n, threads_);
         if (pieces < 2) return false;
         std::vector<VolumeBuilder> local(pieces);
+        std::vector<ElementIds> local_ids(pieces);
         const bool done = parse_lines(sc_, n, threads_, [&](unsigned k, Scanner& piece, std::uint64_t, std::uint64_t count) {
             local[k].reserve_cells(count);
-            for (std::uint64_t e = 0; e < count; ++e) element2(piece, local[k]);
+            for (std::uint64_t e = 0; e < count; ++e) element2(piece, local[k], local_ids[k]);
         });
         if (!done) return false;
-        for (VolumeBuilder& piece : local) b_.append(std::move(piece));
+        for (unsigned k = 0; k < pieces; ++k) {
+            element_ids_.append(local_ids[k], static_cast<std::uint32_t>(b_.mesh.num_cells()));
+            b_.append(std::move(local[k]));
+        }
         return true;
     }
 
@@ -543,7 +557,7 @@ private:
             checked_count(n, 8, "number of elements", false);
             if (elements2_in_parallel(n)) return;
             b_.reserve_cells(n);
-            for (std::uint64_t i = 0; i < n; ++i) element2(sc_, b_);
+            for (std::uint64_t i = 0; i < n; ++i) element2(sc_, b_, element_ids_);
             return;
         }
         begin_binary();
@@ -578,6 +592,7 @@ private:
                     if (j < k.corners) nodes[j] = ix;
                 }
                 Tag tag = ntags == 0 ? kNoTag : (rec[1] != 0 || ntags < 2) ? rec[1] : rec[2];
+                element_ids_.add(rec[0], k.cls == ElementClass::cell ? static_cast<std::uint32_t>(b_.mesh.num_cells()) : ElementIds::kNotCell);
                 b_.add(k, nodes, tag);
             }
             done += static_cast<std::uint64_t>(count);
@@ -695,6 +710,8 @@ private:
                             bin_fail("element " + std::to_string(id) + " references undefined node " + std::to_string(ref));
                         if (j < k.corners) nodes[j] = ix;
                     }
+                    element_ids_.add(id, k.cls == ElementClass::cell && !feature_elements
+                                             ? static_cast<std::uint32_t>(b_.mesh.num_cells()) : ElementIds::kNotCell);
                     if (feature_elements) feature_element(static_cast<int>(dim), entity, nodes);
                     else b_.add(k, nodes, tag);
                 }
@@ -703,6 +720,7 @@ private:
                 checked_count(n, 2, "number of elements in block", false);
                 for (std::uint64_t e = 0; e < n; ++e) {
                     if (sc_.at_end()) sc_.fail("unexpected end of file in an element block");
+                    element_ids_.add(sc_.integer("an element tag"), ElementIds::kNotCell);
                     sc_.rest_of_line();
                 }
                 b_.skipped[type_name(type)] += n;
@@ -715,7 +733,9 @@ private:
                     continue;
                 }
                 for (std::uint64_t e = 0; e < n; ++e) {
-                    element4(sc_, k, nodes);
+                    const auto id = element4(sc_, k, nodes);
+                    element_ids_.add(id, k.cls == ElementClass::cell && !feature_elements
+                                             ? static_cast<std::uint32_t>(b_.mesh.num_cells()) : ElementIds::kNotCell);
                     if (feature_elements) feature_element(static_cast<int>(dim), entity, nodes);
                     else b_.add(k, nodes, tag);
                 }
@@ -730,6 +750,105 @@ private:
         if (binary_) end_binary();
         if (total != nelem)
             throw IoError(file_, sc_.line(), "$Elements header says " + std::to_string(nelem) + " elements, blocks hold " + std::to_string(total));
+    }
+
+    // ---- $NodeData, $ElementData ---------------------------------------------------------------
+    // String tags (the first is the name), real tags (the first is the time), integer tags (time
+    // step, components, entries, [partition]), then per entry a node or element tag and its
+    // components (binary: an int and doubles). Of several sections of one name the one of the
+    // latest time step is kept (the later on a tie); values go to the cell of each element, and
+    // those on elements that are not volume cells are dropped (counted for a note).
+    void read_data(bool on_elements) {
+        const std::string section = on_elements ? "ElementData" : "NodeData";
+        if (!have_nodes_) sc_.fail("$" + section + " before $Nodes");
+        if (on_elements && !have_elements_) sc_.fail("$ElementData before $Elements");
+        if (on_elements && !element_ids_.finalized()) element_ids_.finalize();
+        auto nstrings = sc_.integer_in(0, 1000, "number of string tags");
+        std::string name;
+        for (std::int64_t i = 0; i < nstrings; ++i) {
+            sc_.skip_space();
+            if (sc_.at_end()) sc_.fail("unexpected end of file in the string tags of $" + section);
+            std::string s(sc_.rest_of_line());
+            while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.pop_back();
+            if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+            if (i == 0) name = std::move(s);
+        }
+        if (nstrings == 0 || name.empty()) sc_.fail("$" + section + " without a name (its first string tag)");
+        auto nreals = sc_.integer_in(0, 1000, "number of real tags");
+        for (std::int64_t i = 0; i < nreals; ++i) sc_.real("a real tag");
+        auto nints = sc_.integer_in(3, 1000, "number of integer tags");
+        const auto step = sc_.integer("the time step");
+        const auto components = static_cast<int>(sc_.integer_in(1, 9, "number of components"));
+        const auto entries = static_cast<std::uint64_t>(sc_.integer_in(0, kMaxTableSize, "number of entries"));
+        for (std::int64_t i = 3; i < nints; ++i) sc_.integer("an integer tag");
+        const std::uint64_t line = sc_.line();
+        auto fail = [&](const std::string& what) -> void {
+            throw IoError(file_, binary_ ? section_line_ : sc_.line(), "$" + section + " '" + Scanner::clip(name) + "': " + what);
+        };
+
+        FieldSections& seen = field_sections_[on_elements][name];
+        if (seen.sections && seen.components != components)
+            throw IoError(file_, line, "$" + section + " '" + Scanner::clip(name) + "': " + std::to_string(components) +
+                                           " components, an earlier section of this name has " + std::to_string(seen.components));
+        const bool keep = seen.sections == 0 || step >= seen.step;
+        ++seen.sections;
+        seen.components = components;
+        std::uint64_t not_cells = 0;
+        MeshField* field = nullptr;
+        if (keep) {
+            seen.step = step;
+            auto& fields = on_elements ? b_.mesh.cell_fields : b_.mesh.node_fields;
+            field = &fields[name];
+            field->components = components;
+            const std::size_t targets = on_elements ? b_.mesh.num_cells() : b_.mesh.points.size();
+            field->values.assign(targets * static_cast<std::size_t>(components), std::numeric_limits<double>::quiet_NaN());
+        }
+        // The slot of the entry of file tag TAG: a value index, kNotCell (dropped) or a failure.
+        auto slot = [&](std::int64_t tag) -> std::uint32_t {
+            const std::uint32_t ix = on_elements ? element_ids_.find(tag) : nodes_.find(tag);
+            if (ix == kNone) fail((on_elements ? "element " : "node ") + std::to_string(tag) + " is not in $" +
+                                  (on_elements ? "Elements" : "Nodes"));
+            if (ix == ElementIds::kNotCell) ++not_cells;
+            return ix;
+        };
+        auto store = [&](std::uint32_t ix, int c, double v) {
+            if (!std::isfinite(v)) fail("non-finite value");
+            if (field && ix != ElementIds::kNotCell) field->values[static_cast<std::size_t>(ix) * components + c] = v;
+        };
+        const auto per = static_cast<std::uint64_t>(components);
+        if (binary_) {
+            begin_binary();
+            checked_count(entries, 4 + 8 * per, "number of entries", true);
+            need(entries * (4 + 8 * per), section.c_str());
+            for (std::uint64_t e = 0; e < entries; ++e) {
+                const std::uint32_t ix = slot(i32());
+                for (int c = 0; c < components; ++c) store(ix, c, f64());
+            }
+            end_binary();
+        } else {
+            checked_count(entries, 2 * (1 + per), "number of entries", false);
+            for (std::uint64_t e = 0; e < entries; ++e) {
+                const std::uint32_t ix = slot(sc_.integer(on_elements ? "an element tag" : "a node tag"));
+                for (int c = 0; c < components; ++c) store(ix, c, sc_.real("a value"));
+            }
+        }
+        if (keep) seen.not_cells = not_cells;
+        expect_end(section);
+    }
+
+    // Notes on the fields: names with several sections, values on elements that are not cells.
+    void field_notes() {
+        for (int on_elements = 0; on_elements < 2; ++on_elements) {
+            const char* section = on_elements ? "$ElementData" : "$NodeData";
+            for (const auto& [name, seen] : field_sections_[on_elements]) {
+                if (seen.sections > 1)
+                    notes_.push_back(std::string(section) + " '" + name + "': " + std::to_string(seen.sections) +
+                                     " sections, the one of the last time step (" + std::to_string(seen.step) + ") kept");
+                if (seen.not_cells)
+                    notes_.push_back(std::string(section) + " '" + name + "': " + std::to_string(seen.not_cells) +
+                                     " values on elements that are not volume cells dropped");
+            }
+        }
     }
 
     std::string file_;
@@ -749,6 +868,16 @@ private:
     std::vector<std::array<MeshVertexId, 2>> curve_nodes_;
     std::vector<MeshVertexId> point_nodes_;
     NodeMap nodes_;
+    ElementIds element_ids_;  // element tag -> cell, for $ElementData
+    // Per $NodeData (0) / $ElementData (1) name: the sections read, the kept one's time step and
+    // components, the values dropped on elements that are not cells.
+    struct FieldSections {
+        std::uint64_t sections = 0;
+        std::int64_t step = 0;  // of the section kept
+        int components = 0;
+        std::uint64_t not_cells = 0;
+    };
+    std::map<std::string, FieldSections> field_sections_[2];
     VolumeBuilder b_;
     std::vector<std::string> notes_;
 };
