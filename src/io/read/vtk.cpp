@@ -9,6 +9,7 @@
 #include "io/read/readers.hpp"
 #include "io/read/scanner.hpp"
 #include "io/read/vtk_cells.hpp"
+#include "io/read/vtk_fields.hpp"
 
 namespace meshbrep::io {
 
@@ -62,7 +63,7 @@ public:
             sc_.fail("VTK dataset '" + Scanner::clip(kind) + "' is not supported (only UNSTRUCTURED_GRID)");
 
         std::vector<std::int64_t> conn, offsets, types;
-        std::vector<VtkArray> arrays;
+        std::vector<VtkArray> arrays, point_arrays;  // CELL_DATA, POINT_DATA
         std::uint64_t cells_line = 0;
         int data_mode = 0;  // 0: none yet, 1: CELL_DATA, 2: POINT_DATA
         std::uint64_t data_count = 0;
@@ -105,8 +106,8 @@ public:
             } else if (kw == "SCALARS" || kw == "FIELD" || kw == "VECTORS" || kw == "NORMALS" || kw == "TENSORS" ||
                        kw == "TEXTURE_COORDINATES" || kw == "COLOR_SCALARS" || kw == "LOOKUP_TABLE" ||
                        kw == "GLOBAL_IDS" || kw == "PEDIGREE_IDS") {
-                if (data_mode == 0 && kw == "FIELD") read_attribute(kw, kw_line, 2, 0, arrays);  // dataset field data
-                else read_attribute(kw, kw_line, data_mode, data_count, arrays);
+                if (data_mode == 0 && kw == "FIELD") read_attribute(kw, kw_line, 2, 0, nullptr);  // dataset field data
+                else read_attribute(kw, kw_line, data_mode, data_count, data_mode == 1 ? &arrays : &point_arrays);
             } else if (kw == "METADATA") {
                 skip_metadata();
             } else {
@@ -117,6 +118,7 @@ public:
         if (!have_cells) sc_.fail("no CELLS section");
         if (!have_types) sc_.fail("no CELL_TYPES section");
         add_vtk_cells(b_, file_, conn, offsets, types, arrays, opt_.region_array, cells_line, notes_);
+        add_vtk_fields(b_.mesh, file_, point_arrays, arrays, types, notes_);
         return b_.finish(binary_ ? "vtk-legacy-binary" : "vtk-legacy-ascii", std::move(notes_));
     }
 
@@ -211,7 +213,9 @@ private:
             sc_.fail("CELLS: OFFSETS must start at 0 and end at the CONNECTIVITY size");
     }
 
-    void read_attribute(std::string_view kw, std::uint64_t line, int mode, std::uint64_t n, std::vector<VtkArray>& arrays) {
+    // Reads one attribute; SCALARS, VECTORS, NORMALS, TENSORS and FIELD arrays of N tuples go to
+    // OUT (when not null), the others are read past.
+    void read_attribute(std::string_view kw, std::uint64_t line, int mode, std::uint64_t n, std::vector<VtkArray>* out) {
         if (mode == 0) sc_.fail(std::string(kw) + " before CELL_DATA or POINT_DATA");
         std::vector<double> v;
         if (kw == "FIELD") {
@@ -227,7 +231,7 @@ private:
                 a.integer = t.integer;
                 if (a.components > 0 && tuples > kMaxTableSize / a.components) sc_.fail("field array too large");
                 values(t, a.components * tuples, a.values, nullptr);
-                if (mode == 1 && tuples == n) arrays.push_back(std::move(a));
+                if (out && tuples == n) out->push_back(std::move(a));
             }
             return;
         }
@@ -242,7 +246,7 @@ private:
             if (lt != "LOOKUP_TABLE") sc_.fail("expected LOOKUP_TABLE after SCALARS, found '" + Scanner::clip(lt) + "'");
             sc_.require_token("a lookup table name");
             values(t, a.components * n, a.values, nullptr);
-            if (mode == 1) arrays.push_back(std::move(a));
+            if (out) out->push_back(std::move(a));
             return;
         }
         if (kw == "LOOKUP_TABLE") {  // a table of its own: name size, then size RGBA floats
@@ -257,11 +261,16 @@ private:
             values(binary_ ? VtkType{1, true, false} : VtkType{4, false}, nv * n, v, nullptr);
             return;
         }
-        sc_.require_token("an array name");
+        VtkArray a;
+        a.name = std::string(sc_.require_token("an array name"));
+        a.line = line;
         std::uint64_t width = kw == "TENSORS" ? 9 : kw == "GLOBAL_IDS" || kw == "PEDIGREE_IDS" ? 1 : 3;
         if (kw == "TEXTURE_COORDINATES") width = static_cast<std::uint64_t>(sc_.integer_in(1, 3, "texture dimension"));
         auto t = type_of(sc_.require_token("a data type"));
-        values(t, width * n, v, nullptr);
+        a.components = width;
+        a.integer = t.integer;
+        values(t, width * n, a.values, nullptr);
+        if (out && (kw == "VECTORS" || kw == "NORMALS" || kw == "TENSORS")) out->push_back(std::move(a));
     }
 
     // METADATA blocks end at an empty line.

@@ -16,6 +16,7 @@
 #include "io/read/readers.hpp"
 #include "io/read/scanner.hpp"
 #include "io/read/vtk_cells.hpp"
+#include "io/read/vtk_fields.hpp"
 
 namespace meshbrep::io {
 
@@ -219,7 +220,7 @@ public:
                 continue;
             }
             if (t.name == "DataArray" && !t.closing) {
-                if (section == "FieldData" || section == "PointData") {  // not needed: skip its content
+                if (section == "FieldData") {  // not needed: skip its content
                     if (!t.self_closing) {
                         std::size_t close = data_.find("</DataArray", t.end);
                         if (close == std::string_view::npos) fail(t.line, "<DataArray> without </DataArray>");
@@ -268,7 +269,7 @@ public:
 
         std::vector<double> points;
         std::vector<std::int64_t> conn, offsets, types;
-        std::vector<VtkArray> arrays;
+        std::vector<VtkArray> arrays, point_arrays;  // CellData, PointData
         bool have_points = false;
         std::uint64_t cells_line = 0, points_line = 0;
         for (const auto& r : refs) {
@@ -287,14 +288,15 @@ public:
                 else if (r.name == "offsets") decode(r, appended_base, nullptr, &offsets, ncells + 1);
                 else if (r.name == "types") decode(r, appended_base, nullptr, &types, ncells);
                 else notes_.push_back("ignored Cells array '" + r.name + "'");
-            } else if (r.section == "CellData") {
+            } else if (r.section == "CellData" || r.section == "PointData") {
+                const bool on_cells = r.section == "CellData";
                 VtkArray a;
                 a.name = r.name;
                 a.components = r.components;
                 a.integer = r.type.integer;
                 a.line = r.line;
-                decode(r, appended_base, &a.values, nullptr, ncells * r.components);
-                arrays.push_back(std::move(a));
+                decode(r, appended_base, &a.values, nullptr, (on_cells ? ncells : npoints) * r.components);
+                (on_cells ? arrays : point_arrays).push_back(std::move(a));
             }
         }
         if (!have_points) fail(0, "no Points DataArray");
@@ -313,6 +315,7 @@ public:
         for (std::size_t c = 1; c < offsets.size(); ++c)
             if (offsets[c] < offsets[c - 1]) fail(cells_line, "Cells offsets decrease at cell " + std::to_string(c - 1));
         add_vtk_cells(b_, file_, conn, offsets, types, arrays, opt_.region_array, cells_line, notes_);
+        add_vtk_fields(b_.mesh, file_, point_arrays, arrays, types, notes_);
         std::string format = "vtu-ascii";
         for (const auto& r : refs) {
             if (r.format == "binary") format = zlib_ ? "vtu-base64-zlib" : "vtu-base64";
