@@ -1,9 +1,10 @@
 // `meshbrep info INPUT`: what was read (format, counts per element type, regions and surface tags
-// with names, bounding box), for surfaces what welding/triangulation dropped and why, and timings.
+// with names, fields, bounding box), for surfaces what welding/triangulation dropped and why, and timings.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -79,6 +80,21 @@ void print_soup_report(const SoupResult& s, double seconds) {
     print_bounding_box(s.mesh.points);
 }
 
+// One line per field: name, on nodes or cells, components, the values given (not NaN) of how
+// many, and their range.
+void print_fields(const char* on, const std::map<std::string, MeshField>& fields) {
+    for (const auto& [name, f] : fields) {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        std::uint64_t given = 0;
+        for (double x : f.values)
+            if (!std::isnan(x)) lo = std::min(lo, x), hi = std::max(hi, x), ++given;
+        std::cout << "  " << name << ": per " << on << ", " << f.components << " component" << (f.components == 1 ? "" : "s")
+                  << ", " << given << " of " << f.values.size() << " values given";
+        if (given) std::printf(", min %.9g, max %.9g", lo, hi);
+        std::cout << "\n";
+    }
+}
+
 void print_volume_summary(const VolumeMesh& v) {
     std::cout << "nodes: " << v.points.size() << "\n";
     std::map<std::string, std::uint64_t> per_type;
@@ -92,6 +108,11 @@ void print_volume_summary(const VolumeMesh& v) {
         std::map<Tag, std::uint64_t> facets;
         for (Tag t : v.facet_tag) ++facets[t];
         print_tag_counts("surface elements per tag", facets, v.surface_names);
+    }
+    if (!v.node_fields.empty() || !v.cell_fields.empty()) {
+        std::cout << "fields:\n";
+        print_fields("node", v.node_fields);
+        print_fields("cell", v.cell_fields);
     }
     print_bounding_box(v.points);
 }
