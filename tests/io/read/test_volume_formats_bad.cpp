@@ -70,6 +70,13 @@ TEST_CASE("bad MSH files fail with file, line and defect", "[volume_formats][bad
     expect_error("msh_bin_truncated.msh", 5, "number of nodes 4 is more than the remaining");
     expect_error("msh_bin_huge_blocks.msh", 5, "number of node blocks 1099511627776 is more than the remaining");
     expect_error("msh_bin_nan.msh", 5, "non-finite node coordinate");
+    expect_error("msh_data_truncated.msh", 25, "unexpected end of file, expected a node tag");
+    expect_error("msh_data_unknown_node.msh", 25, "$NodeData 'T': node 9 is not in $Nodes");
+    expect_error("msh_data_nan_count.msh", 23, "expected number of entries, found 'nan'");
+    expect_error("msh_data_huge_count.msh", 23, "number of entries 4000000000 is more than the remaining");
+    expect_error("msh_data_components.msh", 34, "$NodeData 'T': 3 components, an earlier section of this name has 1");
+    expect_error("msh_data_unknown_element.msh", 23, "$ElementData 'e': element 7 is not in $Elements");
+    expect_error("msh_data_bin_truncated.msh", 13, "number of entries 4 is more than the remaining");
 }
 
 TEST_CASE("bad Medit files fail with file, line and defect", "[volume_formats][bad][medit]") {

@@ -37,6 +37,24 @@ w("msh_bin_huge_blocks.msh", b)                                                 
 b = b"$MeshFormat\n2.2 1 8\n" + struct.pack(">i", 1) + b"\n$EndMeshFormat\n$Nodes\n1\n"
 b += struct.pack(">iddd", 1, 0, float("nan"), 0) + b"\n$EndNodes\n"
 w("msh_bin_nan.msh", b)                                                          # line 5
+# $NodeData / $ElementData ("T": one value per node)
+def nodedata(entries, count="4", name='"T"', components="1"):
+    return "$NodeData\n1\n" + name + "\n1\n0.0\n3\n0\n" + components + "\n" + count + "\n" + entries
+MSH = HDR22 + NODES + ELEMS                                                      # lines 1-14
+w("msh_data_truncated.msh", MSH + nodedata("1 300\n2 301"))                       # line 25
+w("msh_data_unknown_node.msh", MSH + nodedata("1 300\n9 301\n3 302\n4 303\n$EndNodeData\n"))  # line 25
+w("msh_data_nan_count.msh", MSH + nodedata("1 300\n$EndNodeData\n", count="nan"))  # line 23
+w("msh_data_huge_count.msh", MSH + nodedata("1 300\n$EndNodeData\n", count="4000000000"))  # line 23
+w("msh_data_components.msh", MSH + nodedata("1 300\n$EndNodeData\n", count="1") +
+  nodedata("1 1 2 3\n$EndNodeData\n", count="1", components="3"))              # line 34
+w("msh_data_unknown_element.msh", MSH + "$ElementData\n1\n\"e\"\n0\n3\n0\n1\n1\n7 0.5\n$EndElementData\n")  # line 23
+# binary 2.2: $NodeData announcing 4 entries, holding 1
+b = b"$MeshFormat\n2.2 1 8\n" + struct.pack("<i", 1) + b"\n$EndMeshFormat\n$Nodes\n4\n"
+for i, x in enumerate([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]):
+    b += struct.pack("<iddd", i + 1, *x)
+b += b"\n$EndNodes\n$Elements\n1\n" + struct.pack("<10i", 4, 1, 2, 1, 1, 1, 1, 2, 3, 4) + b"\n$EndElements\n"
+b += b'$NodeData\n1\n"T"\n1\n0.0\n3\n0\n1\n4\n' + struct.pack("<id", 1, 300.0) + b"\n$EndNodeData\n"
+w("msh_data_bin_truncated.msh", b)                                               # line 13 ($NodeData)
 
 # --- Medit ---
 MH = "MeshVersionFormatted 2\nDimension 3\n"
