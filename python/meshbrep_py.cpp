@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <memory>
 
 #include "meshbrep/meshbrep.hpp"
@@ -309,10 +310,11 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
                    const std::string& surface_arg, py::object features_from, const std::map<Tag, double>& region_max_volume,
                    const std::vector<Tag>& only_regions, const std::vector<Tag>& skip_regions, double min_dihedral,
                    const std::map<Tag, double>& region_size, double hausdorff, double gradation, bool volume_sizing,
-                   bool keep_volumes) {
+                   bool keep_volumes, const std::string& size_field) {
     std::string size_text = size_arg.is_none() ? "" : py::str(size_arg).cast<std::string>();
     // As the CLI: a Hausdorff bound or region sizes alone remesh the surface at the auto size.
-    if (size_text.empty() && (hausdorff > 0 || !region_size.empty()) && surface_arg != "keep" && surface_arg != "refine")
+    if (size_text.empty() && (hausdorff > 0 || !region_size.empty() || !size_field.empty()) && surface_arg != "keep" &&
+        surface_arg != "refine")
         size_text = "auto";
     if (!(hausdorff >= 0 && std::isfinite(hausdorff)))
         throw InvalidInput("--hausdorff: the distance must be positive and finite, got " + fmt(hausdorff));
@@ -330,6 +332,8 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
     const std::string input = py::isinstance<py::str>(mesh) ? mesh.cast<std::string>() : std::string("mesh");
     Brep brep;
     std::vector<std::string> notes;
+    std::optional<VolumeMesh> volume;             // the input, for size_field
+    IdVector<MeshVertexId, MeshVertexId> mv_node;  // its node of each MV
     if (py::isinstance<PyBrep>(mesh)) {
         if (!features_from.is_none()) throw InvalidInput("features_from: needs a mesh, not a Brep");
         brep = mesh.cast<const PyBrep&>().result.brep;
@@ -347,6 +351,7 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
             }
             if (o.remesh.region_names.empty()) o.remesh.region_names = v->region_names;
             e = extract(*v, o);
+            if (!size_field.empty()) volume = std::move(*v), mv_node = e.mesh_vertex_node;
         } else {
             if (!features_from.is_none())
                 throw InvalidInput(input + ": --features-from needs a volume mesh input (its node ids are what it shares with the reference)");
@@ -362,6 +367,11 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
         try {
             SurfaceSizingOptions so{.size = size, .region_size = {}, .hausdorff = hausdorff, .gradation = gradation};
             for (const auto& [t, h] : region_size) so.region_size.push_back({t, h});
+            if (!size_field.empty()) {
+                if (!volume) throw InvalidInput(input + ": size_field needs a volume mesh with node data");
+                if (!(so.size > 0)) so.size = median_edge_length(brep);
+                notes.push_back(apply_size_field(input, *volume, size_field, mv_node, so, o.remesh.plc));
+            }
             re = resurface(brep, so, o.extract, keep_volumes);
             if (volume_sizing && re.result.brep.num_regions() > 0) {
                 so.size = re.size;
@@ -554,6 +564,7 @@ PYBIND11_MODULE(meshbrep, m) {
        py::arg("only_regions") = std::vector<Tag>{}, py::arg("skip_regions") = std::vector<Tag>{},
        py::arg("min_dihedral") = 10.0, py::arg("region_size") = std::map<Tag, double>{}, py::arg("hausdorff") = 0.0,
        py::arg("gradation") = 2.0, py::arg("volume_sizing") = true, py::arg("keep_volumes") = true,
+       py::arg("size_field") = "",
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
        "tets). order: as for extract (a Brep given keeps its own). quality: 0 (no bound) or >= 1.0. max_tets: "
@@ -563,7 +574,8 @@ PYBIND11_MODULE(meshbrep, m) {
        "features_from (a path or a mesh with the same node ids, as --features-from), region_max_volume "
        "({tag: volume}), only_regions / skip_regions (lists of region tags), min_dihedral (degrees, as "
        "--min-dihedral; 0: off), region_size ({tag: H}), hausdorff (a distance, 0: none), gradation, "
-       "volume_sizing and keep_volumes (True/False, as --volume-sizing / --keep-volumes on|off); notes gets "
+       "volume_sizing and keep_volumes (True/False, as --volume-sizing / --keep-volumes on|off), size_field "
+       "(the name of a node field of a file's mesh, as --size-field); notes gets "
        "the 'surface:' lines. Raises InvalidInput (bad input or options, or more tets than max_tets), "
        "TetgenError (TetGen failed, or needed more memory than max_tets allows), RemeshError (the mesh fails "
        "the verification; its `problems` attribute lists what failed).");

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@ namespace meshbrep {
 // Attribute TetGen gives the tets of a TR: its input tag, or TR index + 1 when it has none.
 double region_attribute(const Brep& brep, RegionId region);
 
+// A size over the volume for TetGen (`-m` with a background mesh): tets over the domain (e.g. the
+// input's own) and a target edge length at each of their points, which TetGen interpolates.
+struct BackgroundSizes {
+    std::vector<Point> points;
+    std::vector<std::array<std::uint32_t, 4>> tets;
+    std::vector<double> size;  // per point, > 0
+};
+
 struct PlcOptions {
     std::vector<Tag> only_regions;  // non-empty: mesh only the TRs with these tags
     std::vector<Tag> skip_regions;  // leave the TRs with these tags out (they become holes)
@@ -24,6 +33,7 @@ struct PlcOptions {
     // Optional seed point per TR (e.g. the centroid of one of its cells); empty = found from the
     // surface. A given seed must lie strictly inside its TR.
     IdVector<RegionId, Point> region_seed;
+    std::shared_ptr<const BackgroundSizes> background;  // set: TetGen -m with it
 };
 
 struct PlcRegion {
@@ -43,6 +53,7 @@ struct Plc {
     std::vector<Point> holes;                                // one point inside each TR left out
     IdVector<RegionId, std::uint8_t> meshed;                        // per TR: part of the PLC's volume
     double max_volume = 0;                                   // > 0: global limit (TetGen -a)
+    std::shared_ptr<const BackgroundSizes> background;       // PlcOptions::background
     bool has_region_max_volume() const {
         for (const auto& r : regions)
             if (r.max_volume > 0) return true;

@@ -63,6 +63,15 @@ std::string surface_mode(const std::string& surface, bool refine_surface, const 
 // when PLC has a max_volume (the user's bounds win). Returns the line the report prints.
 std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& options, PlcOptions& plc);
 
+// A node field NAME of the input VM as the sizes (`--size-field`): the field's value at each MV of the BRep (through the MVs'
+// input nodes) into OPTIONS.vertex_size, and, when every cell is a tet, the input's tets with the
+// field as TetGen's background sizes into PLC (else a note: the volume is sized by the regions'
+// sizes only). Throws InvalidInput naming the file when there is no such node field, it has more
+// than one component, or a value is missing, not finite or not positive (naming the node).
+std::string apply_size_field(const std::string& input, const VolumeMesh& vm, const std::string& name,
+                             const IdVector<MeshVertexId, MeshVertexId>& mesh_vertex_node,
+                             SurfaceSizingOptions& options, PlcOptions& plc);
+
 // The median length of the MEs of a BRep's surface (the size of `--size auto`).
 double median_edge_length(const Brep& brep);
 

@@ -20,6 +20,9 @@ struct SurfaceSizingOptions {
     std::vector<std::pair<Tag, double>> region_size;  // per region tag (region_attribute), > 0
     double hausdorff = 0;                             // > 0: the new surface within this of the old
     double gradation = 2;                             // > 1: TFs sharing a TE differ by at most this factor
+    // Per MV of the BRep's mesh, a size from a field (`--size-field`; empty: none; NaN: none at
+    // that MV): a TF is at most the smallest of its MVs', a TE's pieces at most its MVs'.
+    std::vector<double> vertex_size;
 };
 
 // Target edge lengths. A TE's resampling follows edge_size in its middle and grows from the sizes
@@ -35,6 +38,7 @@ struct SurfaceSizes {
 
     // Why sizes went below the base or region size (counts of TFs), and the curvature found.
     std::size_t faces_by_hausdorff = 0, faces_by_gradation = 0, edges_by_hausdorff = 0;
+    std::size_t faces_by_field = 0;  // TFs the size field made finer
     IdVector<FaceId, double> face_curvature;  // the largest 1 / R over the TF's inner MEs (0: flat)
     IdVector<EdgeId, double> edge_curvature;  // the largest 1 / R along the TE's chain (0: straight)
 };

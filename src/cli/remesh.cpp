@@ -250,6 +250,12 @@ void add_remesh_command(CLI::App& app) {
             const Stopwatch surface_watch;
             SurfaceSizingOptions so = sizing.options;
             so.size = sizing.size > 0 ? sizing.size : median_edge_length(b);
+            if (!sizing.size_field.empty()) {
+                if (!in.is_volume())
+                    throw InvalidInput(a.input + ": --size-field needs a volume mesh with node data, not a surface");
+                std::printf("%s\n", apply_size_field(a.input, std::get<VolumeMesh>(in.mesh), sizing.size_field,
+                                                      ex.mesh_vertex_node, so, o.plc).c_str());
+            }
             if (const std::string problem = surface_sizing_problem(b, so); !problem.empty())
                 throw CLI::ValidationError(a.input + ": " + problem);
             Resurfaced re;

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <limits>
 
+#include "meshbrep/errors.hpp"
 #include "util/number_text.hpp"
 
 namespace meshbrep::cli {
@@ -46,6 +49,11 @@ void add_sizing_options(CLI::App* cmd, SizingArgs& args) {
                         "region bound) is that of the regular tet of its size, H^3 / (6 sqrt 2); --max-volume, and "
                         "--region-max-volume for its tags, replace it")
             ->check(CLI::IsMember({"on", "off"}));
+    cmd->add_option("--size-field", args.size_field,
+                    "NAME: a node field of the input (MSH $NodeData, VTU/VTK point data, one component, every "
+                    "value > 0) as the target edge length: each TF at most its nodes' smallest value, each TE's "
+                    "pieces at most their nodes', and inside a tet input TetGen's sizes interpolated from it "
+                    "(-m with the input as background mesh); remeshes the surface (--size auto unless given)");
     args.keep_option =
         cmd->add_option("--keep-volumes", args.keep_volumes,
                         "on (default) or off: with the surface remeshed, the points inside each curved TF move "
@@ -76,9 +84,11 @@ Sizing parse_sizing(const SizingArgs& a) {
     s.options.gradation = a.gradation;
     s.volumes = a.volume_sizing == "on";
     s.keep_volumes = a.keep_volumes == "on";
-    s.remesh = !a.size.empty() || !a.region_size.empty() || hausdorff;
+    s.size_field = a.size_field;
+    s.remesh = !a.size.empty() || !a.region_size.empty() || hausdorff || !a.size_field.empty();
     if (!a.region_size.empty()) s.only_remesh = "--region-size";
     else if (hausdorff) s.only_remesh = "--hausdorff";
+    else if (!a.size_field.empty()) s.only_remesh = "--size-field";
     else if (a.gradation_option && a.gradation_option->count()) s.only_remesh = "--gradation";
     else if (a.volume_option && a.volume_option->count()) s.only_remesh = "--volume-sizing";
     else if (a.keep_option && a.keep_option->count()) s.only_remesh = "--keep-volumes";

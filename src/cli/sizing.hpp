@@ -10,6 +10,7 @@
 
 #include "meshbrep/brep.hpp"
 #include "meshbrep/plc.hpp"
+#include "meshbrep/mesh.hpp"
 #include "meshbrep/surface_sizing.hpp"
 
 namespace meshbrep::cli {
@@ -18,6 +19,7 @@ struct SizingArgs {
     std::string size;                      // H, auto or empty
     std::vector<std::string> region_size;  // TAG=H
     double hausdorff = 0, gradation = 2;
+    std::string size_field;                // NAME of a node field: the sizes
     std::string volume_sizing = "on", keep_volumes = "on";
     CLI::Option* hausdorff_option = nullptr;
     CLI::Option* gradation_option = nullptr;
@@ -32,7 +34,8 @@ void add_sizing_options(CLI::App* cmd, SizingArgs& args);
 std::pair<Tag, double> parse_tag_value(const char* option, const char* what, const std::string& s);
 
 struct Sizing {
-    bool remesh = false;        // --size, --region-size or --hausdorff: the surface is remeshed
+    bool remesh = false;        // --size, --region-size, --hausdorff or --size-field: the surface is remeshed
+    std::string size_field;     // --size-field NAME (empty: none)
     std::string only_remesh;    // an option given that means something only when it is (empty: none)
     double size = 0;            // --size H; 0: auto (the input's median edge length)
     SurfaceSizingOptions options;  // the size is set once the BRep is known
@@ -42,6 +45,7 @@ struct Sizing {
 
 // The values checked; a bad one is a CLI::ValidationError naming its option (status 2).
 Sizing parse_sizing(const SizingArgs& args);
+
 
 // The report's line on the sizes: their range and what made them smaller than asked.
 std::string sizes_line(const Brep& brep, const SurfaceSizingOptions& options, const SurfaceSizes& sizes);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <memory>
+#include <limits>
 #include <string>
 
 #include "meshbrep/errors.hpp"
@@ -109,6 +111,49 @@ std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& opt
     }
     if (listed > 12) line += ", ... (" + std::to_string(listed) + " tags)";
     return line;
+}
+
+std::string apply_size_field(const std::string& input, const VolumeMesh& vm, const std::string& name,
+                             const IdVector<MeshVertexId, MeshVertexId>& mesh_vertex_node,
+                             SurfaceSizingOptions& options, PlcOptions& plc) {
+    const auto it = vm.node_fields.find(name);
+    if (it == vm.node_fields.end()) {
+        std::string have;
+        for (const auto& [n, f] : vm.node_fields) have += (have.empty() ? "" : ", ") + n;
+        throw InvalidInput(input + ": --size-field " + name + ": no node field of that name (the file has " +
+                           (have.empty() ? std::string("none") : have) + ")");
+    }
+    const MeshField& f = it->second;
+    if (f.components != 1)
+        throw InvalidInput(input + ": --size-field " + name + ": has " + std::to_string(f.components) +
+                           " components, a size needs 1");
+    for (std::size_t v = 0; v < f.values.size(); ++v)
+        if (!(f.values[v] > 0 && std::isfinite(f.values[v])))
+            throw InvalidInput(input + ": --size-field " + name + ": the node at index " + std::to_string(v) + " (0-based, in the order read) has " +
+                               (std::isnan(f.values[v]) ? std::string("no value") : "the value " + fmt(f.values[v])) +
+                               ", a size must be positive and finite");
+    options.vertex_size.assign(mesh_vertex_node.size(), std::numeric_limits<double>::quiet_NaN());
+    double lo = INFINITY, hi = 0;
+    for (std::size_t mv = 0; mv < mesh_vertex_node.size(); ++mv) {
+        const MeshVertexId node = mesh_vertex_node.raw()[mv];
+        if (!node.valid() || node.value >= f.values.size()) continue;
+        options.vertex_size[mv] = f.values[node.value];
+    }
+    for (double v : f.values) lo = std::min(lo, v), hi = std::max(hi, v);
+    std::string line = "size field: " + name + " from " + fmt(lo) + " to " + fmt(hi);
+    bool all_tets = vm.num_cells() > 0;
+    for (CellId c : vm.cell_ids()) all_tets = all_tets && vm.cell_type[c] == CellType::tet;
+    if (!all_tets) return line + "; on the surface only (TetGen's background sizes need a tet input)";
+    auto bg = std::make_shared<BackgroundSizes>();
+    bg->points = vm.points.raw();
+    bg->size = f.values;
+    bg->tets.reserve(vm.num_cells());
+    for (CellId c : vm.cell_ids()) {
+        const auto n = vm.cell_nodes[c];
+        bg->tets.push_back({n[0].value, n[1].value, n[2].value, n[3].value});
+    }
+    plc.background = std::move(bg);
+    return line + "; inside interpolated by TetGen from the input's " + std::to_string(vm.num_cells()) + " tets (-m)";
 }
 
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options) {

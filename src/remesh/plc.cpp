@@ -251,6 +251,7 @@ Plc build_plc(const Brep& brep, const PlcOptions& options) {
     Plc plc;
     plc.points = brep.mesh.points;
     plc.max_volume = options.max_volume;
+    plc.background = options.background;
     plc.meshed.resize(brep.num_regions(), 0);
     std::size_t n_meshed = 0;
     for (RegionId id : brep.region_ids()) {

@@ -55,6 +55,9 @@ std::string remesh_switches(const Plc& plc, const RemeshOptions& options) {
     else s += "M";
     // Appended piecewise: `"q" + fmt(...)` trips GCC 12's false -Wrestrict (bug 105329).
     if (options.quality > 0) s.append("q").append(fmt(options.quality));
+    // A size over the volume (TetGen -m with the background mesh); TetGen refines toward it only
+    // under a quality bound, so without one its default (radius-edge 2.0).
+    if (plc.background) s.append(options.quality > 0 ? "m" : "qm");
     if (plc.max_volume > 0) s.append("a").append(fmt(plc.max_volume));
     if (plc.has_region_max_volume()) s += "a";
     s += options.tetgen;

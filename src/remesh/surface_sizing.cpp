@@ -191,6 +191,22 @@ SurfaceSizes surface_sizes(const Brep& brep, const SurfaceSizingOptions& options
         }
     }
 
+    // The size field: a TF at most its MVs' smallest, a TE's pieces at most its chain's.
+    if (!options.vertex_size.empty()) {
+        auto at = [&](MeshVertexId v) {
+            const double h = v.value < options.vertex_size.size() ? options.vertex_size[v.value] : kInf;
+            return positive_finite(h) ? h : kInf;
+        };
+        for (FaceId f : brep.face_ids()) {
+            double h = kInf;
+            for (MeshFaceId t : brep.face_mesh_faces[f])
+                for (MeshVertexId v : brep.mesh.triangles[t]) h = std::min(h, at(v));
+            if (h < s.face_size[f]) s.face_size[f] = h, ++s.faces_by_field;
+        }
+        for (EdgeId e : brep.edge_ids())
+            for (MeshVertexId v : brep.edge_chain[e]) s.edge_cap[e] = std::min(s.edge_cap[e], at(v));
+    }
+
     // Gradation: TFs within G of their TEs' caps and of each other, to a fixed point (each pass
     // only lowers sizes, and a size only falls to G times another, so it ends).
     const IdVector<FaceId, double> before = s.face_size;

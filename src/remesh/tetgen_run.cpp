@@ -242,7 +242,25 @@ void limit_child_memory(std::uint64_t budget, int header_fd) {
         sw.push_back('\0');
         const Stopwatch watch;
         const double c0 = cpu_now();
-        tetrahedralize(sw.data(), &in, &out);
+        // The background mesh of sizes (-m): tetgenio frees what it holds, so it gets its own arrays.
+        tetgenio bg;
+        if (plc.background) {
+            const BackgroundSizes& g = *plc.background;
+            bg.firstnumber = 0;
+            bg.numberofpoints = int(g.points.size());
+            bg.pointlist = new REAL[3 * g.points.size()];
+            for (std::size_t i = 0; i < g.points.size(); ++i)
+                for (int k = 0; k < 3; ++k) bg.pointlist[3 * i + k] = g.points[i][k];
+            bg.numberofpointmtrs = 1;
+            bg.pointmtrlist = new REAL[g.size.size()];
+            std::copy(g.size.begin(), g.size.end(), bg.pointmtrlist);
+            bg.numberofcorners = 4;
+            bg.numberoftetrahedra = int(g.tets.size());
+            bg.tetrahedronlist = new int[4 * g.tets.size()];
+            for (std::size_t t = 0; t < g.tets.size(); ++t)
+                for (int k = 0; k < 4; ++k) bg.tetrahedronlist[4 * t + k] = int(g.tets[t][k]);
+        }
+        tetrahedralize(sw.data(), &in, &out, nullptr, plc.background ? &bg : nullptr);
         h.cpu_seconds = cpu_now() - c0;
         h.seconds = watch.seconds();
         h.points = std::uint64_t(out.numberofpoints);

@@ -24,6 +24,7 @@ endif()
 # Sizing of the surface remeshing, measured on the written mesh: --region-size per TF, the tets'
 # volume bound, --hausdorff on a cylinder of known radius, bad values.
 add_test(NAME remesh_sizing COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_sizing.py ${CLI} ${DATA} ${OUT}/remesh_sizing)
+add_test(NAME remesh_size_field COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_size_field.py ${CLI} ${DATA} ${OUT}/remesh_size_field)
 add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT}/robust_cli)
 # The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
 add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)

@@ -6,6 +6,7 @@ input's surface tags (none here: one generated tag per region pair, the same set
 faces give); option errors are ValueError with the CLI's message."""
 import os
 
+import meshio
 import numpy as np
 import pytest
 
@@ -77,3 +78,21 @@ def test_region_options_and_errors():
         meshbrep.remesh(INPUT, features_from=REFERENCE, region_size={5: 0.1})
     with pytest.raises(ValueError, match=r"--features-from needs the same node ids"):
         meshbrep.remesh(INPUT, features_from=os.path.join(DATA, "volume", "t5.msh"))
+
+
+def test_size_field(tmp_path):
+    # The two unit cubes with a node field h, finer (0.06) where x < 0.8: the surface there follows it.
+    m = meshio.read(os.path.join(DATA, "cad-truth", "two_cubes", "volume.msh"))
+    m.point_data = {"h": np.where(m.points[:, 0] < 0.8, 0.06, 0.24)}
+    m.cell_data = {k: v for k, v in m.cell_data.items() if k.startswith("gmsh:")}
+    src = str(tmp_path / "h.msh")
+    meshio.write(src, m, file_format="gmsh22", binary=False)
+    out = meshbrep.remesh(src, size=0.24, size_field="h", quality=1.4)
+    p = np.asarray(out.points)
+    tris = out.cells[1][1]
+    fine = tris[np.all(p[tris][:, :, 0] < 0.5, axis=1)]
+    e = np.linalg.norm(p[fine[:, 0]] - p[fine[:, 1]], axis=1)
+    assert abs(np.median(e) / 0.06 - 1) < 0.3
+    assert any(n.startswith("size field: h") for n in out.notes)
+    with pytest.raises(ValueError, match=r"--size-field nosuch: no node field of that name \(the file has h\)"):
+        meshbrep.remesh(src, size=0.24, size_field="nosuch")

@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""`meshbrep remesh --size-field NAME` through the CLI, measured on the written mesh (meshio, numpy).
+
+The two unit cubes (x from 0 to 2) get a node field h = 0.06 where x < 0.8, else 0.24, written
+with meshio as MSH 2.2 $NodeData; remesh --size 0.24 --size-field h:
+- the surface where h is 0.06 (triangles with every corner at x < 0.5) has a median edge within
+  30% of 0.06;
+- inside, TetGen's sizes follow h (-m, the input's tets as background mesh): the tets with their
+  centroid at x < 0.5 have a median edge under 0.7 of those at x > 1.5 (the field says 0.25;
+  TetGen refines toward it under its radius-edge bound, graded from the surface: 0.62 here);
+- errors (status 1, one line naming the file and the field, nothing written): a name the file has
+  no node field of (the message lists those it has), a field of 3 components, a zero value.
+
+Usage: remesh_size_field.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR
+"""
+import os
+import subprocess
+import sys
+
+import meshio
+import numpy as np
+
+CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(WORK, exist_ok=True)
+failures = []
+
+
+def check(what, ok, detail=""):
+    print(("ok  " if ok else "FAIL") + f" {what}" + (f": {detail}" if detail else ""))
+    if not ok:
+        failures.append(what)
+
+
+def run(args):
+    return subprocess.run([CLI, "remesh", *args], capture_output=True, text=True, timeout=600)
+
+
+m = meshio.read(os.path.join(DATA, "cad-truth", "two_cubes", "volume.msh"))
+x = m.points[:, 0]
+h = np.where(x < 0.8, 0.06, 0.24)
+zero = h.copy()
+zero[7] = 0.0
+m.point_data = {"h": h, "v": np.stack([h, h, h], axis=1), "zero": zero}
+m.cell_data = {k: v for k, v in m.cell_data.items() if k.startswith("gmsh:")}
+src = os.path.join(WORK, "two_cubes_h.msh")
+meshio.write(src, m, file_format="gmsh22", binary=False)
+
+out = os.path.join(WORK, "sized.msh")
+r = run([src, "-o", out, "--size", "0.24", "--size-field", "h", "--quality", "1.4"])
+check("remesh --size-field h", r.returncode == 0, r.stderr.strip())
+if r.returncode == 0:
+    o = meshio.read(out)
+    p = o.points
+    tets = np.vstack([c.data for c in o.cells if c.type == "tetra"])
+    tris = np.vstack([c.data for c in o.cells if c.type == "triangle"])
+    fine = tris[np.all(p[tris][:, :, 0] < 0.5, axis=1)]
+    e = np.concatenate([np.linalg.norm(p[fine[:, a]] - p[fine[:, b]], axis=1) for a, b in ((0, 1), (1, 2), (2, 0))])
+    check("surface where h = 0.06", len(e) > 0 and abs(np.median(e) / 0.06 - 1) < 0.3, f"median edge {np.median(e):.4f}")
+    c = p[tets].mean(axis=1)
+    te = np.linalg.norm(p[tets[:, 1]] - p[tets[:, 0]], axis=1)
+    left, right = np.median(te[c[:, 0] < 0.5]), np.median(te[c[:, 0] > 1.5])
+    check("tets follow the field inside", left < 0.7 * right, f"median edge {left:.4f} at x < 0.5, {right:.4f} at x > 1.5")
+
+for name, expect in (("nosuch", "no node field of that name (the file has h, v, zero)"),
+                     ("v", "has 3 components, a size needs 1"),
+                     ("zero", "the value 0, a size must be positive and finite")):
+    bad = os.path.join(WORK, f"bad_{name}.msh")
+    r = run([src, "-o", bad, "--size", "0.24", "--size-field", name])
+    lines = r.stderr.strip().splitlines()
+    check(f"--size-field {name}: status 1, one line naming the file and the field",
+          r.returncode == 1 and len(lines) == 1 and src in lines[0] and expect in lines[0], r.stderr.strip())
+    check(f"--size-field {name}: nothing written", not os.path.exists(bad))
+
+print(f"{len(failures)} failed" if failures else "all passed")
+sys.exit(1 if failures else 0)
