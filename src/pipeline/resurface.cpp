@@ -103,7 +103,7 @@ std::string add_region_volumes(const Brep& brep, const SurfaceSizingOptions& opt
     std::size_t listed = 0;
     for (const auto& [tag, h] : by_tag) {
         const bool user = std::any_of(plc.region_max_volume.begin(), plc.region_max_volume.end(),
-                                      [&](const auto& tv) { return tv.first == tag; });
+                                      [t = tag](const auto& tv) { return tv.first == t; });
         if (++listed <= 12)
             line += (listed > 1 ? ", tag " : " tag ") + std::to_string(tag) + " " +
                     (user ? "--region-max-volume" : fmt(regular_tet_volume(h)) + " (H " + fmt(h) + ")");
