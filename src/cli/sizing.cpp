@@ -26,6 +26,14 @@ std::pair<Tag, double> parse_tag_value(const char* option, const char* what, con
     }
 }
 
+namespace {
+
+CLI::Option* add_on_off(CLI::App* cmd, const char* name, std::string& value, const char* help) {
+    return cmd->add_option(name, value, help)->check(CLI::IsMember({"on", "off"}));
+}
+
+}  // namespace
+
 void add_sizing_options(CLI::App* cmd, SizingArgs& args) {
     cmd->add_option("--size", args.size,
                     "H or auto: remesh every TF to edge length H before TetGen (auto: the input's median edge "
@@ -44,22 +52,20 @@ void add_sizing_options(CLI::App* cmd, SizingArgs& args) {
         "G > 1 (default 2): the sizes of two TFs that share a TE differ by at most G; along a TE the pieces "
         "grow from a finer TV by about G from one to the next");
     args.volume_option =
-        cmd->add_option("--volume-sizing", args.volume_sizing,
-                        "on (default) or off: with the surface remeshed, each region's maximum tet volume (TetGen's "
-                        "region bound) is that of the regular tet of its size, H^3 / (6 sqrt 2); --max-volume, and "
-                        "--region-max-volume for its tags, replace it")
-            ->check(CLI::IsMember({"on", "off"}));
+        add_on_off(cmd, "--volume-sizing", args.volume_sizing,
+                   "on (default) or off: with the surface remeshed, each region's maximum tet volume (TetGen's "
+                   "region bound) is that of the regular tet of its size, H^3 / (6 sqrt 2); --max-volume, and "
+                   "--region-max-volume for its tags, replace it");
     cmd->add_option("--size-field", args.size_field,
                     "NAME: a node field of the input (MSH $NodeData, VTU/VTK point data, one component, every "
                     "value > 0) as the target edge length: each TF at most its nodes' smallest value, each TE's "
                     "pieces at most their nodes', and inside a tet input TetGen's sizes interpolated from it "
                     "(-m with the input as background mesh); remeshes the surface (--size auto unless given)");
     args.keep_option =
-        cmd->add_option("--keep-volumes", args.keep_volumes,
-                        "on (default) or off: with the surface remeshed, the points inside each curved TF move "
-                        "along their normals (one offset per TF, planes never) until every region has its old "
-                        "volume back, which the chords of a curved face would otherwise cut")
-            ->check(CLI::IsMember({"on", "off"}));
+        add_on_off(cmd, "--keep-volumes", args.keep_volumes,
+                   "on (default) or off: with the surface remeshed, the points inside each curved TF move "
+                   "along their normals (one offset per TF, planes never) until every region has its old "
+                   "volume back, which the chords of a curved face would otherwise cut");
 }
 
 Sizing parse_sizing(const SizingArgs& a) {

@@ -157,7 +157,9 @@ std::string apply_size_field(const std::string& input, const VolumeMesh& vm, con
 }
 
 Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& options) {
-    return resurface(brep, SurfaceSizingOptions{.size = size}, options);
+    SurfaceSizingOptions sizing;
+    sizing.size = size;
+    return resurface(brep, sizing, options);
 }
 
 Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options, bool keep_volumes) {

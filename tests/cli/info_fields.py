@@ -8,7 +8,6 @@ import subprocess
 import sys
 
 import meshio
-import numpy as np
 
 cli, data = sys.argv[1], sys.argv[2]
 path = data + "/loop/two_cubes_twisted/input.msh"

@@ -20,11 +20,12 @@ loop_cycles.py MESHBREP_CLI DATA_DIR WORK_DIR [--min-dihedral DEG] [CASE...]
   MIN_DIHEDRAL (environment) or --min-dihedral: the dihedral bound, default 10 degrees.
 Writes WORK_DIR/loop_cycles.json with every measured value.
 """
-import json, os, subprocess, sys, time
+import json, os, sys
 import numpy as np
 import meshio
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
+from cli_checks import Checks, run_cli  # noqa: E402
 from tet_measures import tet_volumes, tri_areas, min_dihedral_deg, pair_faces, smallest_wedge_deg  # noqa: E402
 
 args = sys.argv[1:]
@@ -42,23 +43,12 @@ VOLUME_TOL, AREA_TOL = 0.005, 0.02
 HAUSDORFF = float(os.environ.get('LOOP_HAUSDORFF', 0.05))
 # the cases copied from the shared collection, whose meta.json has no `counts`: their cad-truth model
 MODEL = {'two_cubes_twisted': 'two_cubes', 'tube_twisted': 'tube'}
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print('FAIL', what, flush=True)
-    return ok
+checks = Checks()
+check = checks.that
 
 
 def run(*a):
-    t = time.monotonic()
-    r = subprocess.run([cli] + [str(x) for x in a], capture_output=True, text=True)
-    dt = time.monotonic() - t
-    if r.returncode != 0:
-        print(f'{" ".join(map(str, a))}: status {r.returncode}\n{r.stdout}{r.stderr}', flush=True)
-    return r, dt
+    return run_cli(cli, *a, echo_failure=True)
 
 
 # ---- measures on a mesh read by meshio -------------------------------------------------------------
@@ -205,5 +195,4 @@ for case in cases:
         src = out
 
 json.dump(report, open(os.path.join(work, 'loop_cycles.json'), 'w'), indent=1)
-print(f'{len(failures)} failed' if failures else f'remeshing loop, two cycles on {len(cases)} cases: ok')
-sys.exit(1 if failures else 0)
+checks.finish(f'remeshing loop, two cycles on {len(cases)} cases: ok')

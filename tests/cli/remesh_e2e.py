@@ -12,29 +12,23 @@ Usage: remesh_e2e.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR [case ...]
 """
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
+from cli_checks import Checks, run_cli  # noqa: E402
 from remesh_summary import summary, tet_volumes  # noqa: E402
 
 CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what, flush=True)
-    return cond
+checks = Checks()
+check = checks.that
 
 
 def run(*args):
-    r = subprocess.run([CLI, *args], capture_output=True, text=True)
-    return r
+    return run_cli(CLI, *args)[0]
 
 
 def remesh_ok(name, path, out):
@@ -205,7 +199,4 @@ for name in wanted:
         continue
     (volume_case if kind == "volume" else surface_case)(name, path)
 
-if failures:
-    print(f"{len(failures)} failures")
-    sys.exit(1)
-print("all remesh end-to-end checks passed")
+checks.finish("all remesh end-to-end checks passed")

@@ -14,25 +14,25 @@ with meshio as MSH 2.2 $NodeData; remesh --size 0.24 --size-field h:
 Usage: remesh_size_field.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR
 """
 import os
-import subprocess
 import sys
 
 import meshio
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
+from cli_checks import Checks, run_cli  # noqa: E402
+
 CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
-failures = []
+checks = Checks(verbose=True)
 
 
 def check(what, ok, detail=""):
-    print(("ok  " if ok else "FAIL") + f" {what}" + (f": {detail}" if detail else ""))
-    if not ok:
-        failures.append(what)
+    return checks.that(ok, what, detail)
 
 
 def run(args):
-    return subprocess.run([CLI, "remesh", *args], capture_output=True, text=True, timeout=600)
+    return run_cli(CLI, "remesh", *args, timeout=600, echo_failure=False)[0]
 
 
 m = meshio.read(os.path.join(DATA, "cad-truth", "two_cubes", "volume.msh"))
@@ -71,5 +71,4 @@ for name, expect in (("nosuch", "no node field of that name (the file has h, v, 
           r.returncode == 1 and len(lines) == 1 and src in lines[0] and expect in lines[0], r.stderr.strip())
     check(f"--size-field {name}: nothing written", not os.path.exists(bad))
 
-print(f"{len(failures)} failed" if failures else "all passed")
-sys.exit(1 if failures else 0)
+checks.finish("all passed")

@@ -13,30 +13,27 @@ Usage: remesh_sizing.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR
 """
 import math
 import os
-import subprocess
 import sys
 
 import meshio
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
+from cli_checks import Checks, run_cli  # noqa: E402
+
 CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
 TWO = os.path.join(DATA, "cad-truth", "two_cubes", "volume.msh")
 CYL = os.path.join(DATA, "cad-truth", "cylinder", "volume.msh")
-failures = []
+checks = Checks(verbose=True)
 
 
 def check(what, ok, detail=""):
-    print(("ok  " if ok else "FAIL") + f" {what}" + (f": {detail}" if detail else ""))
-    if not ok:
-        failures.append(what)
+    return checks.that(ok, what, detail)
 
 
 def run(args):
-    r = subprocess.run([CLI, "remesh", *args], capture_output=True, text=True, timeout=600)
-    if r.returncode != 0:
-        print(r.stdout, r.stderr)
-    return r
+    return run_cli(CLI, "remesh", *args, timeout=600, echo_failure=True)[0]
 
 
 def cells(mesh, kind, data):
@@ -127,7 +124,7 @@ def expect_error(what, args, words):
     out = os.path.join(WORK, "bad.msh")
     if os.path.exists(out):
         os.remove(out)
-    r = subprocess.run([CLI, "remesh", *args, "-o", out], capture_output=True, text=True, timeout=120)
+    r, _ = run_cli(CLI, "remesh", *args, "-o", out, timeout=120)
     lines = [l for l in r.stderr.splitlines() if l.strip()]
     left_behind = [f for f in os.listdir(WORK) if f.startswith("bad") or f.startswith(".bad")]
     ok = (r.returncode == 2 and len(lines) == 1 and lines[0].startswith("meshbrep: error: ")
@@ -146,5 +143,4 @@ expect_error("--region-size with --surface keep", [TWO, "--region-size", "100=0.
              ["--region-size", "--surface keep"])
 expect_error("--volume-sizing maybe", [TWO, "--size", "0.2", "--volume-sizing", "maybe"], ["--volume-sizing"])
 
-print(f"{len(failures)} failures" if failures else "all ok")
-sys.exit(1 if failures else 0)
+checks.finish("all ok")

@@ -19,14 +19,7 @@
 #include "remesh/tetgen_run.hpp"
 
 using namespace meshbrep;
-
-namespace {
-std::string problems(const RemeshReport& r) {
-    std::string s;
-    for (const auto& p : r.problems) s += p + "\n";
-    return s;
-}
-}  // namespace
+using meshbrep::test::problems;
 
 TEST_CASE("a cube keeps its 12 boundary triangles, its tag and its volume", "[remesh]") {
     const Brep b = test::cube_brep(7);

@@ -14,14 +14,9 @@
 #include "remesh_fixtures.hpp"
 
 using namespace meshbrep;
+using meshbrep::test::problems;
 
 namespace {
-
-std::string problems(const RemeshReport& r) {
-    std::string s;
-    for (const auto& p : r.problems) s += p + "\n";
-    return s;
-}
 
 VolumeMesh volume(const std::string& rel) {
     MeshInput in = read_mesh(std::string(MESHBREP_TEST_DATA) + "/" + rel);

@@ -12,8 +12,16 @@
 #include "catalogue.hpp"
 #include "util/vec3.hpp"
 #include "meshbrep/brep.hpp"
+#include "meshbrep/remesh.hpp"
 
 namespace meshbrep::test {
+
+// A report's verification problems, one per line (for INFO when a check fails).
+inline std::string problems(const RemeshReport& r) {
+    std::string s;
+    for (const auto& p : r.problems) s += p + "\n";
+    return s;
+}
 
 struct BoxBrepBuilder {
     Brep b;
