@@ -365,7 +365,8 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
     if (surface == "remesh") {
         Resurfaced re;
         try {
-            SurfaceSizingOptions so{.size = size, .region_size = {}, .hausdorff = hausdorff, .gradation = gradation};
+            SurfaceSizingOptions so;
+            so.size = size, so.hausdorff = hausdorff, so.gradation = gradation;
             for (const auto& [t, h] : region_size) so.region_size.push_back({t, h});
             if (!size_field.empty()) {
                 if (!volume) throw InvalidInput(input + ": size_field needs a volume mesh with node data");

@@ -19,7 +19,8 @@ struct FaceDistance {
 };
 
 // For each TF of OLD (OLD's MFs on it against the MFs of NEW_MESH whose NEW_FACE is it). Each
-// value is an upper bound of the true distance within 50% of it (and 1e-12 of the TF's size).
+// value is an upper bound of the true distance within 50% of it, or within 1e-3 of the median
+// edge of the triangles measured against (and 1e-12 of the TF's size).
 // A TF without triangles on one side gets 0. Runs on THREADS threads (0: every core), with the
 // same result for any count.
 std::vector<FaceDistance> face_distances(const Brep& old, const SurfaceMesh& new_mesh,

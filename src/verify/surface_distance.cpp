@@ -13,9 +13,11 @@
 // U(S) <= kSlack L + eps (so at the end h is within kSlack - 1 plus eps of the lower bound), or for
 // at most kMaxDepth levels more than it takes to make a piece of A as small as B's median edge
 // (a bound from one triangle of B is tight only on a piece no larger than it; at most
-// kDepthLimit levels); a piece left at the last level counts with U(S) itself. The result is
+// kDepthLimit levels), or until U(S) <= kFloor times B's median edge (too close to matter); a
+// piece left at the last level or at the floor counts with U(S) itself. The result is
 // max(kSlack L + eps, the largest U left): never below the true h. eps = 1e-12 of the TF's
-// bounding box diagonal.
+// bounding box diagonal. A's triangles are taken in blocks of kBlock, the blocks shared among the
+// threads; each block has its own cache of measured points and hints.
 #include "meshbrep/surface_distance.hpp"
 
 #include <CGAL/AABB_traits.h>
@@ -27,6 +29,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <unordered_map>
 
 #include "util/parallel.hpp"
 
@@ -43,7 +46,7 @@ using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 constexpr int kMaxDepth = 3, kDepthLimit = 7;
-constexpr double kSlack = 1.5;
+constexpr double kSlack = 1.5, kFloor = 1e-3;
 
 double dist(const P3& p, const T3& t) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, t))); }
 
@@ -54,70 +57,130 @@ double longest_edge(const P3& a, const P3& b, const P3& c) {
     return std::sqrt(CGAL::to_double(std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)})));
 }
 
-double one_side(const Triangles& A, const Triangles& B, double eps) {
+// A point with its distance to B and the nearest point and triangle of B.
+struct Corner {
+    P3 p;
+    double d;
+    Tree::Point_and_primitive_id near;
+};
+
+// The points of one block of A: every point is measured once (a corner shared by
+// triangles, a midpoint shared by two pieces), each query starting from the answer of a point
+// next to it, which bounds the tree's search from the start.
+class Measurer {
+public:
+    explicit Measurer(const Tree& tree) : tree_(tree) {}
+
+    Corner at(const P3& p, const Tree::Point_and_primitive_id* hint) {
+        const Key key{p.x(), p.y(), p.z()};
+        if (const auto it = seen_.find(key); it != seen_.end()) return it->second;
+        const auto hit = hint ? tree_.closest_point_and_primitive(p, *hint) : tree_.closest_point_and_primitive(p);
+        const Corner c{p, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, hit.first))), hit};
+        seen_.emplace(key, c);
+        return c;
+    }
+
+private:
+    using Key = std::array<double, 3>;
+    struct Hash {
+        std::size_t operator()(const Key& k) const {
+            std::size_t h = 0;
+            for (double v : k) h = h * 1000003u ^ std::hash<double>()(v);
+            return h;
+        }
+    };
+    const Tree& tree_;
+    std::unordered_map<Key, Corner, Hash> seen_;
+};
+
+struct Piece {
+    Corner k[3];
+    int depth, max_depth;
+};
+
+// Triangles of A per block. Each block is measured on its own (its own cache, its hints from its
+// own points) and refined from the lower bound of all of A's corners and centroids, so the result
+// does not depend on how blocks are given to threads.
+constexpr std::size_t kBlock = 256;
+
+double one_side(const Triangles& A, const Triangles& B, double eps, unsigned threads) {
     if (A.empty() || B.empty()) return 0;
     std::vector<double> lengths;
     lengths.reserve(B.size());
     for (const T3& t : B) lengths.push_back(longest_edge(t[0], t[1], t[2]));
     std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
     const double b_edge = lengths[lengths.size() / 2];
+    const double floor = kFloor * b_edge;
     Tree tree(B.begin(), B.end());
     tree.accelerate_distance_queries();
-    // A point with its distance to B and the triangle of B nearest it; a piece's corners are
-    // measured once and handed to the pieces it splits into.
-    struct Corner {
-        P3 p;
-        double d;
-        Triangles::const_iterator near;
-    };
-    auto measure = [&](const P3& p) {
-        const auto hit = tree.closest_point_and_primitive(p);
-        return Corner{p, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, hit.first))), hit.second};
-    };
-    struct Piece {
-        Corner k[3];
-        int depth, max_depth;
-    };
-    double lower = 0, left = 0;
-    std::vector<std::array<Corner, 4>> top;  // corners and centroid of each triangle of A
-    top.reserve(A.size());
-    for (const T3& t : A) {
-        top.push_back({measure(t[0]), measure(t[1]), measure(t[2]), measure(CGAL::centroid(t[0], t[1], t[2]))});
-        for (const Corner& c : top.back()) lower = std::max(lower, c.d);
-    }
-    std::vector<Piece> stack;
-    for (std::size_t i = 0; i < A.size(); ++i) {
-        const T3& t = A[i];
-        const double ratio = b_edge > 0 ? longest_edge(t[0], t[1], t[2]) / b_edge : 1;
-        const int extra = ratio > 1 ? int(std::ceil(std::log2(ratio))) : 0;
-        stack.push_back({{top[i][0], top[i][1], top[i][2]}, 0, std::min(kMaxDepth + extra, kDepthLimit)});
-        bool first = true;
-        while (!stack.empty()) {
-            const Piece s = stack.back();
-            stack.pop_back();
-            const Corner c = first ? top[i][3] : measure(CGAL::centroid(s.k[0].p, s.k[1].p, s.k[2].p));
-            first = false;
-            lower = std::max(lower, c.d);
-            double rho = 0;
-            for (int j = 0; j < 3; ++j) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.k[j].p, c.p))));
-            double upper = c.d + rho;
-            for (const auto& near : {s.k[0].near, s.k[1].near, s.k[2].near, c.near})
-                upper = std::min(upper, std::max({dist(s.k[0].p, *near), dist(s.k[1].p, *near), dist(s.k[2].p, *near)}));
-            if (upper <= kSlack * lower + eps) continue;
-            if (s.depth == s.max_depth) {
-                left = std::max(left, upper);
-                continue;
+    const std::size_t blocks = (A.size() + kBlock - 1) / kBlock;
+    const unsigned chunks = std::max(1u, std::min<unsigned>(detail::thread_count(threads), unsigned(blocks)));
+    // Corners and centroid of each triangle of A, and the largest of their distances: the first
+    // lower bound. Chunk c measures blocks [blocks c / chunks, blocks (c + 1) / chunks).
+    std::vector<std::array<Corner, 4>> top(A.size());
+    std::vector<double> block_lower(blocks, 0.0), block_left(blocks, 0.0);
+    detail::for_chunks(chunks, blocks, 1, [&](unsigned, std::size_t b0, std::size_t b1) {
+        for (std::size_t blk = b0; blk < b1; ++blk) {
+            Measurer m(tree);
+            const std::size_t first = blk * kBlock;
+            for (std::size_t i = first; i < std::min(A.size(), first + kBlock); ++i) {
+                const T3& t = A[i];
+                const Corner k0 = m.at(t[0], i > first ? &top[i - 1][0].near : nullptr);
+                top[i] = {k0, m.at(t[1], &k0.near), m.at(t[2], &k0.near), m.at(CGAL::centroid(t[0], t[1], t[2]), &k0.near)};
+                for (const Corner& k : top[i]) block_lower[blk] = std::max(block_lower[blk], k.d);
             }
-            const Corner m01 = measure(mid(s.k[0].p, s.k[1].p)), m12 = measure(mid(s.k[1].p, s.k[2].p)),
-                         m20 = measure(mid(s.k[2].p, s.k[0].p));
-            lower = std::max({lower, m01.d, m12.d, m20.d});
-            const int d = s.depth + 1;
-            stack.push_back({{s.k[0], m01, m20}, d, s.max_depth});
-            stack.push_back({{m01, s.k[1], m12}, d, s.max_depth});
-            stack.push_back({{m20, m12, s.k[2]}, d, s.max_depth});
-            stack.push_back({{m01, m12, m20}, d, s.max_depth});
         }
-    }
+    });
+    const double lower0 = *std::max_element(block_lower.begin(), block_lower.end());
+    std::fill(block_lower.begin(), block_lower.end(), lower0);
+    detail::for_chunks(chunks, blocks, 1, [&](unsigned, std::size_t b0, std::size_t b1) {
+        std::vector<Piece> stack;
+        for (std::size_t blk = b0; blk < b1; ++blk) {
+            Measurer m(tree);
+            double& lower = block_lower[blk];
+            double& left = block_left[blk];
+            for (std::size_t i = blk * kBlock; i < std::min(A.size(), (blk + 1) * kBlock); ++i) {
+                const T3& t = A[i];
+                const double ratio = b_edge > 0 ? longest_edge(t[0], t[1], t[2]) / b_edge : 1;
+                const int extra = ratio > 1 ? int(std::ceil(std::log2(ratio))) : 0;
+                stack.push_back({{top[i][0], top[i][1], top[i][2]}, 0, std::min(kMaxDepth + extra, kDepthLimit)});
+                bool first = true;
+                while (!stack.empty()) {
+                    const Piece s = stack.back();
+                    stack.pop_back();
+                    const Corner cen = first ? top[i][3] : m.at(CGAL::centroid(s.k[0].p, s.k[1].p, s.k[2].p), &s.k[0].near);
+                    first = false;
+                    lower = std::max(lower, cen.d);
+                    double rho = 0;
+                    for (int j = 0; j < 3; ++j) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.k[j].p, cen.p))));
+                    double upper = cen.d + rho;
+                    for (const auto* near : {&s.k[0].near, &s.k[1].near, &s.k[2].near, &cen.near}) {
+                        const T3& tri = *near->second;
+                        upper = std::min(upper, std::max({dist(s.k[0].p, tri), dist(s.k[1].p, tri), dist(s.k[2].p, tri)}));
+                    }
+                    if (upper <= kSlack * lower + eps) continue;
+                    if (upper <= floor) {  // too close to matter: counts as it is
+                        left = std::max(left, upper);
+                        continue;
+                    }
+                    if (s.depth == s.max_depth) {
+                        left = std::max(left, upper);
+                        continue;
+                    }
+                    const Corner m01 = m.at(mid(s.k[0].p, s.k[1].p), &s.k[0].near), m12 = m.at(mid(s.k[1].p, s.k[2].p), &s.k[1].near),
+                                 m20 = m.at(mid(s.k[2].p, s.k[0].p), &s.k[2].near);
+                    lower = std::max({lower, m01.d, m12.d, m20.d});
+                    const int d = s.depth + 1;
+                    stack.push_back({{s.k[0], m01, m20}, d, s.max_depth});
+                    stack.push_back({{m01, s.k[1], m12}, d, s.max_depth});
+                    stack.push_back({{m20, m12, s.k[2]}, d, s.max_depth});
+                    stack.push_back({{m01, m12, m20}, d, s.max_depth});
+                }
+            }
+        }
+    });
+    const double lower = *std::max_element(block_lower.begin(), block_lower.end());
+    const double left = *std::max_element(block_left.begin(), block_left.end());
     return std::max(kSlack * lower + eps, left);
 }
 
@@ -137,22 +200,20 @@ std::vector<FaceDistance> face_distances(const Brep& old, const SurfaceMesh& new
         if (new_face[t].valid() && new_face[t].value < nf)
             is[new_face[t].value].push_back(tri(new_mesh.points, new_mesh.triangles[t]));
     std::vector<FaceDistance> out(nf);
-    detail::for_chunks(detail::thread_count(threads), nf, 1, [&](unsigned, std::size_t begin, std::size_t end) {
-        for (std::size_t f = begin; f < end; ++f) {
-            FaceDistance& d = out[f];
-            double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-            for (const T3& t : was[f])
-                for (int i = 0; i < 3; ++i)
-                    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], t[i][k]), hi[k] = std::max(hi[k], t[i][k]);
-            const double diag = was[f].empty() ? 0 : std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                                               (hi[2] - lo[2]) * (hi[2] - lo[2]));
-            const double eps = 1e-12 * diag;
-            d.new_to_old = one_side(is[f], was[f], eps);
-            d.old_to_new = one_side(was[f], is[f], eps);
-            for (const T3& t : was[f]) d.old_area += std::sqrt(CGAL::to_double(t.squared_area()));
-            for (const T3& t : is[f]) d.new_area += std::sqrt(CGAL::to_double(t.squared_area()));
-        }
-    });
+    for (std::size_t f = 0; f < nf; ++f) {
+        FaceDistance& d = out[f];
+        double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+        for (const T3& t : was[f])
+            for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], t[i][k]), hi[k] = std::max(hi[k], t[i][k]);
+        const double diag = was[f].empty() ? 0 : std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                                           (hi[2] - lo[2]) * (hi[2] - lo[2]));
+        const double eps = 1e-12 * diag;
+        d.new_to_old = one_side(is[f], was[f], eps, threads);
+        d.old_to_new = one_side(was[f], is[f], eps, threads);
+        for (const T3& t : was[f]) d.old_area += std::sqrt(CGAL::to_double(t.squared_area()));
+        for (const T3& t : is[f]) d.new_area += std::sqrt(CGAL::to_double(t.squared_area()));
+    }
     return out;
 }
 

@@ -1,0 +1,79 @@
+// face_distances: the two-sided Hausdorff bound per TF, against distances known exactly. The old
+// surface is a subdivided cube; the new one is the same triangles with the inside points of one
+// side pushed out along its normal by a bump. The new triangles are flat pieces over the old plane,
+// so the farthest new point from the old side is the highest moved point (a triangle's distance to
+// a plane is largest at a corner), and no old point is farther from the new side than that: the
+// true distance is the largest push, H. The bound must lie in [H, 1.5 H] (the file's slack), the
+// untouched sides must get 0 (to 1e-12 of their size), and 1 and 2 threads must agree bit for bit.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "meshbrep/extract.hpp"
+#include "meshbrep/surface_distance.hpp"
+#include "test_support.hpp"
+
+using namespace meshbrep;
+
+namespace {
+
+struct Bumped {
+    Brep old;
+    SurfaceMesh moved;
+    FaceId side;     // the TF on z = 1, whose inside points moved
+    double push = 0; // the largest push, the true distance
+};
+
+Bumped bumped_cube(int n, double height) {
+    auto r = extract_surface(test::box(n, n, n));
+    REQUIRE(r.verify.ok());
+    Bumped b{r.brep, r.brep.mesh, FaceId(), 0};
+    for (FaceId f : b.old.face_ids()) {
+        const auto& t = b.old.mesh.triangles[b.old.face_mesh_faces[f][0]];
+        if (b.old.mesh.points[t[0]][2] == 1 && b.old.mesh.points[t[1]][2] == 1 && b.old.mesh.points[t[2]][2] == 1) b.side = f;
+    }
+    REQUIRE(b.side.valid());
+    for (auto& p : b.moved.points) {
+        if (p[2] != 1 || p[0] <= 0 || p[0] >= 1 || p[1] <= 0 || p[1] >= 1) continue;
+        const double z = height * std::sin(M_PI * p[0]) * std::sin(M_PI * p[1]);
+        p[2] += z;
+        b.push = std::max(b.push, z);
+    }
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("face_distances: a bumped side is within [H, 1.5 H], the others at 0", "[verify][distance]") {
+    for (int n : {4, 24}) {  // 2 x 16 and 2 x 576 triangles a side: one block of 256 and several
+        const Bumped b = bumped_cube(n, 0.05);
+        const auto d = face_distances(b.old, b.moved, b.old.mesh_face_face, 1);
+        REQUIRE(d.size() == b.old.num_faces());
+        INFO("n " << n << ", push " << b.push);
+        for (FaceId f : b.old.face_ids()) {
+            const FaceDistance& x = d[f.value];
+            CHECK(x.old_area == Approx(1.0));
+            if (f == b.side) {
+                CHECK(x.hausdorff() >= b.push * (1 - 1e-12));
+                CHECK(x.hausdorff() <= 1.5 * b.push + 1e-11);  // eps: 1e-12 of the side's diagonal
+                CHECK(x.new_to_old >= b.push * (1 - 1e-12));
+                CHECK(x.new_area > 1.0);
+            } else {
+                CHECK(x.hausdorff() <= 1e-11);
+                CHECK(x.new_area == Approx(1.0));
+            }
+        }
+    }
+}
+
+TEST_CASE("face_distances: the same bits on 1 and 2 threads", "[verify][distance]") {
+    const Bumped b = bumped_cube(24, 0.02);
+    const auto one = face_distances(b.old, b.moved, b.old.mesh_face_face, 1);
+    const auto two = face_distances(b.old, b.moved, b.old.mesh_face_face, 2);
+    REQUIRE(one.size() == two.size());
+    for (std::size_t f = 0; f < one.size(); ++f) {
+        CHECK(one[f].new_to_old == two[f].new_to_old);
+        CHECK(one[f].old_to_new == two[f].old_to_new);
+    }
+}
