@@ -200,6 +200,10 @@ ExtractResult soup_path(const PolygonSoup& soup, PolygonSoup* owned, const Extra
     std::vector<PolygonId>().swap(order);
     result.timings.push_back({"weld", watch.seconds()});
     const SoupReport& r = welded.report;
+    if (welded.mesh.num_triangles() == 0 && r.degenerate_dropped)
+        throw InvalidInput((options.input_name.empty() ? std::string() : options.input_name + ": ") +
+                           "nothing left after dropping " + std::to_string(r.degenerate_dropped) +
+                           " degenerate triangles (zero area or repeated vertex)");
     if (r.welded_points)
         result.notes.push_back("weld: " + std::to_string(r.welded_points) + " of " + std::to_string(r.input_points) +
                                " points merged with coincident ones");

@@ -133,4 +133,18 @@ for f in "$data"/bad/*/*; do
   grep -q "^meshbrep: error: .*$(basename "$f" | cut -d. -f1)" "$work/bad.err" || { echo "FAIL: $f: $(cat "$work/bad.err")"; fail=1; }
   (( ms < 1000 )) || { echo "FAIL: $f took $ms ms"; fail=1; }
 done
+# (3) A surface whose every triangle is degenerate is an error, not an empty BRep; a gzip file cut
+# short says so.
+printf 'solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 2 0 0\nendloop\nendfacet\n'\
+'facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid a\n' > "$work/all_degenerate.stl"
+gzip -c "$data/volume/3d_test_cube_two_materials.inp" | head -c 200 > "$work/cut.inp.gz"
+for c in "all_degenerate.stl|nothing left after dropping 2 degenerate triangles" "cut.inp.gz|the gzip stream ended early"; do
+  f=${c%%|*} what=${c#*|}
+  set +e
+  "$cli" extract "$work/$f" > /dev/null 2> "$work/bad.err"
+  rc=$?
+  set -e
+  [[ $rc -eq 1 ]] || { echo "FAIL: $f: status $rc"; fail=1; }
+  expect "$work/bad.err" "meshbrep: error: $work/$f: $what"
+done
 exit $fail

@@ -1,16 +1,20 @@
 // Abaqus .inp reader: *NODE, *ELEMENT (C3D4/5/6/8/10/15/20 and suffixed variants; S3/S4-like
-// facets), *ELSET (lists, set names, GENERATE); element sets become region tags. O(file size).
+// facets), *ELSET (lists, set names, GENERATE), *INCLUDE (read in place, relative to the file that
+// names it); element sets become region tags. O(total size of the files).
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <deque>
+#include <filesystem>
 #include <type_traits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "io/cell_kinds.hpp"
+#include "io/read/file_bytes.hpp"
 #include "io/read/readers.hpp"
 #include "io/read/scanner.hpp"
 
@@ -136,15 +140,23 @@ struct Elem {  // 16 bytes: a million-element file keeps its tables small
 // tables; then the sets become region tags and the elements, their nodes resolved, go into the
 // mesh (read).
 struct AbaqusReader {
-    AbaqusReader(const std::string& file, std::string_view text) : sc(file, text), data(text) {}
+    AbaqusReader(const std::string& file, std::string_view text) : sc(file, text), data(text), files{file} {}
 
     Scanner sc;
     std::string_view data;
+    // The file being read (index into files) and the files *INCLUDE brought in, kept in memory to
+    // the end (the fields of a pending element point into them).
+    std::vector<std::string> files;
+    std::size_t file = 0;
+    std::deque<FileBytes> included;
+    static constexpr int kMaxIncludeDepth = 16;
+    int include_depth = 0;
     VolumeBuilder b;
     std::vector<std::string> notes;
     NodeMap nodes;
     std::vector<std::int64_t> node_refs;  // file node numbers of kept elements, resolved at the end
     std::vector<std::uint64_t> elem_line;
+    std::vector<std::uint32_t> elem_file;  // index into files, per element
     std::vector<Elem> elems;
     std::vector<ElementKind> kinds;  // one per *ELEMENT block
     std::vector<std::string> set_names;
@@ -238,11 +250,41 @@ struct AbaqusReader {
         } else if (kw == "ELSET") {
             start_elset(params, flags, line);
         } else if (kw == "INCLUDE") {
-            sc.fail_at(line, "*INCLUDE is not supported (merge the included file first)");
+            include(params, line);
         } else {
             mode = Mode::skip;
             ignored[kw.empty() ? std::string("*") : kw]++;
         }
+    }
+
+    // *INCLUDE, INPUT=path: that file's lines read here, as if they stood in place of this line (the
+    // block being read goes on into them). A relative path is taken from this file's folder.
+    void include(std::map<std::string, std::string>& params, std::uint64_t line) {
+        if (!params.count("INPUT")) sc.fail_at(line, "*INCLUDE without INPUT=");
+        std::string name = params["INPUT"];
+        if (name.size() >= 2 && (name.front() == '"' || name.front() == '\'') && name.back() == name.front())
+            name = name.substr(1, name.size() - 2);
+        std::filesystem::path path(name);
+        if (path.is_relative()) path = std::filesystem::path(files[file]).parent_path() / path;
+        if (include_depth == kMaxIncludeDepth)
+            sc.fail_at(line, "*INCLUDE nested more than " + std::to_string(kMaxIncludeDepth) + " deep (does a file include itself?)");
+        if (!std::filesystem::is_regular_file(path)) sc.fail_at(line, "*INCLUDE: no file " + path.string());
+        included.push_back(load_file(path.string(), false));
+        const std::string_view text = included.back().view();
+        Scanner outer_sc = sc;
+        const std::string_view outer_data = data;
+        const std::size_t outer_file = file;
+        files.push_back(path.string());
+        file = files.size() - 1;
+        sc = Scanner(files[file], text);
+        data = text;
+        ++include_depth;
+        read_lines();
+        if (!pending.empty()) sc.fail_at(pending_line, "element continues past the end of the included file");
+        --include_depth;
+        sc = outer_sc;
+        data = outer_data;
+        file = outer_file;
     }
 
     void start_nodes() {
@@ -264,6 +306,7 @@ struct AbaqusReader {
             const std::size_t n = lines_in_block(data, sc.pos());
             VolumeBuilder::grow(elems, n);
             VolumeBuilder::grow(elem_line, n);
+            VolumeBuilder::grow(elem_file, n);
             VolumeBuilder::grow(node_refs, n * static_cast<std::size_t>(kind.corners));
         }
     }
@@ -298,6 +341,7 @@ struct AbaqusReader {
             elems.push_back(Elem{id, static_cast<std::int32_t>(cur_elset), kind_index()});
             node_refs.insert(node_refs.end(), refs, refs + kind.corners);
             elem_line.push_back(line);
+            elem_file.push_back(static_cast<std::uint32_t>(file));
             return true;
         }
         return false;
@@ -363,6 +407,7 @@ struct AbaqusReader {
         for (std::size_t j = static_cast<std::size_t>(kind.corners) + 1; j < pending.size(); ++j) sc.parse_integer(pending[j], "a node number");
         elems.push_back(e);
         elem_line.push_back(line);
+        elem_file.push_back(static_cast<std::uint32_t>(file));
         pending.clear();
     }
 
@@ -484,7 +529,8 @@ struct AbaqusReader {
                 auto ref = node_refs[first_ref + static_cast<std::size_t>(j)];
                 auto ix = nodes.find(ref);
                 if (ix == kNone)
-                    sc.fail_at(elem_line[i], "element " + std::to_string(e.id) + " references undefined node " + std::to_string(ref));
+                    throw IoError(files[elem_file[i]], elem_line[i],
+                                  "element " + std::to_string(e.id) + " references undefined node " + std::to_string(ref));
                 nv[j] = ix;
             }
             Tag tag = region[i] >= 0 ? set_tag[static_cast<std::size_t>(region[i])] : kNoTag;

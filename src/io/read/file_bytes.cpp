@@ -52,7 +52,7 @@ std::string inflate_gzip(const std::string& path, std::string_view packed, std::
         }
         if (zs.avail_in == 0 && zs.avail_out != 0) {
             inflateEnd(&zs);
-            throw IoError(path, 0, "truncated gzip data");
+            throw IoError(path, 0, "the gzip stream ended early (the file is truncated)");
         }
     }
     inflateEnd(&zs);

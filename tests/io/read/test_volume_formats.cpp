@@ -2,9 +2,13 @@
 // identity: the same mesh written in several formats must read to the same tables.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <vector>
 #include <string>
@@ -391,6 +395,49 @@ TEST_CASE("Abaqus: continuation lines, *ELSET lists and GENERATE, suffixed types
     CHECK(m.cell_nodes[CellId(1)][0] == MeshVertexId(4));
     CHECK(in.report.elements.at("tet10") == 1);
     CHECK(in.report.elements.at("tet4") == 1);
+}
+
+TEST_CASE("Abaqus: *INCLUDE reads the named files in place, relative to the including file", "[volume_formats][abaqus]") {
+    // The two tets of the test above, split over three files: the nodes in parts/nodes.inp (its
+    // lines continue the *NODE block of main.inp), the elements in parts/elements.inp, which
+    // includes sets.inp from its own folder. The whole must read as the one file does.
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("meshbrep_abaqus_include_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "parts");
+    auto put = [](const fs::path& p, const char* text) { std::ofstream(p) << text; };
+    put(dir / "main.inp", "*Heading\n*NODE\n1, 0, 0, 0\n*INCLUDE, INPUT=parts/nodes.inp\n*Include, input=\"parts/elements.inp\"\n");
+    put(dir / "parts" / "nodes.inp", "2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n5, 1, 1, 1\n");
+    put(dir / "parts" / "elements.inp", "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 4\n2, 5, 2, 4, 3\n*INCLUDE, INPUT=sets.inp\n");
+    put(dir / "parts" / "sets.inp", "*ELSET, ELSET=A\n1\n*ELSET, ELSET=B\n2\n");
+    MeshInput in = read_mesh((dir / "main.inp").string());
+    auto& m = std::get<VolumeMesh>(in.mesh);
+    REQUIRE(m.points.size() == 5);
+    REQUIRE(m.num_cells() == 2);
+    CHECK(m.points[MeshVertexId(4)] == Point{1, 1, 1});
+    CHECK(m.cell_tag[CellId(0)] == 1);
+    CHECK(m.cell_tag[CellId(1)] == 2);
+    CHECK(m.region_names == std::map<Tag, std::string>{{1, "A"}, {2, "B"}});
+
+    // A defect inside an included file is reported at its own file and line.
+    put(dir / "parts" / "elements.inp", "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 4\n2, 9, 2, 4, 3\n");
+    try {
+        read_mesh((dir / "main.inp").string());
+        FAIL("no error for an undefined node in an included file");
+    } catch (const IoError& e) {
+        CHECK(e.file() == (dir / "parts" / "elements.inp").string());
+        CHECK(e.line() == 3);
+        CHECK(std::string(e.what()).find("element 2 references undefined node 9") != std::string::npos);
+    }
+    // A file that includes itself stops with a message, not a stack overflow.
+    put(dir / "parts" / "elements.inp", "*INCLUDE, INPUT=elements.inp\n");
+    try {
+        read_mesh((dir / "main.inp").string());
+        FAIL("no error for a file that includes itself");
+    } catch (const IoError& e) {
+        CHECK(std::string(e.what()).find("nested more than 16 deep") != std::string::npos);
+        CHECK(e.line() == 1);
+    }
+    fs::remove_all(dir);
 }
 
 TEST_CASE("MSH 4.1 binary: as1-tu-203_assembly.msh, 5 named physical volumes over 18 entities", "[volume_formats][msh]") {

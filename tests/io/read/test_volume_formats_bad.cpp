@@ -155,7 +155,7 @@ TEST_CASE("bad Abaqus files fail with file, line and defect", "[volume_formats][
     expect_error_in("abq_continued.inp", "abq_continued.inp", 7, "element continues past the end of the file");
     expect_error_in("abq_empty.inp", "abq_empty.inp", 1, "empty file");
     expect_error_in("abq_garbage.inp", "abq_garbage.inp", 1, "not an Abaqus input file");
-    expect_error_in("abq_include.inp", "abq_include.inp", 6, "*INCLUDE is not supported");
+    expect_error_in("abq_include.inp", "abq_include.inp", 6, "*INCLUDE: no file");
     expect_error_in("abq_nan.inp", "abq_nan.inp", 3, "non-finite number 'nan'");
     expect_error_in("abq_no_type.inp", "abq_no_type.inp", 6, "*ELEMENT without TYPE=");
     expect_error_in("abq_node_count.inp", "abq_node_count.inp", 7, "element of type C3D8 has 4 nodes, expected 8");
