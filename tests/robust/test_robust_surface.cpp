@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "meshbrep/read.hpp"
+#include "meshbrep/surface_from_soup.hpp"
 #include "robust_support.hpp"
 #include "util/vec3.hpp"
 
@@ -139,8 +140,15 @@ TEST_CASE("random triangle soups on a coarse grid: verified, every triangle acco
             for (std::uint32_t k = 0; k < corners; ++k) soup.polygons.push_item(MeshVertexId(rng.below(np)));
             soup.polygons.close_row();
         }
+        // Nothing here is invalid (a soup of finite points may be any complex) but a soup whose
+        // every triangle is degenerate: it leaves nothing to extract, which is an error.
+        const SoupResult welded = surface_from_soup(soup);
+        if (welded.mesh.num_triangles() == 0) {
+            CHECK_THROWS_WITH(extract_soup(soup), Catch::Matchers::Contains("nothing left after dropping"));
+            continue;
+        }
         auto r = attempt([&] { return extract_soup(soup); });
-        REQUIRE(r);  // nothing here is invalid: a soup of finite points may be any complex
+        REQUIRE(r);
         const Conservation& c = r->conservation;
         CHECK(c.input_triangles == c.on_faces + c.degenerate + c.duplicate);
     }

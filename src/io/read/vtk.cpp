@@ -1,5 +1,7 @@
-// VTK legacy UNSTRUCTURED_GRID reader (ASCII and big-endian BINARY; CELLS in the classic layout and
-// the 5.1 OFFSETS/CONNECTIVITY one), region tags from a CELL_DATA array. O(file size).
+// VTK legacy reader (ASCII and big-endian BINARY; cell lists in the classic layout and the 5.1
+// OFFSETS/CONNECTIVITY one). UNSTRUCTURED_GRID: a volume mesh, region tags from a CELL_DATA array.
+// POLYDATA: a polygon soup from POLYGONS and TRIANGLE_STRIPS (VERTICES and LINES counted and
+// skipped), surface tags from an integer CELL_DATA array over its cells. O(file size).
 #include <bit>
 #include <cstring>
 #include <string>
@@ -59,8 +61,9 @@ public:
         auto ds = sc_.token();
         if (ds != "DATASET") sc_.fail("expected DATASET, found '" + Scanner::clip(ds) + "'");
         auto kind = sc_.require_token("a dataset type");
-        if (kind != "UNSTRUCTURED_GRID")
-            sc_.fail("VTK dataset '" + Scanner::clip(kind) + "' is not supported (only UNSTRUCTURED_GRID)");
+        if (kind != "UNSTRUCTURED_GRID" && kind != "POLYDATA")
+            sc_.fail("VTK dataset '" + Scanner::clip(kind) + "' is not supported (only UNSTRUCTURED_GRID and POLYDATA)");
+        polydata_ = kind == "POLYDATA";
 
         std::vector<std::int64_t> conn, offsets, types;
         std::vector<VtkArray> arrays, point_arrays;  // CELL_DATA, POINT_DATA
@@ -79,13 +82,24 @@ public:
                 auto t = type_of(sc_.require_token("a data type"));
                 std::vector<double> xyz;
                 values(t, 3 * n, xyz, nullptr);
-                b_.reserve_points(n);
-                for (std::uint64_t i = 0; i < n; ++i) {
-                    for (int k = 0; k < 3; ++k)
-                        if (!std::isfinite(xyz[3 * i + k])) sc_.fail_at(kw_line, "non-finite point coordinate (point " + std::to_string(i) + ")");
-                    b_.add_point(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+                for (std::uint64_t i = 0; i < 3 * n; ++i)
+                    if (!std::isfinite(xyz[i])) sc_.fail_at(kw_line, "non-finite point coordinate (point " + std::to_string(i / 3) + ")");
+                if (polydata_) {
+                    soup_.points.reserve(n);
+                    for (std::uint64_t i = 0; i < n; ++i) soup_.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+                } else {
+                    b_.reserve_points(n);
+                    for (std::uint64_t i = 0; i < n; ++i) b_.add_point(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
                 }
-            } else if (kw == "CELLS") {
+            } else if (polydata_ && (kw == "VERTICES" || kw == "LINES" || kw == "POLYGONS" || kw == "TRIANGLE_STRIPS")) {
+                PolyList& l = poly_[kw == "VERTICES" ? 0 : kw == "LINES" ? 1 : kw == "POLYGONS" ? 2 : 3];
+                if (l.line) sc_.fail("second " + std::string(kw) + " section");
+                l.line = kw_line;
+                auto a = count("number of cells");
+                auto size = count("size of the cell list");
+                if (v51_) read_cells51(a, size, l.conn, l.offsets);
+                else read_cells_classic(a, size, l.conn, l.offsets);
+            } else if (!polydata_ && kw == "CELLS") {
                 if (have_cells) sc_.fail("second CELLS section");
                 have_cells = true;
                 cells_line = kw_line;
@@ -93,7 +107,7 @@ public:
                 auto size = count("size of the cell list");
                 if (v51_) read_cells51(a, size, conn, offsets);
                 else read_cells_classic(a, size, conn, offsets);
-            } else if (kw == "CELL_TYPES") {
+            } else if (!polydata_ && kw == "CELL_TYPES") {
                 if (have_types) sc_.fail("second CELL_TYPES section");
                 have_types = true;
                 auto n = count("number of cell types");
@@ -115,6 +129,7 @@ public:
             }
         }
         if (!have_points) sc_.fail("no POINTS section");
+        if (polydata_) return polygons(arrays, point_arrays);
         if (!have_cells) sc_.fail("no CELLS section");
         if (!have_types) sc_.fail("no CELL_TYPES section");
         add_vtk_cells(b_, file_, conn, offsets, types, arrays, opt_.region_array, cells_line, notes_);
@@ -123,6 +138,69 @@ public:
     }
 
 private:
+    // One cell list of a POLYDATA: VERTICES, LINES, POLYGONS or TRIANGLE_STRIPS, in CELL_DATA order.
+    struct PolyList {
+        std::vector<std::int64_t> conn, offsets;
+        std::uint64_t line = 0;  // of its keyword; 0: absent
+        std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+    };
+
+    // The POLYDATA's polygons and strips (each strip of n points as its n - 2 triangles, every
+    // other one reversed so that all keep the strip's orientation) as a soup; the surface tag of
+    // each from the cell-data array pick_region_array picks over all the cells.
+    MeshInput polygons(const std::vector<VtkArray>& arrays, const std::vector<VtkArray>& point_arrays) {
+        const std::uint64_t ncells = poly_[0].size() + poly_[1].size() + poly_[2].size() + poly_[3].size();
+        const long ra = pick_region_array(arrays, opt_.region_array, ncells, file_);
+        const VtkArray* tags = ra >= 0 ? &arrays[static_cast<std::size_t>(ra)] : nullptr;
+        if (tags) notes_.push_back("surface tags from cell-data array '" + tags->name + "'");
+        if (!point_arrays.empty() || arrays.size() > (tags ? 1u : 0u))
+            notes_.push_back("POLYDATA: point and cell data other than the surface tag are not read");
+        const std::uint64_t npoints = soup_.points.size();
+        std::uint64_t cell = poly_[0].size() + poly_[1].size(), polygons = 0, strips = 0;
+        auto node = [&](const PolyList& l, std::int64_t v) {
+            if (v < 0 || static_cast<std::uint64_t>(v) >= npoints)
+                sc_.fail_at(l.line, "cell " + std::to_string(cell) + ": point index " + std::to_string(v) + " out of range [0, " +
+                            std::to_string(npoints) + ")");
+            return MeshVertexId(static_cast<std::uint32_t>(v));
+        };
+        auto tag_of = [&]() { return tags ? Tag(tags->values[cell]) : kNoTag; };
+        for (int which : {2, 3}) {
+            const PolyList& l = poly_[which];
+            for (std::size_t c = 0; c < l.size(); ++c, ++cell) {
+                const std::int64_t b0 = l.offsets[c], e0 = l.offsets[c + 1];
+                if (e0 - b0 < 3)
+                    sc_.fail_at(l.line, "cell " + std::to_string(cell) + ": a " + (which == 2 ? "polygon" : "triangle strip") +
+                                " of " + std::to_string(e0 - b0) + " points");
+                if (which == 2) {
+                    for (std::int64_t k = b0; k < e0; ++k) soup_.polygons.push_item(node(l, l.conn[static_cast<std::size_t>(k)]));
+                    soup_.polygons.close_row();
+                    soup_.polygon_tag.push_back(tag_of());
+                    ++polygons;
+                    continue;
+                }
+                for (std::int64_t k = b0; k + 2 < e0; ++k) {
+                    const bool odd = (k - b0) % 2 == 1;
+                    const std::int64_t a = l.conn[std::size_t(k)], bb = l.conn[std::size_t(k + 1)], c2 = l.conn[std::size_t(k + 2)];
+                    for (std::int64_t v : {a, odd ? c2 : bb, odd ? bb : c2}) soup_.polygons.push_item(node(l, v));
+                    soup_.polygons.close_row();
+                    soup_.polygon_tag.push_back(tag_of());
+                    ++strips;
+                }
+            }
+        }
+        if (!tags) soup_.polygon_tag = {};
+        MeshInput in;
+        in.report.format = binary_ ? "vtk-legacy-binary" : "vtk-legacy-ascii";
+        in.report.elements["vertex"] = npoints;
+        if (polygons) in.report.elements["polygon"] = polygons;
+        if (strips) in.report.elements["strip triangle"] = strips;
+        if (poly_[0].size()) in.report.elements["vertex cell (skipped)"] = poly_[0].size();
+        if (poly_[1].size()) in.report.elements["line (skipped)"] = poly_[1].size();
+        in.report.notes = std::move(notes_);
+        in.mesh = std::move(soup_);
+        return in;
+    }
+
     std::uint64_t count(std::string_view what) {
         return static_cast<std::uint64_t>(sc_.integer_in(0, static_cast<std::int64_t>(kMaxTableSize), what));
     }
@@ -288,8 +366,10 @@ private:
     std::string_view data_;
     const ReadOptions& opt_;
     Scanner sc_;
-    bool binary_ = false, v51_ = false;
+    bool binary_ = false, v51_ = false, polydata_ = false;
     VolumeBuilder b_;
+    PolygonSoup soup_;   // POLYDATA
+    PolyList poly_[4];   // POLYDATA: VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS
     std::vector<std::string> notes_;
 };
 

@@ -2,8 +2,10 @@
 // the same mesh in every surface format reads to the same SurfaceMesh.
 #include <catch2/catch.hpp>
 
+#include <set>
 #include <sstream>
 
+#include "meshbrep/extract.hpp"
 #include "surface_test_util.hpp"
 
 using namespace meshbrep;
@@ -278,4 +280,47 @@ TEST_CASE("a surface-only MSH (facets, no cells) takes the surface path with tag
     CHECK(r.mesh.num_vertices() == 4);
     CHECK(r.mesh.num_triangles() == 2);
     CHECK(r.mesh.surface_tag[MeshFaceId(1)] == 9);
+}
+
+// The unit cube as a VTK POLYDATA: four sides as POLYGONS (quads), two as TRIANGLE_STRIPS of 4
+// points (2 triangles each), and a LINES cell first, which is skipped but still counts in the
+// CELL_DATA order: the integer array gives the six sides the tags 1..6. Outward orientation
+// throughout (the strips' second triangle reversed, as VTK does), so the cube bounds one region
+// of volume 1.
+TEST_CASE("VTK POLYDATA: polygons and strips, tags from CELL_DATA, classic and 5.1 layouts", "[vtk]") {
+    const std::string head = "# vtk DataFile Version V\ncube\nASCII\nDATASET POLYDATA\nPOINTS 8 float\n"
+                             "0 0 0 1 0 0 1 1 0 0 1 0\n0 0 1 1 0 1 1 1 1 0 1 1\n";
+    const std::string tail = "CELL_DATA 7\nSCALARS tag int 1\nLOOKUP_TABLE default\n0 1 2 3 4 5 6\n";
+    const std::string classic = "LINES 1 3\n2 0 6\nPOLYGONS 4 20\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n"
+                                "TRIANGLE_STRIPS 2 10\n4 1 2 5 6\n4 3 0 7 4\n";
+    const std::string v51 = "LINES 2 2\nOFFSETS vtktypeint64\n0 2\nCONNECTIVITY vtktypeint64\n0 6\n"
+                            "POLYGONS 5 16\nOFFSETS vtktypeint64\n0 4 8 12 16\nCONNECTIVITY vtktypeint64\n"
+                            "0 3 2 1 4 5 6 7 0 1 5 4 2 3 7 6\n"
+                            "TRIANGLE_STRIPS 3 8\nOFFSETS vtktypeint64\n0 4 8\nCONNECTIVITY vtktypeint64\n1 2 5 6 3 0 7 4\n";
+    for (const auto& [version, cells] : {std::pair<std::string, std::string>{"3.0", classic}, {"5.1", v51}}) {
+        INFO("version " << version);
+        std::string text = head;
+        text.replace(text.find(" V\n"), 3, " " + version + "\n");
+        const auto path = test::temp_file("cube_poly_" + version + ".vtk", text + cells + tail);
+        MeshInput in = read_mesh(path);
+        REQUIRE_FALSE(in.is_volume());
+        CHECK(in.report.elements.at("polygon") == 4);
+        CHECK(in.report.elements.at("strip triangle") == 4);
+        CHECK(in.report.elements.at("line (skipped)") == 1);
+        const auto& soup = test::soup_of(in);
+        CHECK(soup.polygon_tag.size() == 8);
+        const auto r = extract_soup(soup);
+        REQUIRE(r.verify.ok());
+        CHECK(r.brep.num_faces() == 6);
+        REQUIRE(r.brep.num_regions() == 1);
+        CHECK(r.brep.region_volume[RegionId(0)] == Approx(1.0));
+        std::set<Tag> tags(r.brep.face_surface_tag.begin(), r.brep.face_surface_tag.end());
+        CHECK(tags == std::set<Tag>{1, 2, 3, 4, 5, 6});
+    }
+}
+
+TEST_CASE("VTK POLYDATA: a point index out of range names the file and the section's line", "[vtk][bad]") {
+    const auto path = test::temp_file("poly_bad.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+                                                      "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n");
+    CHECK_THROWS_WITH(read_mesh(path), Contains("poly_bad.vtk:7") && Contains("point index 7 out of range [0, 3)"));
 }

@@ -113,7 +113,7 @@ TEST_CASE("bad VTK legacy files fail with file, line and defect", "[volume_forma
     expect_error_in("vtk_huge_count.vtk", "vtk_huge_count.vtk", 5, "12000000000 values are more than the remaining 7 bytes can h");
     expect_error_in("vtk_index_range.vtk", "vtk_index_range.vtk", 10, "cell 0: point index 7 out of range [0, 4)");
     expect_error_in("vtk_nan.vtk", "vtk_nan.vtk", 7, "non-finite number 'nan'");
-    expect_error_in("vtk_polydata.vtk", "vtk_polydata.vtk", 4, "VTK dataset 'POLYDATA' is not supported");
+    expect_error_in("vtk_structured.vtk", "vtk_structured.vtk", 4, "VTK dataset 'STRUCTURED_POINTS' is not supported");
     expect_error_in("vtk_token.vtk", "vtk_token.vtk", 11, "expected an integer value, found 'two'");
     expect_error_in("vtk_truncated.vtk", "vtk_truncated.vtk", 10, "5 values are more than the remaining 6 bytes can hold");
     expect_error_in("vtk_type_count.vtk", "vtk_type_count.vtk", 10, "cell 0 of VTK type 12 has 4 nodes, expected 8");

@@ -95,7 +95,7 @@ w("vtk_nan.vtk", VH + "POINTS 4 double\n0 0 0\n1 nan 0\n0 1 0\n0 0 1\n")        
 w("vtk_1e400.vtk", VH + "POINTS 4 double\n0 0 0\n1 0 0\n0 1e400 0\n0 0 1\n")          # line 8
 w("vtk_token.vtk", VH + VP + "CELLS 1 5\n4 0 1 two 3\n")                              # line 11
 w("vtk_version.vtk", "# vtk DataFile Version 9.9\ntitle\nASCII\n")                    # line 1
-w("vtk_polydata.vtk", "# vtk DataFile Version 3.0\ntitle\nASCII\nDATASET POLYDATA\n")  # line 4
+w("vtk_structured.vtk", "# vtk DataFile Version 3.0\ntitle\nASCII\nDATASET STRUCTURED_POINTS\n")  # line 4
 w("vtk_type_count.vtk", VH + VP + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n12\n")         # line 10: hex with 4 nodes
 w("vtk_bin_truncated.vtk", b"# vtk DataFile Version 3.0\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
   + struct.pack(">3d", 0, 0, 0))                                                       # line 5
