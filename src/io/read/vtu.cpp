@@ -172,6 +172,12 @@ struct ArrayRef {
     std::uint64_t offset = 0;              // appended
     std::size_t content_begin = 0, content_end = 0;  // inline
     std::uint64_t line = 0;
+    std::size_t piece = 0;
+};
+
+// One <Piece>: its counts and where it starts.
+struct PieceInfo {
+    std::uint64_t npoints = 0, ncells = 0, line = 0;
 };
 
 class VtuReader {
@@ -184,7 +190,7 @@ public:
         XmlTag t;
         bool have_file = false, in_piece = false;
         std::string section;
-        std::uint64_t npoints = 0, ncells = 0, pieces = 0;
+        std::vector<PieceInfo> pieces;
         std::vector<ArrayRef> refs;
         std::size_t appended_base = std::string_view::npos;
         std::string appended_encoding;
@@ -208,10 +214,8 @@ public:
             }
             if (t.name == "Piece") {
                 if (t.closing) { in_piece = false; continue; }
-                if (++pieces > 1) fail(t.line, "more than one <Piece> is not supported");
                 in_piece = true;
-                npoints = attr_count(t, "NumberOfPoints");
-                ncells = attr_count(t, "NumberOfCells");
+                pieces.push_back({attr_count(t, "NumberOfPoints"), attr_count(t, "NumberOfCells"), t.line});
                 continue;
             }
             if (t.name == "Points" || t.name == "Cells" || t.name == "CellData" || t.name == "PointData" || t.name == "FieldData") {
@@ -233,6 +237,7 @@ public:
                 r.name = std::string(t.attr("Name"));
                 if (r.name.empty()) r.name = section.empty() ? std::string("?") : section;
                 r.line = t.line;
+                r.piece = pieces.empty() ? 0 : pieces.size() - 1;
                 r.type = vtu_type(t.attr("type"));
                 if (!r.type.bytes) fail(t.line, "unsupported DataArray type '" + Scanner::clip(t.attr("type")) + "'");
                 r.format = std::string(t.attr("format"));
@@ -265,55 +270,89 @@ public:
             }
         }
         if (!have_file) fail(1, "not a VTU file (no <VTKFile>)");
-        if (pieces == 0) fail(0, "no <Piece> in the file");
+        if (pieces.empty()) fail(0, "no <Piece> in the file");
 
+        // Each piece decoded on its own, then appended: its connectivity shifted past the points
+        // before it, its arrays after the same arrays of the pieces before it.
         std::vector<double> points;
-        std::vector<std::int64_t> conn, offsets, types;
+        std::vector<std::int64_t> conn, offsets{0}, types;
         std::vector<VtkArray> arrays, point_arrays;  // CellData, PointData
-        bool have_points = false;
-        std::uint64_t cells_line = 0, points_line = 0;
-        for (const auto& r : refs) {
-            if (r.format == "appended") {
-                if (appended_base == std::string_view::npos) fail(r.line, "appended DataArray but no <AppendedData>");
-                if (appended_encoding != "raw") fail(appended_line_, "AppendedData encoding '" + Scanner::clip(appended_encoding) + "' is not supported (only raw)");
+        std::uint64_t cells_line = 0;
+        std::vector<std::uint64_t> piece_first_point;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            const PieceInfo& piece = pieces[p];
+            const std::uint64_t npoints = piece.npoints, ncells = piece.ncells;
+            std::vector<double> pts;
+            std::vector<std::int64_t> pconn, poffsets, ptypes;
+            std::vector<VtkArray> parrays, ppoint_arrays;
+            bool have_points = false;
+            std::uint64_t pcells_line = 0, points_line = 0;
+            for (const auto& r : refs) {
+                if (r.piece != p) continue;
+                if (r.format == "appended") {
+                    if (appended_base == std::string_view::npos) fail(r.line, "appended DataArray but no <AppendedData>");
+                    if (appended_encoding != "raw") fail(appended_line_, "AppendedData encoding '" + Scanner::clip(appended_encoding) + "' is not supported (only raw)");
+                }
+                if (r.section == "Points") {
+                    if (r.components != 3) fail(r.line, "Points must have 3 components");
+                    decode(r, appended_base, &pts, nullptr, 3 * npoints);
+                    have_points = true;
+                    points_line = r.line;
+                } else if (r.section == "Cells") {
+                    pcells_line = pcells_line ? pcells_line : r.line;
+                    if (r.name == "connectivity") decode(r, appended_base, nullptr, &pconn, 4 * ncells);
+                    else if (r.name == "offsets") decode(r, appended_base, nullptr, &poffsets, ncells + 1);
+                    else if (r.name == "types") decode(r, appended_base, nullptr, &ptypes, ncells);
+                    else notes_.push_back("ignored Cells array '" + r.name + "'");
+                } else if (r.section == "CellData" || r.section == "PointData") {
+                    const bool on_cells = r.section == "CellData";
+                    VtkArray a;
+                    a.name = r.name;
+                    a.components = r.components;
+                    a.integer = r.type.integer;
+                    a.line = r.line;
+                    decode(r, appended_base, &a.values, nullptr, (on_cells ? ncells : npoints) * r.components);
+                    (on_cells ? parrays : ppoint_arrays).push_back(std::move(a));
+                }
             }
-            if (r.section == "Points") {
-                if (r.components != 3) fail(r.line, "Points must have 3 components");
-                decode(r, appended_base, &points, nullptr, 3 * npoints);
-                have_points = true;
-                points_line = r.line;
-            } else if (r.section == "Cells") {
-                cells_line = cells_line ? cells_line : r.line;
-                if (r.name == "connectivity") decode(r, appended_base, nullptr, &conn, 4 * ncells);
-                else if (r.name == "offsets") decode(r, appended_base, nullptr, &offsets, ncells + 1);
-                else if (r.name == "types") decode(r, appended_base, nullptr, &types, ncells);
-                else notes_.push_back("ignored Cells array '" + r.name + "'");
-            } else if (r.section == "CellData" || r.section == "PointData") {
-                const bool on_cells = r.section == "CellData";
-                VtkArray a;
-                a.name = r.name;
-                a.components = r.components;
-                a.integer = r.type.integer;
-                a.line = r.line;
-                decode(r, appended_base, &a.values, nullptr, (on_cells ? ncells : npoints) * r.components);
-                (on_cells ? arrays : point_arrays).push_back(std::move(a));
-            }
+            if (!have_points) fail(piece.line, "no Points DataArray in this <Piece>");
+            if (pts.size() != 3 * npoints)
+                fail(points_line, "Points hold " + std::to_string(pts.size() / 3) + " points, NumberOfPoints says " + std::to_string(npoints));
+            if (ptypes.size() != ncells || poffsets.size() != ncells)
+                fail(pcells_line ? pcells_line : piece.line, "Cells: " + std::to_string(ptypes.size()) + " types and " +
+                                                                 std::to_string(poffsets.size()) + " offsets for NumberOfCells " + std::to_string(ncells));
+            for (std::size_t c = 1; c < poffsets.size(); ++c)
+                if (poffsets[c] < poffsets[c - 1]) fail(pcells_line, "Cells offsets decrease at cell " + std::to_string(c));
+            if (!poffsets.empty() && (poffsets.front() < 0 || static_cast<std::uint64_t>(poffsets.back()) > pconn.size()))
+                fail(pcells_line, "Cells offsets out of range of the connectivity");
+            const std::uint64_t first_cell = types.size(), first_point = points.size() / 3;
+            for (std::size_t c = 0; c < ncells; ++c)
+                for (std::int64_t k = c ? poffsets[c - 1] : 0; k < poffsets[c]; ++k) {
+                    std::int64_t& v = pconn[static_cast<std::size_t>(k)];
+                    if (v < 0 || static_cast<std::uint64_t>(v) >= npoints)
+                        fail(pcells_line, "cell " + std::to_string(first_cell + c) + ": point index " + std::to_string(v) +
+                                              " out of range [0, " + std::to_string(npoints) + ")" +
+                                              (pieces.size() > 1 ? " of its piece" : ""));
+                    v += static_cast<std::int64_t>(first_point);
+                }
+            const std::int64_t conn_base = static_cast<std::int64_t>(conn.size());
+            for (std::int64_t o : poffsets) offsets.push_back(conn_base + o);
+            conn.insert(conn.end(), pconn.begin(), pconn.end());
+            types.insert(types.end(), ptypes.begin(), ptypes.end());
+            piece_first_point.push_back(points.size() / 3);
+            points.insert(points.end(), pts.begin(), pts.end());
+            append_arrays(p, parrays, arrays, "CellData");
+            append_arrays(p, ppoint_arrays, point_arrays, "PointData");
+            cells_line = cells_line ? cells_line : pcells_line;
         }
-        if (!have_points) fail(0, "no Points DataArray");
-        if (points.size() != 3 * npoints)
-            fail(points_line, "Points hold " + std::to_string(points.size() / 3) + " points, NumberOfPoints says " + std::to_string(npoints));
-        if (types.size() != ncells || offsets.size() != ncells)
-            fail(cells_line, "Cells: " + std::to_string(types.size()) + " types and " + std::to_string(offsets.size()) +
-                                 " offsets for NumberOfCells " + std::to_string(ncells));
+        const std::uint64_t npoints = points.size() / 3;
         b_.reserve_points(npoints);
         for (std::uint64_t i = 0; i < npoints; ++i) {
             for (int k = 0; k < 3; ++k)
-                if (!std::isfinite(points[3 * i + k])) fail(points_line, "non-finite point coordinate (point " + std::to_string(i) + ")");
+                if (!std::isfinite(points[3 * i + k])) fail(0, "non-finite point coordinate (point " + std::to_string(i) + ")");
             b_.add_point(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
         }
-        offsets.insert(offsets.begin(), 0);
-        for (std::size_t c = 1; c < offsets.size(); ++c)
-            if (offsets[c] < offsets[c - 1]) fail(cells_line, "Cells offsets decrease at cell " + std::to_string(c - 1));
+        if (pieces.size() > 1) join_pieces(piece_first_point, conn);
         add_vtk_cells(b_, file_, conn, offsets, types, arrays, opt_.region_array, cells_line, notes_);
         add_vtk_fields(b_.mesh, file_, point_arrays, arrays, types, notes_);
         std::string format = "vtu-ascii";
@@ -326,6 +365,57 @@ public:
 
 private:
     [[noreturn]] void fail(std::uint64_t line, const std::string& what) const { throw IoError(file_, line, what); }
+
+    // The arrays of piece P after those of the pieces before it: every piece must have the same
+    // arrays (names and components), in any order.
+    void append_arrays(std::size_t p, std::vector<VtkArray>& piece, std::vector<VtkArray>& all, const char* section) const {
+        if (p == 0) {
+            all = std::move(piece);
+            return;
+        }
+        if (piece.size() != all.size())
+            fail(piece.empty() ? 0 : piece.front().line, std::string(section) + ": piece " + std::to_string(p) + " has " +
+                                                            std::to_string(piece.size()) + " arrays, piece 0 has " + std::to_string(all.size()));
+        for (VtkArray& a : all) {
+            const auto it = std::find_if(piece.begin(), piece.end(), [&](const VtkArray& b) { return b.name == a.name; });
+            if (it == piece.end() || it->components != a.components)
+                fail(it == piece.end() ? 0 : it->line, std::string(section) + " array '" + a.name + "': missing or of other components in piece " +
+                                                           std::to_string(p));
+            a.values.insert(a.values.end(), it->values.begin(), it->values.end());
+        }
+    }
+
+    // Pieces written separately repeat the points on their common boundary: a point of a later
+    // piece at exactly the coordinates of a point of an earlier piece is that point (the cells are
+    // renumbered onto it and the copy is left unused; its point data is the earlier piece's). Within
+    // one piece nothing is merged.
+    void join_pieces(const std::vector<std::uint64_t>& first, std::vector<std::int64_t>& conn) {
+        const auto& pts = b_.mesh.points;
+        const std::uint64_t n = pts.size();
+        std::vector<std::uint64_t> piece_of(n);
+        for (std::size_t p = 0; p < first.size(); ++p)
+            for (std::uint64_t i = first[p]; i < (p + 1 < first.size() ? first[p + 1] : n); ++i) piece_of[i] = p;
+        std::vector<std::uint64_t> order(n);
+        for (std::uint64_t i = 0; i < n; ++i) order[i] = i;
+        auto at = [&](std::uint64_t i) { return pts[MeshVertexId(static_cast<std::uint32_t>(i))]; };
+        std::sort(order.begin(), order.end(), [&](std::uint64_t a, std::uint64_t b) {
+            return at(a) != at(b) ? at(a) < at(b) : a < b;
+        });
+        std::vector<std::int64_t> to(n);
+        std::uint64_t joined = 0;
+        for (std::uint64_t k = 0; k < n; ++k) {
+            const std::uint64_t i = order[k];
+            to[i] = static_cast<std::int64_t>(i);
+            if (k > 0 && at(order[k - 1]) == at(i)) {
+                const std::uint64_t j = static_cast<std::uint64_t>(to[order[k - 1]]);  // the earliest copy
+                if (piece_of[j] != piece_of[i]) to[i] = static_cast<std::int64_t>(j), ++joined;
+            }
+        }
+        for (std::int64_t& v : conn) v = to[static_cast<std::size_t>(v)];
+        if (joined)
+            notes_.push_back(std::to_string(first.size()) + " pieces: " + std::to_string(joined) +
+                             " points repeated on their common boundaries joined");
+    }
 
     std::uint64_t parse_u64(std::string_view s, std::uint64_t line, const char* what) const {
         std::uint64_t v = 0;

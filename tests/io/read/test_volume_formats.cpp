@@ -11,10 +11,12 @@
 #include <fstream>
 #include <map>
 #include <vector>
+#include <sstream>
 #include <string>
 
 #include "io/read/readers.hpp"
 #include "meshbrep/errors.hpp"
+#include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
 
 using namespace meshbrep;
@@ -263,6 +265,67 @@ TEST_CASE("VTU ascii: t5.vtu equals t5.msh", "[volume_formats][vtu]") {
     CHECK(v.cell_type == m.cell_type);
     CHECK(v.cell_nodes == m.cell_nodes);
     CHECK(v.cell_tag == m.cell_tag);
+}
+
+// t5.msh's tets written here as a VTU of three <Piece>s, each with only the points its cells use
+// (so the points on the pieces' common boundaries are repeated, as a parallel writer does), and
+// its region tags and a point field per piece. Read back, every cell has the MSH's corners (by
+// coordinates) and tag in order, the repeated points are joined (the BRep is t5.msh's: no cut
+// between the pieces), and the field is the MSH's coordinates at each node.
+TEST_CASE("VTU with several pieces reads like one mesh, their repeated points joined", "[volume_formats][vtu]") {
+    const VolumeMesh m = read_volume("t5.msh");
+    const std::size_t nc = m.num_cells(), pieces = 3;
+    std::ostringstream out;
+    out.precision(17);
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">\n<UnstructuredGrid>\n";
+    std::size_t repeated = 0;
+    std::vector<int> seen(m.points.size(), 0);
+    for (std::size_t p = 0; p < pieces; ++p) {
+        const std::size_t c0 = nc * p / pieces, c1 = nc * (p + 1) / pieces;
+        std::map<std::uint32_t, std::size_t> local;
+        std::vector<std::uint32_t> used;
+        for (std::size_t c = c0; c < c1; ++c)
+            for (MeshVertexId v : m.cell_nodes[CellId(static_cast<std::uint32_t>(c))])
+                if (local.emplace(v.value, used.size()).second) used.push_back(v.value);
+        for (std::uint32_t v : used) repeated += seen[v]++ > 0;
+        out << "<Piece NumberOfPoints=\"" << used.size() << "\" NumberOfCells=\"" << c1 - c0 << "\">\n<Points>\n"
+            << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (std::uint32_t v : used) out << m.points[MeshVertexId(v)][0] << ' ' << m.points[MeshVertexId(v)][1] << ' ' << m.points[MeshVertexId(v)][2] << '\n';
+        out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+        for (std::size_t c = c0; c < c1; ++c)
+            for (MeshVertexId v : m.cell_nodes[CellId(static_cast<std::uint32_t>(c))]) out << local[v.value] << ' ';
+        out << "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+        for (std::size_t c = c0; c < c1; ++c) out << 4 * (c - c0 + 1) << ' ';
+        out << "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+        for (std::size_t c = c0; c < c1; ++c) out << "10 ";
+        out << "\n</DataArray>\n</Cells>\n<CellData>\n<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";
+        for (std::size_t c = c0; c < c1; ++c) out << m.cell_tag[CellId(static_cast<std::uint32_t>(c))] << ' ';
+        out << "\n</DataArray>\n</CellData>\n<PointData>\n<DataArray type=\"Float64\" Name=\"xyz\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (std::uint32_t v : used) out << m.points[MeshVertexId(v)][0] << ' ' << m.points[MeshVertexId(v)][1] << ' ' << m.points[MeshVertexId(v)][2] << '\n';
+        out << "</DataArray>\n</PointData>\n</Piece>\n";
+    }
+    out << "</UnstructuredGrid>\n</VTKFile>\n";
+    REQUIRE(repeated > 0);
+    const std::string path = (std::filesystem::temp_directory_path() / ("meshbrep_pieces_" + std::to_string(::getpid()) + ".vtu")).string();
+    std::ofstream(path) << out.str();
+    MeshInput in = read_mesh(path);
+    std::filesystem::remove(path);
+    const auto& v = std::get<VolumeMesh>(in.mesh);
+    REQUIRE(v.num_cells() == nc);
+    CHECK(v.cell_tag == m.cell_tag);
+    for (CellId c : m.cell_ids())
+        for (std::size_t k = 0; k < 4; ++k) REQUIRE(v.points[v.cell_nodes[c][k]] == m.points[m.cell_nodes[c][k]]);
+    bool noted = false;
+    for (const auto& n : in.report.notes) noted = noted || n.find("3 pieces: " + std::to_string(repeated) + " points repeated") != std::string::npos;
+    CHECK(noted);
+    const MeshField& xyz = v.node_fields.at("xyz");
+    for (CellId c : v.cell_ids())
+        for (MeshVertexId n : v.cell_nodes[c])
+            for (int k = 0; k < 3; ++k) REQUIRE(xyz.values[3 * n.value + k] == v.points[n][k]);
+    const auto a = extract_volume(v), b = extract_volume(m);
+    REQUIRE(a.verify.ok());
+    CHECK(summary(a.brep) == summary(b.brep));
+    CHECK(a.brep.region_tag == b.brep.region_tag);
 }
 
 TEST_CASE("VTK 5.1 ascii, VTK 4.2 binary and VTU of pripyrtet.msh read like the MSH", "[volume_formats][vtk][vtu]") {
