@@ -1,7 +1,7 @@
 # libFuzzer harnesses, built with -DMESHBREP_FUZZ=ON and clang (scripts/fuzz). The library
 # objects carry -fsanitize=fuzzer-no-link,address,undefined (top CMakeLists.txt); the harnesses link
 # libFuzzer. Target meshbrep_fuzzers builds them all.
-set(MESHBREP_FUZZ_HARNESSES stl obj off ply msh medit mfem vtk vtu abaqus tetgen extract)
+set(MESHBREP_FUZZ_HARNESSES stl obj off ply msh medit meshb mfem vtk vtu abaqus tetgen extract)
 add_custom_target(meshbrep_fuzzers)
 foreach(h IN LISTS MESHBREP_FUZZ_HARNESSES)
   add_executable(fuzz_${h} fuzz_${h}.cpp)

@@ -192,6 +192,7 @@ inline void off(std::string_view d) { read_one(io::read_off, "fuzz.off", d); }
 inline void ply(std::string_view d) { read_one(io::read_ply, "fuzz.ply", d); }
 inline void msh(std::string_view d) { read_one(io::read_msh, "fuzz.msh", d); }
 inline void medit(std::string_view d) { read_one(io::read_medit, "fuzz.mesh", d); }
+inline void meshb(std::string_view d) { read_one(io::read_meshb, "fuzz.meshb", d); }
 inline void mfem(std::string_view d) { read_one(io::read_mfem, "fuzz.mesh", d); }
 inline void vtk(std::string_view d) { read_one(io::read_vtk, "fuzz.vtk", d); }
 inline void vtu(std::string_view d) { read_one(io::read_vtu, "fuzz.vtu", d); }
@@ -203,8 +204,9 @@ struct Harness {
 };
 
 inline constexpr Harness kHarnesses[] = {
-    {"stl", stl},     {"obj", obj}, {"off", off}, {"ply", ply},       {"msh", msh},         {"medit", medit},
-    {"mfem", mfem},   {"vtk", vtk}, {"vtu", vtu}, {"abaqus", abaqus}, {"tetgen", tetgen}, {"extract", extract},
+    {"stl", stl},   {"obj", obj},   {"off", off}, {"ply", ply}, {"msh", msh},       {"medit", medit},
+    {"meshb", meshb}, {"mfem", mfem}, {"vtk", vtk}, {"vtu", vtu}, {"abaqus", abaqus}, {"tetgen", tetgen},
+    {"extract", extract},
 };
 
 inline std::string_view bytes(const std::uint8_t* data, std::size_t size) {

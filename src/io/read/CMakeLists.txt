@@ -13,6 +13,7 @@ target_sources(meshbrep PRIVATE
   ply.cpp
   msh.cpp
   medit.cpp
+  meshb.cpp
   mfem.cpp
   vtk.cpp
   vtu.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/cell_kinds.hpp"
+#include "io/read/medit_blocks.hpp"
 #include "io/read/readers.hpp"
 #include "io/read/scanner.hpp"
 
@@ -19,26 +20,6 @@ bool iequal(std::string_view a, std::string_view b) {
         if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
     return true;
 }
-
-struct MeditBlock {
-    const char* keyword;
-    ElementKind kind;  // nodes = vertex indices per row (a ref follows)
-};
-
-const MeditBlock kBlocks[] = {
-    {"Triangles", facet_kind(3, 3, "tri3")},
-    {"Quadrilaterals", facet_kind(4, 4, "quad4")},
-    {"Tetrahedra", cell_kind(CellType::tet, 4, "tet4")},
-    {"Hexahedra", cell_kind(CellType::hex, 8, "hex8")},
-    {"Prisms", cell_kind(CellType::wedge, 6, "wedge6")},
-    {"Pyramids", cell_kind(CellType::pyramid, 5, "pyramid5")},
-    {"TrianglesP2", facet_kind(3, 6, "tri6")},
-    {"QuadrilateralsQ2", facet_kind(4, 9, "quad9")},
-    {"TetrahedraP2", cell_kind(CellType::tet, 10, "tet10")},
-    {"HexahedraQ2", cell_kind(CellType::hex, 27, "hex27")},
-    {"Edges", skipped_kind(2, "line2")},
-    {"EdgesP2", skipped_kind(3, "line3")},
-};
 
 // Keywords we do not use whose rows have a known number of tokens (dim: scaled by the dimension).
 struct MeditSkip {
@@ -108,7 +89,7 @@ MeshInput read_medit(const std::string& file, std::string_view data, const ReadO
             continue;
         }
         const MeditBlock* blk = nullptr;
-        for (const auto& k : kBlocks)
+        for (const auto& k : kMeditBlocks)
             if (iequal(kw, k.keyword)) blk = &k;
         if (blk) {
             if (!have_vertices) sc.fail(std::string(blk->keyword) + " before Vertices");

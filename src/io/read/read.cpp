@@ -23,6 +23,7 @@ struct Format {
 const Format kFormats[] = {
     {"stl", io::read_stl},       {"obj", io::read_obj},       {"off", io::read_off},
     {"ply", io::read_ply},       {"msh", io::read_msh},       {"medit", io::read_medit},
+    {"meshb", io::read_meshb},
     {"mfem", io::read_mfem},     {"vtk", io::read_vtk},       {"vtu", io::read_vtu},
     {"abaqus", io::read_abaqus}, {"tetgen", io::read_tetgen},
 };
@@ -47,6 +48,16 @@ bool binary_stl_size(std::string_view data) {
     return 84 + 50 * static_cast<std::uint64_t>(n) == data.size();
 }
 
+// A Medit binary header: the word 1 in either byte order, then a version from 1 to 4.
+bool meshb_header(std::string_view data) {
+    if (data.size() < 8) return false;
+    std::uint32_t w[2];
+    std::memcpy(w, data.data(), 8);
+    if (w[0] == 0x01000000u) w[1] = __builtin_bswap32(w[1]);
+    else if (w[0] != 1) return false;
+    return w[1] >= 1 && w[1] <= 4;
+}
+
 // The first keyword of a text that looks like OBJ (comments skipped).
 bool looks_like_obj(std::string_view data) {
     std::size_t i = 0;
@@ -66,6 +77,7 @@ bool looks_like_obj(std::string_view data) {
 // The format named by the content, or "" when the content says nothing clear.
 std::string format_from_content(std::string_view data) {
     if (binary_stl_size(data)) return "stl";
+    if (meshb_header(data)) return "meshb";
     if (starts_with_word(data, "MFEM mesh")) return "mfem";
     if (starts_with_word(data, "$MeshFormat")) return "msh";
     if (starts_with_word(data, "ply")) return "ply";
@@ -90,6 +102,7 @@ std::string format_from_extension(const std::string& ext, std::string_view data)
     if (ext == "ply") return "ply";
     if (ext == "msh") return "msh";
     if (ext == "mesh") return starts_with_word(data, "MFEM mesh") ? "mfem" : "medit";
+    if (ext == "meshb") return "meshb";
     if (ext == "vtk") return "vtk";
     if (ext == "vtu") return "vtu";
     if (ext == "inp") return "abaqus";
@@ -134,7 +147,7 @@ MeshInput read_mesh(const std::string& path, const ReadOptions& options) {
     if (name.empty()) name = format_from_extension(io::extension_of(path), data);
     if (name.empty()) name = format_from_content(data);
     if (name.empty())
-        throw IoError(path, 0, "unknown mesh format (use --format: stl, obj, off, ply, msh, medit, mfem, vtk, vtu, "
+        throw IoError(path, 0, "unknown mesh format (use --format: stl, obj, off, ply, msh, medit, meshb, mfem, vtk, vtu, "
                                "abaqus, tetgen)");
     Reader reader = reader_for(name);
     if (!reader) throw IoError(path, 0, "unknown format name '" + name + "'");

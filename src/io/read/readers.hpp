@@ -20,6 +20,7 @@ MeshInput read_ply(const std::string& file, std::string_view data, const ReadOpt
 // its triangles/quads as facets; read_mesh turns that into a PolygonSoup).
 MeshInput read_msh(const std::string& file, std::string_view data, const ReadOptions& options);
 MeshInput read_medit(const std::string& file, std::string_view data, const ReadOptions& options);
+MeshInput read_meshb(const std::string& file, std::string_view data, const ReadOptions& options);
 MeshInput read_mfem(const std::string& file, std::string_view data, const ReadOptions& options);
 MeshInput read_vtk(const std::string& file, std::string_view data, const ReadOptions& options);
 MeshInput read_vtu(const std::string& file, std::string_view data, const ReadOptions& options);

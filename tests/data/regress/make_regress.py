@@ -66,6 +66,14 @@ put("medit", "hand_dimension_2.mesh", "MeshVersionFormatted 2\nDimension 2\nVert
 put("medit", "hand_missing_ref.mesh",
     "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4\nEnd\n")
 put("medit", "hand_no_count.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n")
+# Medit binary: a word 1, the version, then per keyword its code, the next keyword's position, data
+put("meshb", "hand_header_cut.meshb", struct.pack("<i", 1))
+put("meshb", "hand_version_9.meshb", struct.pack("<ii", 1, 9))
+put("meshb", "hand_vertices_huge.meshb", struct.pack("<iiiii", 1, 2, 4, 0, 2000000000))
+put("meshb", "hand_next_backwards.meshb", struct.pack("<iiiii", 1, 2, 3, 4, 3) + struct.pack("<iii", 54, 0, 0))
+put("meshb", "hand_big_endian_index.meshb",
+    struct.pack(">iiii", 1, 1, 4, 32) + struct.pack(">ifffi", 1, 0, 0, 0, 0) +
+    struct.pack(">iiiiiiiii", 8, 60, 1, 1, 1, 1, 7, 0, 54)[:28])
 # MFEM
 put("mfem", "hand_vertex_dim_2.mesh",
     "MFEM mesh v1.0\ndimension\n3\nelements\n1\n1 4 0 1 2 3\nboundary\n0\nvertices\n4\n2\n0 0\n1 0\n0 1\n1 1\n")
