@@ -812,7 +812,7 @@ private:
             return ix;
         };
         auto store = [&](std::uint32_t ix, int c, double v) {
-            if (!std::isfinite(v)) fail("non-finite value");
+            if (std::isinf(v)) fail("infinite value");  // NaN: no value there, as the mesh holds it
             if (field && ix != ElementIds::kNotCell) field->values[static_cast<std::size_t>(ix) * components + c] = v;
         };
         const auto per = static_cast<std::uint64_t>(components);
@@ -829,11 +829,23 @@ private:
             checked_count(entries, 2 * (1 + per), "number of entries", false);
             for (std::uint64_t e = 0; e < entries; ++e) {
                 const std::uint32_t ix = slot(sc_.integer(on_elements ? "an element tag" : "a node tag"));
-                for (int c = 0; c < components; ++c) store(ix, c, sc_.real("a value"));
+                for (int c = 0; c < components; ++c) store(ix, c, field_value());
             }
         }
         if (keep) seen.not_cells = not_cells;
         expect_end(section);
+    }
+
+    // A value of an ASCII $NodeData / $ElementData entry: a number, or nan (as meshbrep and
+    // printf write a missing component).
+    double field_value() {
+        const std::string_view t = sc_.peek_token();
+        if (t.size() <= 4 && (t.ends_with("nan") || t.ends_with("NaN") || t.ends_with("NAN")) &&
+            (t.size() == 3 || t[0] == '-' || t[0] == '+')) {
+            sc_.token();
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+        return sc_.real("a value");
     }
 
     // Notes on the fields: names with several sections, values on elements that are not cells.

@@ -1,6 +1,7 @@
 // Volume-mesh writers for remesh output: Gmsh MSH 4.1 / 2.2 (physical volume = cell tag, physical
 // surface = facet tag), Medit .mesh (refs), VTU (cell data region / surface_tag, and face with the
 // BRep), TetGen .node/.ele/.face; write_remesh adds the BRep (MSH 4.1 $Entities: msh_remesh_writer).
+// Fields go out with them (mesh_fields), and .inp is an Abaqus deck (abaqus_writer).
 // One pass over the tables, streamed to the file through a small buffer; O(size of the mesh).
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,8 @@
 #include "io/cell_kinds.hpp"
 #include "io/read/file_bytes.hpp"
 #include "util/huge_pages.hpp"
+#include "io/write/abaqus_writer.hpp"
+#include "io/write/mesh_fields.hpp"
 #include "io/write/msh_remesh_writer.hpp"
 #include "io/write/text_out.hpp"
 #include "meshbrep/errors.hpp"
@@ -40,6 +43,7 @@ std::string base_of(const std::string& path) {
 }
 
 std::string format_of(const std::string& path, const WriteOptions& o) {
+    if (o.format == "abaqus") return "inp";
     if (!o.format.empty()) return o.format;
     std::string ext = io::extension_of(path);
     if (ext == "ele" || ext == "face") ext = "node";
@@ -194,10 +198,12 @@ void write_msh4(const std::string& path, const VolumeMesh& m) {
     const std::size_t ne = m.num_cells() + m.num_facets();
     o << "$Elements\n" << gs.size() << ' ' << ne << " 1 " << ne << '\n';
     std::size_t id = 1;
+    std::vector<std::uint64_t> cell_element(m.num_cells());  // the element tag of each cell
     for (const auto& g : gs) {
         o << g.dim << ' ' << (g.dim == 3 ? vol_entity[g.tag] : surf_entity[g.tag]) << ' ' << g.type << ' '
           << g.items.size() << '\n';
         for (std::uint32_t i : g.items) {
+            if (g.dim == 3) cell_element[i] = id;
             o << id++;
             auto nodes = g.dim == 3 ? m.cell_nodes[CellId(i)] : m.facet_nodes[FacetId(i)];
             for (MeshVertexId v : nodes) o << ' ' << v.value + 1;
@@ -205,6 +211,7 @@ void write_msh4(const std::string& path, const VolumeMesh& m) {
         }
     }
     o << "$EndElements\n";
+    io::write_msh_fields(o, m, cell_element);
     o.save();
 }
 
@@ -220,9 +227,11 @@ void write_msh2(const std::string& path, const VolumeMesh& m) {
     for (const auto& p : m.points) o << i++ << ' ' << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
     o << "$EndNodes\n$Elements\n" << m.num_cells() + m.num_facets() << '\n';
     std::size_t id = 1;
+    std::vector<std::uint64_t> cell_element(m.num_cells());
     for (const auto& g : gs) {
         const int ent = g.dim == 3 ? vol_entity[g.tag] : surf_entity[g.tag];
         for (std::uint32_t e : g.items) {
+            if (g.dim == 3) cell_element[e] = id;
             o << id++ << ' ' << g.type << " 2 " << g.tag << ' ' << ent;
             auto nodes = g.dim == 3 ? m.cell_nodes[CellId(e)] : m.facet_nodes[FacetId(e)];
             for (MeshVertexId v : nodes) o << ' ' << v.value + 1;
@@ -230,6 +239,7 @@ void write_msh2(const std::string& path, const VolumeMesh& m) {
         }
     }
     o << "$EndElements\n";
+    io::write_msh_fields(o, m, cell_element);
     o.save();
 }
 
@@ -269,8 +279,9 @@ void write_medit(const std::string& path, const VolumeMesh& m) {
     o.save();
 }
 
-// facet_face, when given: the TF of each facet, as cell data `face`.
-void write_vtu(const std::string& path, const VolumeMesh& m, const IdVector<FacetId, FaceId>* facet_face = nullptr) {
+// facet_face, when given: the TF of each facet, as cell data `face`. Returns the notes.
+std::vector<std::string> write_vtu(const std::string& path, const VolumeMesh& m,
+                                   const IdVector<FacetId, FaceId>* facet_face = nullptr) {
     TextOut o(path, text_bytes(m));
     const std::size_t nc = m.num_cells(), nf = m.num_facets();
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
@@ -294,7 +305,9 @@ void write_vtu(const std::string& path, const VolumeMesh& m, const IdVector<Face
     o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
     for (std::uint32_t c = 0; c < nc; ++c) o << int(io::vtk_cell_type(m.cell_type[CellId(c)])) << '\n';
     for (std::uint32_t f = 0; f < nf; ++f) o << (m.facet_nodes.row_size(FacetId(f)) == 3 ? 5 : 9) << '\n';
-    o << "</DataArray>\n</Cells>\n<CellData Scalars=\"region\">\n"
+    o << "</DataArray>\n</Cells>\n";
+    io::write_vtu_point_fields(o, m);
+    o << "<CellData Scalars=\"region\">\n"
       << "<DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";
     for (std::uint32_t c = 0; c < nc; ++c) o << m.cell_tag[CellId(c)] << '\n';
     for (std::uint32_t f = 0; f < nf; ++f) o << "0\n";
@@ -309,8 +322,16 @@ void write_vtu(const std::string& path, const VolumeMesh& m, const IdVector<Face
             o << (tf.valid() ? long(tf.value) : -1L) << '\n';
         }
     }
-    o << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    o << "</DataArray>\n";
+    std::vector<std::string> taken{"region", "surface_tag"};
+    if (facet_face) taken.push_back("face");
+    const auto skipped = io::write_vtu_cell_fields(o, m, nf, taken);
+    o << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     o.save();
+    std::vector<std::string> notes;
+    for (const auto& name : skipped)
+        notes.push_back("cell field " + name + " not written (the VTU has its own array of that name)");
+    return notes;
 }
 
 void write_tetgen(const std::string& path, const VolumeMesh& m) {
@@ -355,37 +376,54 @@ void write_tetgen(const std::string& path, const VolumeMesh& m) {
 
 }  // namespace
 
-void write_remesh(const std::string& path, const Brep& brep, const RemeshResult& result, const WriteOptions& options) {
+std::vector<std::string> write_remesh(const std::string& path, const Brep& brep, const RemeshResult& result,
+                                      const WriteOptions& options) {
     const VolumeMesh& m = result.mesh;
     const std::string f = format_of(path, options);
     const bool msh4 = f == "msh" && (options.msh_version == "4.1" || options.msh_version == "4");
-    if (msh4 || f == "vtu") check_mesh(path, m);
-    if (msh4 && io::write_msh4_remesh(path, brep, result)) return;
+    if (msh4 || f == "vtu") {
+        check_mesh(path, m);
+        io::check_fields(path, m);
+    }
+    if (msh4 && io::write_msh4_remesh(path, brep, result)) return {};
     if (f == "vtu") return write_vtu(path, m, &result.facet_face);
-    write_volume_mesh(path, m, options);
+    return write_volume_mesh(path, m, options);
 }
 
 bool is_volume_output(const std::string& path) {
     const std::string f = format_of(path, {});
-    return f == "msh" || f == "mesh" || f == "vtu" || f == "node";
+    return f == "msh" || f == "mesh" || f == "vtu" || f == "node" || f == "inp";
 }
 
-void write_volume_mesh(const std::string& path, const VolumeMesh& mesh, const WriteOptions& options) {
+std::vector<std::string> write_volume_mesh(const std::string& path, const VolumeMesh& mesh, const WriteOptions& options) {
     check_mesh(path, mesh);
+    io::check_fields(path, mesh);
     const std::string f = format_of(path, options);
+    std::vector<std::string> notes;
+    auto note = [&](std::string n) {
+        if (!n.empty()) notes.push_back(std::move(n));
+    };
     if (f == "msh") {
         if (options.msh_version == "4.1" || options.msh_version == "4") write_msh4(path, mesh);
         else if (options.msh_version == "2.2" || options.msh_version == "2") write_msh2(path, mesh);
         else throw IoError(path, 0, "unknown MSH version '" + options.msh_version + "' (4.1 or 2.2)");
     } else if (f == "mesh") {
         write_medit(path, mesh);
+        note(io::fields_not_written("Medit holds no fields", mesh));
     } else if (f == "vtu") {
-        write_vtu(path, mesh);
+        notes = write_vtu(path, mesh);
     } else if (f == "node") {
         write_tetgen(path, mesh);
+        note(io::fields_not_written("TetGen files hold no fields", mesh));
+    } else if (f == "inp") {
+        for (auto& n : io::write_abaqus(path, mesh, options.temperature_field)) note(std::move(n));
+        std::vector<std::string> kept;
+        if (!options.temperature_field.empty()) kept.push_back(options.temperature_field);
+        note(io::fields_not_written("an Abaqus deck holds only the --temperature field", mesh, kept));
     } else {
-        throw IoError(path, 0, "unknown output format '" + f + "' (use .msh, .mesh, .vtu or .node/.ele/.face)");
+        throw IoError(path, 0, "unknown output format '" + f + "' (use .msh, .mesh, .vtu, .inp or .node/.ele/.face)");
     }
+    return notes;
 }
 
 }  // namespace meshbrep

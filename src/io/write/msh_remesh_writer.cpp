@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/cell_kinds.hpp"
+#include "io/write/mesh_fields.hpp"
 #include "io/write/msh_remesh_writer.hpp"
 #include "io/write/text_out.hpp"
 
@@ -40,12 +41,6 @@ void put_box(TextOut& o, const Box& b) {
 void put_physical(TextOut& o, Tag t) {
     if (t > 0 && t != kNoTag) o << " 1 " << t;
     else o << " 0";
-}
-
-std::string quoted(std::string name) {
-    std::replace(name.begin(), name.end(), '"', '\'');
-    std::replace(name.begin(), name.end(), '\n', ' ');
-    return "\"" + name + "\"";
 }
 
 }  // namespace
@@ -127,8 +122,8 @@ bool write_msh4_remesh(const std::string& path, const Brep& brep, const RemeshRe
         }
         if (!vol.empty() || !surf.empty()) {
             o << "$PhysicalNames\n" << vol.size() + surf.size() << '\n';
-            for (const auto& [t, n] : vol) o << "3 " << t << ' ' << quoted(n) << '\n';
-            for (const auto& [t, n] : surf) o << "2 " << t << ' ' << quoted(n) << '\n';
+            for (const auto& [t, n] : vol) o << "3 " << t << ' ' << msh_quoted(n) << '\n';
+            for (const auto& [t, n] : surf) o << "2 " << t << ' ' << msh_quoted(n) << '\n';
             o << "$EndPhysicalNames\n";
         }
     }
@@ -245,6 +240,7 @@ bool write_msh4_remesh(const std::string& path, const Brep& brep, const RemeshRe
     o << "$Elements\n" << pv + line_blocks + pf + cell_blocks << ' ' << num_elements << ' ' << (num_elements ? 1 : 0)
       << ' ' << num_elements << '\n';
     std::size_t id = 0;
+    std::vector<std::uint64_t> cell_element(nc);  // the element tag of each cell, for $ElementData
     for (std::size_t v = 0; v < nv; ++v)
         if (vertex_in[v])
             o << "0 " << v + 1 << " 15 1\n" << ++id << ' ' << result.vertex_node[VertexId(std::uint32_t(v))].value + 1 << '\n';
@@ -268,12 +264,14 @@ bool write_msh4_remesh(const std::string& path, const Brep& brep, const RemeshRe
         if (cell_start[k + 1] == cell_start[k]) continue;
         o << "3 " << k / kTypes + 1 << ' ' << gmsh_cell_type(CellType(k % kTypes)) << ' ' << cell_start[k + 1] - cell_start[k] << '\n';
         for (std::size_t i = cell_start[k]; i < cell_start[k + 1]; ++i) {
-            o << ++id;
+            cell_element[cell_order[i]] = ++id;
+            o << id;
             for (MeshVertexId n : m.cell_nodes[CellId(cell_order[i])]) o << ' ' << n.value + 1;
             o << '\n';
         }
     }
     o << "$EndElements\n";
+    write_msh_fields(o, m, cell_element);
     o.save();
     return true;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/write/base64.hpp"
 #include "io/write/brep_output_common.hpp"
 #include "io/cell_kinds.hpp"
 #include "meshbrep/errors.hpp"
@@ -14,27 +15,6 @@
 
 namespace meshbrep {
 namespace {
-
-constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-void append_base64(std::string& out, const unsigned char* p, std::size_t n) {
-    std::size_t i = 0;
-    for (; i + 3 <= n; i += 3) {
-        const std::uint32_t v = (std::uint32_t(p[i]) << 16) | (std::uint32_t(p[i + 1]) << 8) | p[i + 2];
-        out += kBase64[v >> 18];
-        out += kBase64[(v >> 12) & 63];
-        out += kBase64[(v >> 6) & 63];
-        out += kBase64[v & 63];
-    }
-    if (i < n) {
-        std::uint32_t v = std::uint32_t(p[i]) << 16;
-        if (i + 1 < n) v |= std::uint32_t(p[i + 1]) << 8;
-        out += kBase64[v >> 18];
-        out += kBase64[(v >> 12) & 63];
-        out += i + 1 < n ? kBase64[(v >> 6) & 63] : '=';
-        out += '=';
-    }
-}
 
 template <class T> constexpr const char* vtk_type();
 template <> constexpr const char* vtk_type<std::int32_t>() { return "Int32"; }
@@ -54,12 +34,7 @@ public:
         head += binary_ ? " format=\"binary\">\n" : " format=\"ascii\">\n";
         std::string body;
         if (binary_) {
-            // One base64 block: UInt64 byte count, then the values (VTK's uncompressed layout).
-            const std::uint64_t bytes = v.size() * sizeof(T);
-            std::string raw(sizeof bytes + bytes, '\0');
-            std::memcpy(raw.data(), &bytes, sizeof bytes);
-            if (bytes) std::memcpy(raw.data() + sizeof bytes, v.data(), bytes);
-            append_base64(body, reinterpret_cast<const unsigned char*>(raw.data()), raw.size());
+            io::append_vtk_block(body, v.data(), v.size() * sizeof(T));  // VTK's uncompressed layout
             body += '\n';
         } else {
             body.reserve(v.size() * 8);

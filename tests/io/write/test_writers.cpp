@@ -17,6 +17,7 @@
 #include "meshbrep/write.hpp"
 #include "io/write/text_out.hpp"
 #include "remesh_fixtures.hpp"
+#include "run_command.hpp"
 
 using namespace meshbrep;
 namespace fs = std::filesystem;
@@ -29,18 +30,7 @@ fs::path scratch(const std::string& name) {
     return d / name;
 }
 
-std::string run(const std::string& cmd) {
-    std::string out;
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    REQUIRE(p != nullptr);
-    char buf[4096];
-    std::size_t k;
-    while ((k = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, k);
-    const int status = ::pclose(p);
-    INFO(cmd << "\n" << out);
-    REQUIRE(status == 0);
-    return out;
-}
+std::string run(const std::string& cmd) { return test::run_command(cmd); }
 
 nlohmann::json summary_of(const fs::path& file) {
     const std::string script = std::string(MESHBREP_SOURCE_DIR) + "/tests/cli/remesh_summary.py";
