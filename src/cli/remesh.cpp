@@ -27,6 +27,7 @@
 #include "meshbrep/write.hpp"
 #include "util/number_text.hpp"
 #include "util/stopwatch.hpp"
+#include "io/read/file_bytes.hpp"
 
 namespace meshbrep::cli {
 namespace {
@@ -93,6 +94,22 @@ private:
     std::vector<std::pair<std::string, std::string>> files_;  // (temporary, final)
 };
 
+// --temperature NAME must name a one-component node field of the input (status 2 otherwise).
+void check_temperature(const std::string& name, const MeshInput& in) {
+    const VolumeMesh* vm = in.is_volume() ? &std::get<VolumeMesh>(in.mesh) : nullptr;
+    const auto it = vm ? vm->node_fields.find(name) : std::map<std::string, MeshField>::const_iterator();
+    if (!vm || it == vm->node_fields.end()) {
+        std::string have;
+        if (vm)
+            for (const auto& [n, f] : vm->node_fields) have += (have.empty() ? "" : ", ") + n;
+        throw CLI::ValidationError("--temperature", in.report.path + " has no node field '" + name + "'" +
+                                                        (have.empty() ? "" : " (it has " + have + ")"));
+    }
+    if (it->second.components != 1)
+        throw CLI::ValidationError("--temperature", "node field '" + name + "' has " + std::to_string(it->second.components) +
+                                                        " components, a temperature one");
+}
+
 // The improvement after TetGen, one line.
 void print_improvement(const RemeshReport& rep, const RemeshTimings& t) {
     const ImprovementReport& im = rep.improvement;
@@ -130,6 +147,7 @@ void add_remesh_command(CLI::App& app) {
                   "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
     struct Args {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
+        std::string temperature;  // .inp: the node field written as the initial temperature
         SizingArgs sizing;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false;
@@ -142,9 +160,12 @@ void add_remesh_command(CLI::App& app) {
     auto args = std::make_shared<Args>();
     cmd->add_option("INPUT", args->input, "volume mesh with region tags, or a closed surface")->required();
     cmd->add_option("-o,--output", args->output,
-                    "output mesh: .msh (MSH 4.1, or --msh-version 2.2), .mesh (Medit), .vtu, .node/.ele/.face (TetGen)");
+                    "output mesh: .msh (MSH 4.1, or --msh-version 2.2), .mesh (Medit), .vtu, .inp (Abaqus/CalculiX), "
+                    ".node/.ele/.face (TetGen)");
     cmd->add_option("--msh-version", args->msh_version, "MSH version of a .msh output: 4.1 (default) or 2.2")
         ->check(CLI::IsMember({"4.1", "2.2"}));
+    cmd->add_option("--temperature", args->temperature,
+                    "NAME: with an .inp output, the node field written as *INITIAL CONDITIONS, TYPE=TEMPERATURE");
     cmd->add_flag("--refine-surface", args->refine_surface, "the same as --surface refine");
     add_sizing_options(cmd, args->sizing);
     cmd->add_option("--surface", args->surface,
@@ -186,7 +207,9 @@ void add_remesh_command(CLI::App& app) {
         const Args& a = *args;
         if (a.output.empty() && a.poly.empty()) throw CLI::ValidationError("remesh: give -o OUTPUT (or --poly F)");
         if (!a.output.empty() && !is_volume_output(a.output))
-            throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu or .node/.ele/.face)");
+            throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu, .inp or .node/.ele/.face)");
+        if (!a.temperature.empty() && io::extension_of(a.output) != "inp")
+            throw CLI::ValidationError("--temperature", "applies to an .inp output only");
         if (!(a.extract.crease_deg >= 0 && a.extract.crease_deg <= 180))
             throw CLI::ValidationError("--crease", "must be an angle in degrees from 0 to 180, got " + std::to_string(a.extract.crease_deg));
         if (!(a.extract.corner_deg >= 0 && a.extract.corner_deg <= 180))
@@ -218,6 +241,7 @@ void add_remesh_command(CLI::App& app) {
         MeshInput in = read_input(a.input, read);
         lend_features(a.features_from, a.input, in, read, a.extract);
         const double t_read = watch.lap();
+        if (!a.temperature.empty()) check_temperature(a.temperature, in);
         std::map<Tag, std::string> region_names;
         ExtractResult ex;
         if (in.is_volume()) {
@@ -300,6 +324,7 @@ void add_remesh_command(CLI::App& app) {
 
         RemeshResult r;
         StagedOutputs staged;
+        std::vector<std::string> write_notes;
         try {
             if (!a.poly.empty()) {
                 write_poly(a.output.empty() ? a.poly : staged.stage(a.poly), build_plc(b, o.plc));
@@ -312,7 +337,8 @@ void add_remesh_command(CLI::App& app) {
             o.with_mesh = [&](const RemeshResult& res) {
                 WriteOptions w;
                 w.msh_version = a.msh_version;
-                write_remesh(output, b, res, w);
+                w.temperature_field = a.temperature;
+                write_notes = write_remesh(output, b, res, w);
             };
             r = remesh(b, o);
         } catch (const InvalidInput& e) {
@@ -356,6 +382,7 @@ void add_remesh_command(CLI::App& app) {
                     rep.timings.cpu_tetgen, cpu_around, rep.timings.cpu_tetgen > 0 ? 100 * cpu_around / rep.timings.cpu_tetgen : 0.0,
                     rep.timings.cpu_plc, rep.timings.cpu_check, rep.timings.cpu_transfer, rep.timings.cpu_verify - cpu_write, cpu_write);
         for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
+        for (const auto& n : write_notes) std::printf("note: %s: %s\n", a.output.c_str(), n.c_str());
         if (!rep.ok()) {
             std::string all;
             for (const auto& p : rep.problems) all += (all.empty() ? "" : "; ") + p;

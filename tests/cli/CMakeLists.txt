@@ -29,6 +29,9 @@ add_test(NAME robust_cli COMMAND bash ${HERE}/robust_cli.sh ${CLI} ${DATA} ${OUT
 # The .poly of a cad-truth case, meshed by the tetgen program: region attributes = input tags.
 add_test(NAME poly_tetgen COMMAND ${MESHBREP_PYTHON} ${HERE}/poly_tetgen.py ${CLI} ${DATA} ${OUT}/poly_tetgen)
 set_tests_properties(poly_tetgen PROPERTIES SKIP_RETURN_CODE 77)
+# The .inp deck of a two-material bar in CalculiX (ccx): tension against the analytic extension.
+add_test(NAME remesh_calculix_bar COMMAND ${MESHBREP_PYTHON} ${HERE}/calculix_bar.py ${CLI} ${OUT}/calculix_bar)
+set_tests_properties(remesh_calculix_bar PROPERTIES SKIP_RETURN_CODE 77)
 
 # CAD truth (tests/tools/check_brep.py): every case from both surface STLs (faces and edges at the
 # case's crease angle; regions, shells, volumes; the same in Morton order) and from both volume files.
