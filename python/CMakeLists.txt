@@ -18,7 +18,7 @@ set(MESHBREP_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "where 
 if(MESHBREP_TESTS)
   add_test(NAME python_bindings
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/py/test_bindings.py
-    ${PROJECT_SOURCE_DIR}/tests/py/test_remesh_loop.py)
+    ${PROJECT_SOURCE_DIR}/tests/py/test_remesh_loop.py ${PROJECT_SOURCE_DIR}/tests/py/test_fields_py.py)
   set_tests_properties(python_bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MESHBREP_CLI=$<TARGET_FILE:meshbrep_cli>;MESHBREP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

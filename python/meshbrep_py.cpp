@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <memory>
@@ -58,14 +59,47 @@ struct MeshData {
     py::array points;
     py::list cells;      // [(type, array)]
     py::dict cell_data;  // name -> [array per block]
+    py::dict point_data; // name -> array (N,) or (N, components)
     std::string kind;    // "volume" or "surface"
     std::string format;  // as read, or "remesh"
     std::vector<std::string> notes;
     py::object to_meshio() const {
         py::object meshio = py::module_::import("meshio");
-        return meshio.attr("Mesh")(points, cells, py::arg("cell_data") = cell_data);
+        return meshio.attr("Mesh")(points, cells, py::arg("point_data") = point_data, py::arg("cell_data") = cell_data);
     }
 };
+
+// A field's rows ROWS (all when empty) as meshio holds them: (n,) for one component, else (n, k).
+py::array field_array(const MeshField& f, std::size_t count, const std::vector<std::uint32_t>* rows = nullptr) {
+    const auto k = std::size_t(f.components);
+    std::vector<double> v;
+    if (!rows) v.assign(f.values.begin(), f.values.begin() + std::ptrdiff_t(count * k));
+    else
+        for (std::uint32_t r : *rows) v.insert(v.end(), f.values.begin() + std::ptrdiff_t(r * k), f.values.begin() + std::ptrdiff_t((r + 1) * k));
+    const py::ssize_t n = py::ssize_t(rows ? rows->size() : count);
+    if (k == 1) return give(std::move(v), {n});
+    return give(std::move(v), {n, py::ssize_t(k)});
+}
+
+py::array nan_array(const MeshField& f, std::size_t n) {
+    std::vector<double> v(n * std::size_t(f.components), std::numeric_limits<double>::quiet_NaN());
+    if (f.components == 1) return give(std::move(v), {py::ssize_t(n)});
+    return give(std::move(v), {py::ssize_t(n), py::ssize_t(f.components)});
+}
+
+// The mesh's fields into D: point_data, and cell_data per block as meshio has it: the cells of
+// each volume block (block_cells: their cell ids) and NaN on the `facet_rows` of the facet blocks.
+void put_fields(MeshData& d, const VolumeMesh& m, const std::vector<std::vector<std::uint32_t>>& block_cells,
+                const std::vector<std::size_t>& facet_rows) {
+    for (const auto& [name, f] : m.node_fields) d.point_data[py::str(name)] = field_array(f, m.points.size());
+    for (const auto& [name, f] : m.cell_fields) {
+        if (d.cell_data.contains(name)) continue;  // the tags keep their name
+        py::list blocks;
+        for (const auto& rows : block_cells) blocks.append(field_array(f, rows.size(), &rows));
+        for (std::size_t n : facet_rows) blocks.append(nan_array(f, n));
+        d.cell_data[py::str(name)] = blocks;
+    }
+}
 
 MeshData from_volume(const VolumeMesh& m) {
     MeshData d;
@@ -75,16 +109,21 @@ MeshData from_volume(const VolumeMesh& m) {
     for (const Point& p : m.points) xyz.insert(xyz.end(), p.begin(), p.end());
     d.points = give(std::move(xyz), {py::ssize_t(m.points.size()), 3});
     py::list tags;
+    std::vector<std::vector<std::uint32_t>> block_cells;
+    std::vector<std::size_t> facet_rows;
     // One block per cell type, in order of first appearance; cells keep their relative order.
     for (CellType t : {CellType::tet, CellType::hex, CellType::wedge, CellType::pyramid}) {
         std::vector<std::int64_t> conn;
         std::vector<std::int32_t> tg;
+        std::vector<std::uint32_t> ids;
         for (std::uint32_t c = 0; c < m.num_cells(); ++c)
             if (m.cell_type[CellId(c)] == t) {
                 for (MeshVertexId v : m.cell_nodes[CellId(c)]) conn.push_back(v.value);
                 tg.push_back(m.cell_tag[CellId(c)]);
+                ids.push_back(c);
             }
         if (tg.empty()) continue;
+        block_cells.push_back(std::move(ids));
         const py::ssize_t n = py::ssize_t(tg.size());
         d.cells.append(py::make_tuple(meshio_name(t), give(std::move(conn), {n, corner_count(t)})));
         tags.append(give(std::move(tg), {n}));
@@ -99,10 +138,12 @@ MeshData from_volume(const VolumeMesh& m) {
             }
         if (tg.empty()) continue;
         const py::ssize_t n = py::ssize_t(tg.size());
+        facet_rows.push_back(tg.size());
         d.cells.append(py::make_tuple(w == 3 ? "triangle" : "quad", give(std::move(conn), {n, w})));
         tags.append(give(std::move(tg), {n}));
     }
     d.cell_data["tag"] = tags;
+    put_fields(d, m, block_cells, facet_rows);
     return d;
 }
 
@@ -179,6 +220,56 @@ struct Input {
     std::variant<VolumeMesh, SurfaceMesh, PolygonSoup> mesh;
 };
 
+// The name tag_list picked, or "" (its array is the tags, not a field).
+std::string tags_key(py::handle obj) {
+    if (!py::hasattr(obj, "cell_data")) return {};
+    py::dict cd = py::reinterpret_borrow<py::dict>(obj.attr("cell_data"));
+    for (const char* k : {"tag", "region", "gmsh:physical", "medit:ref", "CellEntityIds", "material", "tetgen:ref"})
+        if (cd.contains(k)) return k;
+    return {};
+}
+
+// point_data and cell_data (but the tags) of a meshio-like mesh as fields of M: numeric arrays of
+// one row per point, or per cell of each block (the volume blocks' rows, in block order, are M's
+// cells). Other arrays are left out.
+void add_fields(VolumeMesh& m, py::handle obj, const std::vector<std::pair<std::string, py::object>>& blocks,
+                const std::string& tag_key) {
+    using Reals = py::array_t<double, py::array::c_style | py::array::forcecast>;
+    auto reals = [](py::handle a, std::size_t rows) -> std::optional<MeshField> {
+        Reals r;
+        try {
+            r = Reals::ensure(a);
+        } catch (const py::error_already_set&) {
+            return std::nullopt;
+        }
+        if (!r || r.ndim() < 1 || r.ndim() > 2 || std::size_t(r.shape(0)) != rows) return std::nullopt;
+        MeshField f;
+        f.components = r.ndim() == 1 ? 1 : int(r.shape(1));
+        if (f.components < 1) return std::nullopt;
+        f.values.assign(r.data(), r.data() + r.size());
+        return f;
+    };
+    if (py::hasattr(obj, "point_data"))
+        for (auto [k, v] : py::reinterpret_borrow<py::dict>(obj.attr("point_data")))
+            if (auto f = reals(v, m.points.size())) m.node_fields[py::str(k)] = std::move(*f);
+    if (!py::hasattr(obj, "cell_data")) return;
+    for (auto [k, v] : py::reinterpret_borrow<py::dict>(obj.attr("cell_data"))) {
+        const std::string name = py::str(k);
+        if (name == tag_key || !py::isinstance<py::sequence>(v) || py::len(v) != blocks.size()) continue;
+        MeshField f;
+        bool ok = true;
+        for (std::size_t i = 0; i < blocks.size() && ok; ++i) {
+            CellType t;
+            if (!cell_type_of(blocks[i].first, t)) continue;
+            const auto rows = std::size_t(py::len(blocks[i].second));
+            auto part = reals(v[py::int_(i)], rows);
+            ok = part && (f.values.empty() || part->components == f.components);
+            if (ok) f.components = part->components, f.values.insert(f.values.end(), part->values.begin(), part->values.end());
+        }
+        if (ok && f.values.size() == m.num_cells() * std::size_t(f.components)) m.cell_fields[name] = std::move(f);
+    }
+}
+
 Input mesh_from(py::handle obj, const std::string& key) {
     if (py::isinstance<py::str>(obj)) {
         ReadOptions copy;  // a copy of the file, as read_py
@@ -214,7 +305,9 @@ Input mesh_from(py::handle obj, const std::string& key) {
             else if (blocks[i].first == "quad") fb.push_back({4, n, t});
             // lines, vertices: not part of a volume mesh's BRep input
         }
-        return {volume_mesh_from_arrays<std::int64_t>(xyz, cb, fb, 0)};
+        VolumeMesh vm = volume_mesh_from_arrays<std::int64_t>(xyz, cb, fb, 0);
+        add_fields(vm, obj, blocks, key.empty() ? tags_key(obj) : key);
+        return {std::move(vm)};
     }
     bool triangles_only = true;
     for (auto& b : blocks) triangles_only = triangles_only && b.first == "triangle";
@@ -291,6 +384,9 @@ MeshData remesh_out(RemeshOutput&& out) {
     face.append(give(std::move(a.triangle_face), {nf}));
     d.cell_data["tag"] = tag;
     d.cell_data["face"] = face;
+    std::vector<std::uint32_t> all(out.mesh.num_cells());
+    for (std::uint32_t c = 0; c < all.size(); ++c) all[c] = c;
+    put_fields(d, out.mesh, {all}, {std::size_t(nf)});
     return d;
 }
 
@@ -397,6 +493,19 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
     return d;
 }
 
+// meshbrep.write: a volume mesh (a meshbrep.Mesh or meshio.Mesh with volume cells) to PATH as
+// write_volume_mesh writes it, its point_data / cell_data as fields; returns the writer's notes.
+std::vector<std::string> write_py(py::object mesh, const std::string& path, const std::string& tag,
+                                  const std::string& msh_version, const std::string& temperature) {
+    Input in = mesh_from(mesh, tag);
+    auto* v = std::get_if<VolumeMesh>(&in.mesh);
+    if (!v) throw InvalidInput("write: needs a mesh with volume cells");
+    WriteOptions w;
+    w.msh_version = msh_version;
+    w.temperature_field = temperature;
+    return write_volume_mesh(path, *v, w);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(meshbrep, m) {
@@ -419,16 +528,24 @@ PYBIND11_MODULE(meshbrep, m) {
         }
     });
 
-    py::class_<MeshData>(m, "Mesh", "points / cells / cell_data as meshio has them; cell_data['tag'] holds the "
-                                    "region tag of cells and the surface tag of triangles/quads")
+    py::class_<MeshData>(m, "Mesh", "points / cells / cell_data / point_data as meshio has them; cell_data['tag'] "
+                                    "holds the region tag of cells and the surface tag of triangles/quads, the other "
+                                    "entries the file's fields (NaN on triangles and quads)")
         .def_readonly("points", &MeshData::points)
         .def_readonly("cells", &MeshData::cells)
         .def_readonly("cell_data", &MeshData::cell_data)
+        .def_readonly("point_data", &MeshData::point_data)
         .def_readonly("kind", &MeshData::kind)
         .def_readonly("format", &MeshData::format)
         .def_readonly("notes", &MeshData::notes)
         .def("to_meshio", &MeshData::to_meshio, "this mesh as a meshio.Mesh (same arrays)");
 
+    m.def("write", &write_py, py::arg("mesh"), py::arg("path"), py::arg("tag") = "", py::arg("msh_version") = "4.1",
+          py::arg("temperature") = "",
+          "Writes a volume mesh (meshbrep.Mesh, meshio.Mesh or a path) as meshbrep remesh -o does, by the "
+          "extension: .msh, .mesh, .vtu, .inp, .node; point_data and cell_data (but the tags) go out as "
+          "fields. temperature: the point_data array written as the .inp's initial temperature. Returns "
+          "the notes (fields a format cannot hold). Raises InvalidInput, IoError.");
     m.def("read", &read_py, py::arg("path"), py::arg("format") = "", py::arg("region_array") = "",
           "Reads a mesh file (any format of the CLI, .gz too). Returns a Mesh; raises IoError.");
 

@@ -30,8 +30,10 @@ bool fits(const MeshField& f, std::size_t count) {
 }
 
 void vtu_array(TextOut& o, const std::string& name, int components, const std::vector<double>& values) {
-    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"" << components
-      << "\" format=\"binary\">\n";
+    // One component: no NumberOfComponents, which meshio would read as an (n, 1) array.
+    o << "<DataArray type=\"Float64\" Name=\"" << name << '"';
+    if (components > 1) o << " NumberOfComponents=\"" << components << '"';
+    o << " format=\"binary\">\n";
     std::string body;
     append_vtk_block(body, values.data(), values.size() * sizeof(double));
     o << body << "\n</DataArray>\n";
