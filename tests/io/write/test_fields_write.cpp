@@ -281,12 +281,15 @@ TEST_CASE("Abaqus deck: nodes, tets and regions read back; every facet is a face
             name_of[t] = "SURFACE_" + s;  // generated names start with a digit: 1_2, 1_outside
         }
     std::map<Tag, std::set<std::array<std::uint32_t, 3>>> facets;
+    std::map<std::array<std::uint32_t, 3>, std::array<MeshVertexId, 3>> oriented;  // sorted nodes -> the facet
     std::map<Tag, std::set<std::uint32_t>> facet_nodes;
     for (FacetId fa : r.mesh.facet_ids()) {
         std::array<std::uint32_t, 3> k{};
         for (int i = 0; i < 3; ++i) k[i] = r.mesh.facet_nodes[fa][i].value, facet_nodes[r.mesh.facet_tag[fa]].insert(k[i] + 1);
         std::sort(k.begin(), k.end());
         facets[r.mesh.facet_tag[fa]].insert(k);
+        const auto fn = r.mesh.facet_nodes[fa];
+        oriented[k] = {fn[0], fn[1], fn[2]};
     }
     bool interface_seen = false;
     for (const auto& [tag, want_faces] : facets) {
@@ -305,6 +308,24 @@ TEST_CASE("Abaqus deck: nodes, tets and regions read back; every facet is a face
                 got.insert(k);
             }
             CHECK(got.size() == surfaces[s].size());
+            // On an interface NAME takes the side the triangle's normal points out of, NAME_FRONT the other.
+            if (surfaces.count(name_of[tag] + "_FRONT"))
+                for (const auto& [e, face] : surfaces[s]) {
+                    const auto cn = r.mesh.cell_nodes[CellId(e - 1)];
+                    std::array<std::uint32_t, 3> k{};
+                    for (int i = 0; i < 3; ++i) k[i] = cn[kFace[face - 1][i]].value;
+                    std::sort(k.begin(), k.end());
+                    const auto& tri = oriented.at(k);
+                    const Point &a = r.mesh.points[tri[0]], &b = r.mesh.points[tri[1]], &c = r.mesh.points[tri[2]];
+                    MeshVertexId apex;  // the tet's corner off the triangle
+                    for (MeshVertexId v : cn)
+                        if (std::find(tri.begin(), tri.end(), v) == tri.end()) apex = v;
+                    const Point& d = r.mesh.points[apex];
+                    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+                    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+                    const double side = n[0] * (d[0] - a[0]) + n[1] * (d[1] - a[1]) + n[2] * (d[2] - a[2]);
+                    CHECK((s == name_of[tag] ? side < 0 : side > 0));
+                }
             if (s == name_of[tag]) CHECK(got == want_faces);
             else CHECK(std::includes(want_faces.begin(), want_faces.end(), got.begin(), got.end()));
             interface_seen = interface_seen || s != name_of[tag];
