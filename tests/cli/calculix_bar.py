@@ -6,7 +6,7 @@ tension on the end `loaded` as a *DSLOAD on its element-face SURFACE. Rod and sh
 parallel: the mean end displacement is F L / (E1 A1 + E2 A2) within 2 %, and the reactions sum to
 the load within 0.1 %. Poisson's ratio 0: the held end then constrains no lateral contraction, and
 the uniform strain of the bar is linear, which C3D4 holds exactly. And --temperature with a
-field the input lacks is one line of error, status 2, no output.
+field the input lacks, or with another output than .inp, is one line of error, status 2, no output.
 
 calculix_bar.py MESHBREP WORK_DIR
 """
@@ -78,6 +78,10 @@ bad = os.path.join(work, "bad.inp")
 r = subprocess.run([cli, "remesh", src, "-o", bad, "--temperature", "T"], capture_output=True, text=True)
 if r.returncode != 2 or len(r.stderr.strip().split("\n")) != 1 or "no node field 'T'" not in r.stderr or os.path.exists(bad):
     sys.exit(f"--temperature T: status {r.returncode}, stderr {r.stderr!r}")
+
+r = subprocess.run([cli, "remesh", src, "-o", os.path.join(work, "bad.msh"), "--temperature", "T"], capture_output=True, text=True)
+if r.returncode != 2 or "applies to an .inp output only" not in r.stderr:
+    sys.exit(f"--temperature with .msh: status {r.returncode}, stderr {r.stderr!r}")
 
 main = os.path.join(work, "bar.inp")
 with open(main, "w") as f:
