@@ -9,6 +9,7 @@
 #include "cli/memory.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
+#include "meshbrep/interfaces.hpp"
 #include "meshbrep/json.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/write_brep.hpp"
@@ -19,7 +20,7 @@ namespace meshbrep::cli {
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json, msh, vtu, features_from;
+        std::string input, json, msh, vtu, interfaces, features_from;
         bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
@@ -35,6 +36,14 @@ void add_extract_command(CLI::App& app) {
     cmd->add_option("--vtu", args->vtu, "write VTU for ParaView: triangles with face/front_region/back_region/shell, "
                                         "TEs as lines with edge, point data vertex");
     cmd->add_flag("--vtu-volume", args->vtu_volume, "with --vtu: also the volume cells with their region");
+    cmd->add_option("--interfaces", args->interfaces,
+                    "write only the surfaces between regions, a group per pair of region tags named 'A|B' (A < B), "
+                    "each triangle's normal pointing into B: .stl (a solid per pair), .obj (a group per pair), .vtu "
+                    "(cell data pair, face, back_tag, front_tag) or .msh (MSH 2.2, a physical surface per pair)")
+        ->check([](const std::string& path) {
+            return is_interfaces_output(path) ? std::string()
+                                              : "no surface writer for '" + path + "' (use .stl, .obj, .vtu or .msh)";
+        });
     cmd->add_option("--crease", args->extract.crease_deg,
                     "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
                     "than this angle, degrees 0..180 (default 30)");
@@ -101,6 +110,13 @@ void add_extract_command(CLI::App& app) {
         }
 
         const Brep& b = result.brep;
+        const std::vector<InterfacePair> pairs = interface_pairs(b);
+        if (!args->interfaces.empty()) {
+            const Stopwatch watch;
+            write_interfaces(args->interfaces, b, pairs);
+            if (pairs.empty()) notes.push_back("--interfaces: no TF has a region on both sides; " + args->interfaces + " holds none");
+            result.timings.push_back({"interfaces", watch.seconds()});
+        }
         const Summary s = summary(b);
         std::cout << "file: " << in.report.path << " (" << in.report.format << ")\n";
         std::cout << "mesh: " << b.mesh.num_vertices() << " vertices, " << b.mesh_edges.size() << " edges, "
@@ -110,6 +126,11 @@ void add_extract_command(CLI::App& app) {
         std::cout << features_line(result, o) << "\n";
         std::cout << "orientable: " << (b.orientable ? "yes" : "no") << "\n";
         std::cout << "verify: " << (result.verify.ok() ? "ok" : std::to_string(result.verify.problems.size()) + " problems") << "\n";
+        constexpr std::size_t kListed = 20;
+        for (std::size_t k = 0; k < pairs.size() && k < kListed; ++k)
+            std::printf("interface %s: %zu TF, %zu triangles, area %.10g\n", pairs[k].name.c_str(), pairs[k].faces.size(),
+                        pairs[k].triangles, pairs[k].area);
+        if (pairs.size() > kListed) std::printf("interface ...: %zu pairs more (all of them in --interfaces)\n", pairs.size() - kListed);
         for (const auto& note : notes) std::cout << "note: " << note << "\n";
         if (args->timings) {
             double total = 0;

@@ -4,4 +4,5 @@ target_sources(meshbrep PRIVATE
   api.cpp
   resurface.cpp
   lend_features.cpp
+  interfaces.cpp
 )

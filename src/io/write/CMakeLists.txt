@@ -5,6 +5,7 @@ target_sources(meshbrep PRIVATE
   abaqus_writer.cpp
   abaqus_writer.hpp
   base64.hpp
+  interfaces_writer.cpp
   json_writer.cpp
   msh_brep_writer.cpp
   vtu_brep_writer.cpp
