@@ -581,7 +581,17 @@ PYBIND11_MODULE(meshbrep, m) {
             for (const RegionPair& p : b.result.brep.face_regions) v.insert(v.end(), {rid(p.front), rid(p.back)});
             const py::ssize_t n = py::ssize_t(v.size() / 2);
             return give(std::move(v), {n, 2});
-        }, "(F,2) int64: region in front (normal side) and behind each TF; -1 = outside")
+        }, "(F,2) int64: region index in front (normal side) and behind each TF; -1 = outside (do not index "
+           "region_tag with it: face_tags gives the tags)")
+        .def_property_readonly("face_tags", [](const PyBrep& b) {
+            const Brep& brep = b.result.brep;
+            std::vector<std::int64_t> v;
+            auto tag = [&](RegionId r) { return r.valid() ? std::int64_t(region_attribute(brep, r)) : std::int64_t(-1); };
+            for (const RegionPair& p : brep.face_regions) v.insert(v.end(), {tag(p.front), tag(p.back)});
+            const py::ssize_t n = py::ssize_t(v.size() / 2);
+            return give(std::move(v), {n, 2});
+        }, "(F,2) int64: tag of the region in front (normal side) and behind each TF, as every output gives it "
+           "(the TR index + 1 where the input had no tags); meshbrep.OUTSIDE (-1) = outside")
         .def_property_readonly("face_surface_tag", [](const PyBrep& b) {
             std::vector<std::int32_t> v(b.result.brep.face_surface_tag.raw());
             return give(std::move(v), {py::ssize_t(b.result.brep.face_surface_tag.size())});
@@ -642,7 +652,8 @@ PYBIND11_MODULE(meshbrep, m) {
         .def_property_readonly("notes", [](const PyBrep& b) { return b.result.notes; })
         .def("faces_between", [](const PyBrep& b, Tag x, Tag y) {
             std::vector<std::int64_t> v;
-            for (FaceId f : faces_between(b.result.brep, x, y)) v.push_back(f.value);
+            auto side = [](Tag t) { return t == -1 ? kNoTag : t; };  // meshbrep.OUTSIDE
+            for (FaceId f : faces_between(b.result.brep, side(x), side(y))) v.push_back(f.value);
             return v;
         }, py::arg("a"), py::arg("b"), "TF ids between the regions tagged a and b (meshbrep.OUTSIDE = outside)")
         .def("to_meshio", [](py::object self) {
@@ -660,11 +671,21 @@ PYBIND11_MODULE(meshbrep, m) {
             cells.append(py::make_tuple("triangle", tri));
             py::dict cd;
             cd["face"] = py::list(py::make_tuple(self.attr("triangle_face")));
-            cd["front_region"] = py::list(py::make_tuple(front));
-            cd["back_region"] = py::list(py::make_tuple(back));
+            cd["front_region_index"] = py::list(py::make_tuple(front));
+            cd["back_region_index"] = py::list(py::make_tuple(back));
+            py::array_t<std::int64_t> front_tag(py::ssize_t(b.result.brep.mesh.num_triangles())),
+                back_tag(py::ssize_t(b.result.brep.mesh.num_triangles()));
+            for (std::uint32_t t = 0; t < b.result.brep.mesh.num_triangles(); ++t) {
+                const RegionPair p = b.result.brep.face_regions[b.result.brep.mesh_face_face[MeshFaceId(t)]];
+                front_tag.mutable_at(t) = p.front.valid() ? std::int64_t(region_attribute(b.result.brep, p.front)) : -1;
+                back_tag.mutable_at(t) = p.back.valid() ? std::int64_t(region_attribute(b.result.brep, p.back)) : -1;
+            }
+            cd["front_tag"] = py::list(py::make_tuple(front_tag));
+            cd["back_tag"] = py::list(py::make_tuple(back_tag));
             return meshio.attr("Mesh")(pts, cells, py::arg("cell_data") = cd);
-        }, "the BRep's surface as a meshio.Mesh with cell_data face, front_region, back_region");
-    m.attr("OUTSIDE") = py::int_(kNoTag);
+        }, "the BRep's surface as a meshio.Mesh with cell_data face, front_tag, back_tag (region tags; -1 outside) "
+           "and front_region_index, back_region_index");
+    m.attr("OUTSIDE") = py::int_(-1);  // the one value for "outside" in every array and output
 
     m.def("extract", &extract_py, py::arg("mesh"), py::arg("tag") = "", py::arg("crease") = 30.0,
           py::arg("corner") = 45.0, py::arg("order") = "auto", py::arg("log") = py::none(),

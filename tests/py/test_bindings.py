@@ -226,3 +226,23 @@ def test_remesh_guards():
     with pytest.raises(meshbrep.TetgenError, match=r"TetGen needed more memory than --max-tets 1000 allows"):
         meshbrep.remesh(cube, tetgen="a1e-7", max_tets=1000)
     assert len(meshbrep.remesh(cube, max_volume=0.01, max_tets=100000).cells[0][1]) > 100
+
+
+def test_face_tags_and_outside_on_t5():
+    """t5: five inclusions (tags 1..5) in a matrix (10) whose outer box faces the outside. face_tags
+    gives the region tags of each TF's two sides, -1 (meshbrep.OUTSIDE) for the outside, checked
+    here against face_regions and region_tag by hand; faces_between takes OUTSIDE too."""
+    brep = meshbrep.extract(os.path.join(DATA, "volume", "t5.msh"))
+    assert meshbrep.OUTSIDE == -1
+    ft, fr = brep.face_tags, brep.face_regions
+    assert ft.shape == fr.shape
+    for (tf, tb), (rf, rb) in zip(ft, fr):
+        assert tf == (-1 if rf < 0 else brep.region_tag[rf])
+        assert tb == (-1 if rb < 0 else brep.region_tag[rb])
+    pairs = {tuple(sorted(p)) for p in ft.tolist()}
+    assert pairs == {(-1, 10), (1, 10), (2, 10), (3, 10), (4, 10), (5, 10)}
+    outer = brep.faces_between(10, meshbrep.OUTSIDE)
+    assert sorted(outer) == sorted(i for i, p in enumerate(ft.tolist()) if sorted(p) == [-1, 10])
+    assert brep.faces_between(1, 10) == [i for i, p in enumerate(ft.tolist()) if sorted(p) == [1, 10]]
+    cd = brep.to_meshio().cell_data
+    assert set(np.unique(cd["front_tag"][0])) | set(np.unique(cd["back_tag"][0])) == {-1, 1, 2, 3, 4, 5, 10}

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Reads meshbrep's VTU output with meshio (an independent reader) and checks its arrays against
-the BRep JSON: cell i of the triangles is MF i with `face` = its TF, `front_region`/`back_region` =
-the TF's sides, `front_shell`/`back_shell` = the shells using the TF reversed/same, `shell` = back
-else front; the lines are the TE chains with `edge`; point data `vertex` marks exactly the TVs;
-volume cells (when written) carry a `region` that is a TR id."""
+the BRep JSON: cell i of the triangles is MF i with `face` = its TF, `front_region_index`/
+`back_region_index` = the TF's sides and `front_tag`/`back_tag` their region tags (the TR index + 1
+where the JSON has none; -1 outside), `surface_tag` the TF's (-1: none), `front_shell`/`back_shell`
+= the shells using the TF reversed/same, `shell` = back else front; the lines are the TE chains with
+`edge`; point data `vertex` marks exactly the TVs; volume cells (when written) carry a
+`region_index` that is a TR id and a `region` that is its tag."""
 import sys
 
 import meshio
@@ -38,10 +40,15 @@ def check_vtu(path, brep, fail):
             (front_shell if u["orientation"] == "reversed" else back_shell)[u["face"]] = s
     _, conn, data = blocks[0]
     fail.check(len(conn) == len(tris), f"{len(conn)} triangles, the BRep mesh has {len(tris)}")
+    region_tag = [none_to(r["tag"], i + 1) for i, r in enumerate(brep["regions"])]
+    tag_of = lambda r: -1 if r is None else region_tag[r]  # noqa: E731
     want = {
         "face": tf,
-        "front_region": [none_to(faces[f]["front_region"]) for f in tf],
-        "back_region": [none_to(faces[f]["back_region"]) for f in tf],
+        "front_region_index": [none_to(faces[f]["front_region"]) for f in tf],
+        "back_region_index": [none_to(faces[f]["back_region"]) for f in tf],
+        "front_tag": [tag_of(faces[f]["front_region"]) for f in tf],
+        "back_tag": [tag_of(faces[f]["back_region"]) for f in tf],
+        "surface_tag": [none_to(faces[f]["surface_tag"]) for f in tf],
         "front_shell": [front_shell[f] for f in tf],
         "back_shell": [back_shell[f] for f in tf],
         "shell": [back_shell[f] if back_shell[f] >= 0 else front_shell[f] for f in tf],
@@ -74,11 +81,13 @@ def check_vtu(path, brep, fail):
     cells = [b for b in blocks if b[0] not in ("triangle", "line")]
     n_cells = sum(len(c) for _, c, _ in cells)
     for t, c, d in cells:
-        r = d.get("region")
+        r, tags = d.get("region_index"), d.get("region")
         fail.check(r is not None and r.min() >= 0 and r.max() < len(brep["regions"]),
-                   f"{t} cells without a valid region")
+                   f"{t} cells without a valid region_index")
+        fail.check(tags is not None and r is not None and list(tags) == [region_tag[i] for i in r],
+                   f"{t} cells: region is not the tag of region_index")
     if cells:
-        seen = set(np.concatenate([d["region"] for _, _, d in cells]).tolist())
+        seen = set(np.concatenate([d["region_index"] for _, _, d in cells]).tolist())
         fail.check(seen == set(range(len(brep["regions"]))), f"regions of the cells {sorted(seen)}")
     return n_cells
 

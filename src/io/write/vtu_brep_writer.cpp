@@ -11,6 +11,7 @@
 #include "io/write/brep_output_common.hpp"
 #include "io/cell_kinds.hpp"
 #include "meshbrep/errors.hpp"
+#include "meshbrep/plc.hpp"
 #include "meshbrep/write_brep.hpp"
 
 namespace meshbrep {
@@ -86,17 +87,26 @@ void write_vtu(std::ostream& out, const Brep& brep, const VtuOptions& options) {
     std::vector<std::int64_t> connectivity, offsets;
     std::vector<std::uint8_t> types;
     std::vector<std::int32_t> face, front_region, back_region, fshell, bshell, shell, edge, region;
+    std::vector<std::int32_t> front_tag, back_tag, surface_tag, region_tag;
     auto id = [](auto x) { return x.valid() ? static_cast<std::int32_t>(x.value) : -1; };
+    // A region's tag as every output gives it (region_attribute: the TR index + 1 without input
+    // tags); -1 outside, as the index arrays.
+    auto tag = [&](RegionId r) { return r.valid() ? static_cast<std::int32_t>(region_attribute(brep, r)) : -1; };
     auto close_cell = [&](std::uint8_t type, std::int32_t f, std::int32_t e, std::int32_t r) {
         offsets.push_back(static_cast<std::int64_t>(connectivity.size()));  // VTK: end of the cell
         types.push_back(type);
         face.push_back(f);
         edge.push_back(e);
         region.push_back(r);
+        region_tag.push_back(r >= 0 ? tag(RegionId(static_cast<std::uint32_t>(r))) : -1);
         const bool on_face = f >= 0;
         const RegionPair sides = on_face ? brep.face_regions[FaceId(f)] : RegionPair{};
         front_region.push_back(id(sides.front));
         back_region.push_back(id(sides.back));
+        front_tag.push_back(tag(sides.front));
+        back_tag.push_back(tag(sides.back));
+        const Tag st = on_face && std::size_t(f) < brep.face_surface_tag.size() ? brep.face_surface_tag[FaceId(f)] : kNoTag;
+        surface_tag.push_back(st == kNoTag ? -1 : static_cast<std::int32_t>(st));
         fshell.push_back(on_face ? front_shell[f] : -1);
         bshell.push_back(on_face ? back_shell[f] : -1);
         shell.push_back(!on_face ? -1 : back_shell[f] >= 0 ? back_shell[f] : front_shell[f]);
@@ -136,13 +146,19 @@ void write_vtu(std::ostream& out, const Brep& brep, const VtuOptions& options) {
     s.array("vertex", vertex);
     s.text("</PointData>\n<CellData Scalars=\"face\">\n");
     s.array("face", face);
-    s.array("front_region", front_region);
-    s.array("back_region", back_region);
+    s.array("front_tag", front_tag);
+    s.array("back_tag", back_tag);
+    s.array("surface_tag", surface_tag);
+    s.array("front_region_index", front_region);
+    s.array("back_region_index", back_region);
     s.array("shell", shell);
     s.array("front_shell", fshell);
     s.array("back_shell", bshell);
     s.array("edge", edge);
-    if (cells) s.array("region", region);
+    if (cells) {
+        s.array("region", region_tag);
+        s.array("region_index", region);
+    }
     s.text("</CellData>\n<Points>\n");
     s.array(nullptr, points, 3);
     s.text("</Points>\n<Cells>\n");

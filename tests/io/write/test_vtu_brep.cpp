@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "meshbrep/errors.hpp"
+#include "meshbrep/plc.hpp"
 #include "test_msh_brep_fixtures.hpp"
 
 using namespace meshbrep;
@@ -36,8 +37,9 @@ TEST_CASE("two blocks VTU: faces, sides, shells, edges, vertices", "[vtu]") {
     o.binary = false;
     const std::string t = vtu_text(model.brep, o);
     CHECK(t.find("NumberOfPoints=\"12\" NumberOfCells=\"42\"") != std::string::npos);
-    const auto face = ascii_array(t, "face"), front = ascii_array(t, "front_region"),
-               back = ascii_array(t, "back_region"), shell = ascii_array(t, "shell"),
+    const auto face = ascii_array(t, "face"), front = ascii_array(t, "front_region_index"),
+               back = ascii_array(t, "back_region_index"), shell = ascii_array(t, "shell"),
+               front_tag = ascii_array(t, "front_tag"), back_tag = ascii_array(t, "back_tag"),
                fshell = ascii_array(t, "front_shell"), bshell = ascii_array(t, "back_shell"),
                edge = ascii_array(t, "edge"), vertex = ascii_array(t, "vertex"), types = ascii_array(t, "types");
     REQUIRE(face.size() == 42);
@@ -46,6 +48,9 @@ TEST_CASE("two blocks VTU: faces, sides, shells, edges, vertices", "[vtu]") {
         CHECK(face[c] == f);
         CHECK(types[c] == 5);
         CHECK(edge[c] == -1);
+        // the regions' tags (region_attribute), -1 outside
+        CHECK(front_tag[c] == (front[c] < 0 ? -1 : long(region_attribute(model.brep, RegionId(std::uint32_t(front[c]))))));
+        CHECK(back_tag[c] == long(region_attribute(model.brep, RegionId(std::uint32_t(back[c])))));
         if (f == 5) {  // the shared side: region 1 in front, region 0 behind
             CHECK(front[c] == 1);
             CHECK(back[c] == 0);
@@ -81,12 +86,15 @@ TEST_CASE("VTU with volume cells: hexes carry their region, wedges in VTK order"
     o.binary = false;
     o.volume = &cells;
     std::string t = vtu_text(model.brep, o);
-    auto region = ascii_array(t, "region"), types = ascii_array(t, "types");
+    auto region = ascii_array(t, "region_index"), tag = ascii_array(t, "region"), types = ascii_array(t, "types");
     REQUIRE(region.size() == 44);
     CHECK(region[42] == 0);
     CHECK(region[43] == 1);
+    CHECK(tag[42] == long(region_attribute(model.brep, RegionId(0))));
+    CHECK(tag[43] == long(region_attribute(model.brep, RegionId(1))));
     CHECK(types[43] == 12);
     CHECK(region[0] == -1);
+    CHECK(tag[0] == -1);
 
     // One wedge (corners 0..5, Gmsh order) comes out as 0 2 1 3 5 4.
     vol.cell_type[CellId(1)] = CellType::wedge;
