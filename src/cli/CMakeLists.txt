@@ -16,6 +16,8 @@ add_executable(meshbrep_cli
   memory.hpp
   signals.cpp
   signals.hpp
+  usage.cpp
+  usage.hpp
 )
 set_target_properties(meshbrep_cli PROPERTIES OUTPUT_NAME meshbrep RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(meshbrep_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)

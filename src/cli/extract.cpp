@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
 #include "cli/memory.hpp"
+#include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/interfaces.hpp"
@@ -28,6 +29,10 @@ void add_extract_command(CLI::App& app) {
         std::string order = "auto";
     };
     auto args = std::make_shared<Args>();
+    cmd->footer("Examples:\n"
+                "  meshbrep extract part.stl --json part.json --vtu part.vtu   BRep for programs and ParaView\n"
+                "  meshbrep extract model.msh --interfaces contact.stl         the surfaces between materials\n"
+                "  meshbrep extract deformed.msh --features-from undeformed.msh --msh brep.msh");
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
     cmd->add_option("--json", args->json, "write the BRep as JSON to this file");
     cmd->add_option("--msh", args->msh, "write Gmsh MSH 4.1 whose entities are the BRep (points = TV, curves = TE, "
@@ -118,20 +123,26 @@ void add_extract_command(CLI::App& app) {
             result.timings.push_back({"interfaces", watch.seconds()});
         }
         const Summary s = summary(b);
-        std::cout << "file: " << in.report.path << " (" << in.report.format << ")\n";
-        std::cout << "mesh: " << b.mesh.num_vertices() << " vertices, " << b.mesh_edges.size() << " edges, "
-                  << b.mesh.num_triangles() << " triangles\n";
-        std::cout << "brep: " << s.tv << " TV, " << s.te << " TE, " << s.tl << " TL, " << s.tf << " TF, " << s.ts
-                  << " TS, " << s.tr << " TR\n";
-        std::cout << features_line(result, o) << "\n";
-        std::cout << "orientable: " << (b.orientable ? "yes" : "no") << "\n";
-        std::cout << "verify: " << (result.verify.ok() ? "ok" : std::to_string(result.verify.problems.size()) + " problems") << "\n";
-        constexpr std::size_t kListed = 20;
-        for (std::size_t k = 0; k < pairs.size() && k < kListed; ++k)
-            std::printf("interface %s: %zu TF, %zu triangles, area %.10g\n", pairs[k].name.c_str(), pairs[k].faces.size(),
-                        pairs[k].triangles, pairs[k].area);
-        if (pairs.size() > kListed) std::printf("interface ...: %zu pairs more (all of them in --interfaces)\n", pairs.size() - kListed);
-        for (const auto& note : notes) std::cout << "note: " << note << "\n";
+        const bool quiet = verbosity() == Verbosity::quiet;
+        if (!quiet) {
+            std::cout << "file: " << in.report.path << " (" << in.report.format << ")\n";
+            std::cout << "mesh: " << b.mesh.num_vertices() << " vertices, " << b.mesh_edges.size() << " edges, "
+                      << b.mesh.num_triangles() << " triangles\n";
+            std::cout << "brep: " << s.tv << " TV, " << s.te << " TE, " << s.tl << " TL, " << s.tf << " TF, " << s.ts
+                      << " TS, " << s.tr << " TR\n";
+            std::cout << features_line(result, o) << "\n";
+            std::cout << "orientable: " << (b.orientable ? "yes" : "no") << "\n";
+            std::cout << "verify: " << (result.verify.ok() ? "ok" : std::to_string(result.verify.problems.size()) + " problems") << "\n";
+            constexpr std::size_t kListed = 20;
+            for (std::size_t k = 0; k < pairs.size() && k < kListed; ++k)
+                std::printf("interface %s: %zu TF, %zu triangles, area %.10g\n", pairs[k].name.c_str(), pairs[k].faces.size(),
+                            pairs[k].triangles, pairs[k].area);
+            if (pairs.size() > kListed) std::printf("interface ...: %zu pairs more (all of them in --interfaces)\n", pairs.size() - kListed);
+        }
+        std::cout.flush();
+        print_notes(notes);
+        if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty())
+            std::cout << "wrote nothing: give --json F, --msh F, --vtu F or --interfaces F to write the BRep\n";
         if (args->timings) {
             double total = 0;
             for (const auto& t : result.timings) {

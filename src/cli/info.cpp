@@ -128,6 +128,9 @@ void add_info_command(CLI::App& app) {
         ExtractOptions extract;
     };
     auto args = std::make_shared<Args>();
+    cmd->footer("Examples:\n"
+                "  meshbrep info part.stl               what was read, welded and dropped; the BRep summary\n"
+                "  meshbrep info model.vtu --region-array material");
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     cmd->add_option("--region-array", args->read.region_array, "VTK/VTU cell-data array holding the region tag");

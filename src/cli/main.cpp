@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/memory.hpp"
 #include "cli/signals.hpp"
+#include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
                  "for remeshing"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "meshbrep 0.1.0");
+    meshbrep::cli::add_verbosity_flags(app);
     meshbrep::cli::add_info_command(app);
     meshbrep::cli::add_extract_command(app);
     meshbrep::cli::add_remesh_command(app);
@@ -29,7 +31,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "meshbrep: error: " << e.what() << " (see meshbrep --help)\n";
+        std::cerr << "meshbrep: error: " << meshbrep::cli::usage_error(app, e, argc, argv) << " (see meshbrep --help)\n";
         return 2;
     } catch (const meshbrep::IoError& e) {
         std::cerr << "meshbrep: error: " << e.what() << "\n";

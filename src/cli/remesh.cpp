@@ -145,6 +145,11 @@ void add_remesh_command(CLI::App& app) {
         "remesh", "Extract the BRep and hand it to TetGen: tets with the region tags, boundary and interface "
                   "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
                   "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
+    cmd->footer("Examples:\n"
+                "  meshbrep remesh model.msh -o tets.msh --quality 1.5          boundary kept, tets improved\n"
+                "  meshbrep remesh deformed.msh -o cycle1.msh --features-from undeformed.msh --size auto\n"
+                "  meshbrep remesh cycle1.msh -o cycle2.msh --size auto --hausdorff 0.01   the next cycle\n"
+                "  meshbrep remesh bar.msh -o bar.inp --size 0.2 --temperature T         a CalculiX deck");
     struct Args {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
         std::string temperature;  // .inp: the node field written as the initial temperature

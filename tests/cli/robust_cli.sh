@@ -43,7 +43,7 @@ f 1 10 2
 f 1 2 3
 EOF
 sed -i 's/^f 4 1 5$/f 4 10 5/' "$work/drops.obj"
-"$cli" extract "$work/drops.obj" > "$work/drops_extract.out"
+"$cli" extract -v "$work/drops.obj" > "$work/drops_extract.out"
 for out in "$work/drops_extract.out"; do
   expect "$out" "verify: ok"
   expect "$out" "note: weld: 1 of 10 points merged with coincident ones"
@@ -94,7 +94,7 @@ Triangles
 3 2 4 8
 End
 EOF
-"$cli" extract "$work/drops.mesh" > "$work/drops_mesh_extract.out"
+"$cli" extract -v "$work/drops.mesh" > "$work/drops_mesh_extract.out"
 "$cli" info "$work/drops.mesh" > "$work/drops_mesh_info.out"
 for out in "$work/drops_mesh_extract.out" "$work/drops_mesh_info.out"; do
   expect "$out" "note: boundary: 1 duplicated cells (same nodes as an earlier cell) were dropped: cells 3"
