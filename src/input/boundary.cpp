@@ -558,6 +558,7 @@ private:
             }
             out_.region_volume[out_.cell_region[CellId(c)]] += std::abs(cell_volume_[c]);
         }
+        number_regions_by_tag(dropped);
         if (!out_.report.duplicate_cells) return;
         // a dropped copy gets the region of the kept cell with its nodes
         auto keys = cell_keys();
@@ -567,6 +568,40 @@ private:
             if (i == 0 || !same_nodes(keys[i], keys[i - 1])) current = out_.cell_region[CellId(c)];
             else out_.cell_region[CellId(c)] = current;
         }
+    }
+
+    // TR ids in ascending tag order, the TRs of one tag by their lexicographically smallest node, so
+    // that the numbering is the same for any order of the cells (a remesh cycle renumbers them all)
+    // and, since interface triangles point out of the smaller TR id, an interface's normal points
+    // from the smaller tag into the larger.
+    void number_regions_by_tag(const std::vector<char>& dropped) {
+        const std::size_t nr = out_.region_tag.size();
+        if (nr < 2) return;
+        std::vector<Point> lowest(nr, Point{INFINITY, INFINITY, INFINITY});
+        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c) {
+            if (dropped[c]) continue;
+            Point& low = lowest[out_.cell_region[CellId(c)].value];
+            for (MeshVertexId v : mesh_.cell_nodes[CellId(c)]) low = std::min(low, mesh_.points[v]);
+        }
+        std::vector<std::uint32_t> order(nr);
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+            const Tag ta = out_.region_tag[RegionId(a)], tb = out_.region_tag[RegionId(b)];
+            if (ta != tb) return ta < tb;
+            return lowest[a] != lowest[b] ? lowest[a] < lowest[b] : a < b;
+        });
+        std::vector<std::uint32_t> to(nr);
+        for (std::uint32_t k = 0; k < nr; ++k) to[order[k]] = k;
+        IdVector<RegionId, Tag> tags(nr);
+        IdVector<RegionId, double> volumes(nr);
+        for (std::uint32_t r = 0; r < nr; ++r) {
+            tags[RegionId(to[r])] = out_.region_tag[RegionId(r)];
+            volumes[RegionId(to[r])] = out_.region_volume[RegionId(r)];
+        }
+        out_.region_tag = std::move(tags);
+        out_.region_volume = std::move(volumes);
+        for (std::uint32_t c = 0; c < mesh_.num_cells(); ++c)
+            if (!dropped[c]) out_.cell_region[CellId(c)] = RegionId(to[out_.cell_region[CellId(c)].value]);
     }
 
     void make_surface() {

@@ -2,11 +2,13 @@
 // a crease, same region pair and surface tag); every other ME bounds the TFs it touches. O(#MF + #ME).
 #include "meshbrep/faces.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <algorithm>
 #include <limits>
 #include <numbers>
+#include <numeric>
+#include <tuple>
 #include <vector>
 
 #include "util/parallel.hpp"
@@ -137,6 +139,63 @@ Normals::Normals(const SurfaceMesh& mesh, const MeshEdges& edges, unsigned threa
 
 }  // namespace
 
+namespace {
+
+// TF ids by a key that does not depend on the order of the MFs, so that one body gets the same
+// numbering from any mesh of it (a remesh cycle's output, the same mesh renumbered). With given
+// features (a reference's BRep, a file's entities) the given face numbering comes first: a deformed
+// mesh keeps its reference's order, whatever the deformation did to the geometry. Then the pair of
+// regions on its sides (smaller first, the outside last; region ids follow the tags), its surface
+// tag, then its geometry: its lexicographically smallest point (a corner, which the remeshing loop
+// keeps), then its centroid. Ties left (none on a real body) keep the order of the smallest MF.
+void renumber_canonically(Brep& brep, std::uint32_t num_faces) {
+    const SurfaceMesh& mesh = brep.mesh;
+    struct Key {
+        std::uint32_t given = 0;  // the features' face, when given
+        std::uint32_t low = UINT32_MAX, high = UINT32_MAX;
+        Tag surface = kNoTag;
+        Point lowest{INFINITY, INFINITY, INFINITY};
+        Point centroid{0, 0, 0};
+        std::size_t triangles = 0;
+    };
+    std::vector<Key> key(num_faces);
+    std::vector<char> seen(num_faces, 0);
+    for (MeshFaceId f : mesh.triangle_ids()) {
+        const std::uint32_t t = brep.mesh_face_face[f].value;
+        Key& k = key[t];
+        if (!seen[t]) {
+            seen[t] = 1;
+            if (mesh.has_triangle_regions()) {
+                const RegionPair p = mesh.triangle_regions[f];
+                const std::uint32_t a = p.front.valid() ? p.front.value : UINT32_MAX, b = p.back.valid() ? p.back.value : UINT32_MAX;
+                k.low = std::min(a, b), k.high = std::max(a, b);
+            }
+            if (mesh.has_surface_tags()) k.surface = mesh.surface_tag[f];
+            if (!mesh.features.empty()) k.given = mesh.features.face[f];
+        }
+        for (MeshVertexId v : mesh.triangles[f]) {
+            const Point& p = mesh.points[v];
+            k.lowest = std::min(k.lowest, p);
+            for (int i = 0; i < 3; ++i) k.centroid[i] += p[i];
+        }
+        ++k.triangles;
+    }
+    for (Key& k : key)
+        for (int i = 0; i < 3; ++i) k.centroid[i] /= double(3 * std::max<std::size_t>(k.triangles, 1));
+    std::vector<std::uint32_t> order(num_faces);
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const Key &x = key[a], &y = key[b];
+        return std::tie(x.given, x.low, x.high, x.surface, x.lowest, x.centroid, a) <
+               std::tie(y.given, y.low, y.high, y.surface, y.lowest, y.centroid, b);
+    });
+    std::vector<std::uint32_t> to(num_faces);
+    for (std::uint32_t i = 0; i < num_faces; ++i) to[order[i]] = i;
+    for (FaceId& t : brep.mesh_face_face) t = FaceId(to[t.value]);
+}
+
+}  // namespace
+
 void make_faces(Brep& brep, const FaceOptions& options, const EdgeDirections* directions) {
     const SurfaceMesh& mesh = brep.mesh;
     const MeshEdges& edges = brep.mesh_edges;
@@ -197,6 +256,8 @@ void make_faces(Brep& brep, const FaceOptions& options, const EdgeDirections* di
             brep.mesh_face_face[MeshFaceId(f)] = r == f ? FaceId(num_faces++) : brep.mesh_face_face[MeshFaceId(r)];
         }
     }
+
+    renumber_canonically(brep, num_faces);
 
     // face_mesh_faces: counting sort, MFs ascending within each TF.
     auto& fm_off = brep.face_mesh_faces.offsets();

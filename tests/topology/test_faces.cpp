@@ -1,6 +1,10 @@
 // MAKE_TF (§4): creases, region/tag changes, non-manifold and sheet edges, input-order independence.
 #include <catch2/catch.hpp>
 
+#include <array>
+
+#include <set>
+
 #include <cmath>
 #include <numbers>
 
@@ -41,10 +45,32 @@ TEST_CASE("faces: a subdivided box has its 6 sides as TFs, whatever the crease b
     REQUIRE(r.verify.ok());
     CHECK(summary(r.brep) == Summary{.tv = 8, .te = 12, .tl = 6, .tf = 6, .ts = 1, .tr = 1});
     for (std::uint32_t f = 0; f < 6; ++f) CHECK(r.brep.face_loops.row_size(FaceId(f)) == 1);
-    // TF ids follow the smallest MF id: TF 0 holds MF 0, and the first MFs of the TFs ascend.
-    for (std::uint32_t f = 1; f < 6; ++f)
-        CHECK(r.brep.face_mesh_faces[FaceId(f - 1)][0] < r.brep.face_mesh_faces[FaceId(f)][0]);
-    CHECK(r.brep.mesh_face_face[MeshFaceId(0)] == FaceId(0));
+    // TF ids by the canonical key (no regions or tags on a bare surface: geometry alone): the
+    // lexicographically smallest point, then the centroid. On [0,2]x[0,1.5]x[0,1] the sides x=0,
+    // y=0, z=0 share the origin and go by their centroids (0,.75,.5) < (1,0,.5) < (1,.75,0); then
+    // z=1 (lowest point (0,0,1)), y=1.5 ((0,1.5,0)), x=2 ((2,0,0)).
+    const std::array<std::pair<int, double>, 6> plane{{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1.5}, {0, 2}}};
+    for (std::uint32_t f = 0; f < 6; ++f)
+        for (MeshFaceId t : r.brep.face_mesh_faces[FaceId(f)])
+            for (MeshVertexId v : r.brep.mesh.triangles[t]) CHECK(r.brep.mesh.points[v][plane[f].first] == plane[f].second);
+}
+
+TEST_CASE("faces: the TF numbering does not depend on the order or orientation of the MFs", "[faces]") {
+    const auto box = test::box(4, 3, 2, {2, 1.5, 1});
+    const auto a = extract_surface(box, test::options(30));
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const auto s = test::scramble(box, seed, true, true, false);  // shuffled and flipped, not moved
+        const auto b = extract_surface(s.mesh, test::options(30));
+        REQUIRE(b.brep.num_faces() == a.brep.num_faces());
+        for (FaceId f : a.brep.face_ids()) {
+            std::set<Point> pa, pb;
+            for (MeshFaceId t : a.brep.face_mesh_faces[f])
+                for (MeshVertexId v : a.brep.mesh.triangles[t]) pa.insert(a.brep.mesh.points[v]);
+            for (MeshFaceId t : b.brep.face_mesh_faces[f])
+                for (MeshVertexId v : b.brep.mesh.triangles[t]) pb.insert(b.brep.mesh.points[v]);
+            CHECK(pa == pb);
+        }
+    }
 }
 
 TEST_CASE("faces: above the box's 90-degree dihedral the whole box is one TF", "[faces]") {
