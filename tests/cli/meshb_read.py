@@ -16,16 +16,14 @@
 
 Usage: meshb_read.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR
 """
-import json
 import os
-import subprocess
 import sys
 
 import meshio
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
-from cli_checks import Checks, run_cli  # noqa: E402
+from cli_checks import Checks, extract_json, run_cli  # noqa: E402
 
 CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
@@ -33,12 +31,9 @@ checks = Checks(verbose=True)
 
 
 def brep(path):
-    out = os.path.join(WORK, os.path.basename(path) + ".json")
-    r, _ = run_cli(CLI, "extract", path, "--json", out)
-    checks.that(r.returncode == 0, f"extract {os.path.basename(path)}", r.stderr.strip())
-    if r.returncode != 0:
+    j = extract_json(CLI, checks, path, os.path.join(WORK, os.path.basename(path) + ".json"))
+    if j is None:
         return None
-    j = json.load(open(out))
     return j["summary"], [(t["tag"], round(t["volume"], 9)) for t in j["regions"]]
 
 

@@ -11,14 +11,13 @@ through two cycles of `remesh`, boundary kept, and two with the surface remeshed
 
 Usage: stable_numbering.py MESHBREP_CLI TESTS_DATA_DIR WORK_DIR
 """
-import json
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
-from cli_checks import Checks, run_cli  # noqa: E402
+from cli_checks import Checks, extract_json, run_cli  # noqa: E402
 
 CLI, DATA, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
@@ -26,10 +25,7 @@ checks = Checks(verbose=True)
 
 
 def brep(path):
-    out = path + ".json"
-    r, _ = run_cli(CLI, "extract", path, "--json", out)
-    checks.that(r.returncode == 0, f"extract {os.path.basename(path)}", r.stderr.strip())
-    j = json.load(open(out))
+    j = extract_json(CLI, checks, path, path + ".json")
     pts = np.array(j["mesh"]["vertices"])
     tri = np.array(j["mesh"]["triangles"])
     a = 0.5 * np.linalg.norm(np.cross(pts[tri[:, 1]] - pts[tri[:, 0]], pts[tri[:, 2]] - pts[tri[:, 0]]), axis=1)

@@ -32,3 +32,14 @@ def run_cli(cli, *args, timeout=None, echo_failure=False):
     if echo_failure and r.returncode != 0:
         print(f'{" ".join(map(str, args))}: status {r.returncode}\n{r.stdout}{r.stderr}', flush=True)
     return r, dt
+
+
+def extract_json(cli, checks, path, out):
+    """`meshbrep extract PATH --json OUT`, checked; the parsed JSON, or None when it failed."""
+    import json
+    import os
+    r, _ = run_cli(cli, "extract", path, "--json", out)
+    if not checks.that(r.returncode == 0, f"extract {os.path.basename(path)}", r.stderr.strip()):
+        return None
+    with open(out) as f:
+        return json.load(f)
