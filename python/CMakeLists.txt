@@ -18,7 +18,12 @@ set(MESHBREP_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "where 
 if(MESHBREP_TESTS)
   add_test(NAME python_bindings
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/py/test_bindings.py
-    ${PROJECT_SOURCE_DIR}/tests/py/test_remesh_loop.py ${PROJECT_SOURCE_DIR}/tests/py/test_fields_py.py)
+    ${PROJECT_SOURCE_DIR}/tests/py/test_remesh_loop.py ${PROJECT_SOURCE_DIR}/tests/py/test_fields_py.py
+    ${PROJECT_SOURCE_DIR}/tests/py/test_stubs.py ${PROJECT_SOURCE_DIR}/tests/py/test_python_mesh.py)
+  # `pip install .` into a fresh virtual environment, reusing this build folder
+  add_test(NAME pip_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/py/pip_install.sh ${PROJECT_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/pip_install)
+  set_tests_properties(pip_install PROPERTIES RUN_SERIAL TRUE)
   set_tests_properties(python_bindings PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MESHBREP_CLI=$<TARGET_FILE:meshbrep_cli>;MESHBREP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
 endif()

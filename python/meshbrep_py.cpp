@@ -6,15 +6,18 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 
 #include "meshbrep/meshbrep.hpp"
 
 namespace py = pybind11;
+using namespace pybind11::literals;
 using namespace meshbrep;
 
 namespace {
@@ -25,6 +28,13 @@ py::array_t<T> give(std::vector<T>&& v, std::vector<py::ssize_t> shape) {
     auto* owner = new std::vector<T>(std::move(v));
     py::capsule cap(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
     return py::array_t<T>(shape, owner->data(), cap);
+}
+
+// ARRAY made read-only: the BRep's arrays describe it, writing into them would change nothing.
+template <class A>
+A frozen(A array) {
+    py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return array;
 }
 
 // A read-only view into memory owned by `base` (a Brep object).
@@ -60,12 +70,32 @@ struct MeshData {
     py::list cells;      // [(type, array)]
     py::dict cell_data;  // name -> [array per block]
     py::dict point_data; // name -> array (N,) or (N, components)
+    py::dict field_data; // physical name -> [tag, dimension], as meshio keeps Gmsh's names
     std::string kind;    // "volume" or "surface"
-    std::string format;  // as read, or "remesh"
+    std::string format;  // as read, "remesh" or "python"
     std::vector<std::string> notes;
+    // As meshio.Mesh; the tags also as gmsh:physical and gmsh:geometrical (meshio's Gmsh writer
+    // wants both), so that to_meshio().write("x.msh") keeps them.
     py::object to_meshio() const {
         py::object meshio = py::module_::import("meshio");
-        return meshio.attr("Mesh")(points, cells, py::arg("point_data") = point_data, py::arg("cell_data") = cell_data);
+        py::dict cd;
+        for (auto item : cell_data) cd[item.first] = item.second;
+        if (cell_data.contains("tag")) {
+            if (!cd.contains("gmsh:physical")) cd["gmsh:physical"] = cell_data["tag"];
+            if (!cd.contains("gmsh:geometrical")) cd["gmsh:geometrical"] = cell_data["tag"];
+        }
+        return meshio.attr("Mesh")(points, cells, py::arg("point_data") = point_data, py::arg("cell_data") = cd,
+                                   py::arg("field_data") = field_data);
+    }
+    std::string repr() const {
+        std::string s = "<meshbrep.Mesh (" + kind + "), " + std::to_string(py::len(points)) + " points";
+        for (py::handle b : cells) {
+            py::tuple t = py::reinterpret_borrow<py::tuple>(b);
+            s += ", " + std::to_string(py::len(t[1])) + " " + std::string(py::str(t[0]));
+        }
+        s += "; cell_data " + std::string(py::str(py::list(cell_data.attr("keys")())));
+        if (py::len(point_data)) s += ", point_data " + std::string(py::str(py::list(point_data.attr("keys")())));
+        return s + ">";
     }
 };
 
@@ -144,6 +174,8 @@ MeshData from_volume(const VolumeMesh& m) {
     }
     d.cell_data["tag"] = tags;
     put_fields(d, m, block_cells, facet_rows);
+    for (const auto& [tag, name] : m.region_names) d.field_data[py::str(name)] = give(std::vector<std::int64_t>{tag, 3}, {2});
+    for (const auto& [tag, name] : m.surface_names) d.field_data[py::str(name)] = give(std::vector<std::int64_t>{tag, 2}, {2});
     return d;
 }
 
@@ -496,6 +528,65 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
 
 // meshbrep.write: a volume mesh (a meshbrep.Mesh or meshio.Mesh with volume cells) to PATH as
 // write_volume_mesh writes it, its point_data / cell_data as fields; returns the writer's notes.
+// meshbrep.Mesh(points, cells, cell_data=None, point_data=None, field_data=None), as meshio.Mesh
+// takes them: cells a list of (type, array) or CellBlocks, or a dict {type: array}; 2D points get
+// z = 0. Checked here (InvalidInput, a ValueError) rather than at the first use.
+MeshData make_mesh(py::object points, py::object cells, py::object cell_data, py::object point_data, py::object field_data) {
+    py::module_ np = py::module_::import("numpy");
+    MeshData d;
+    d.format = "python";
+    PointArray p = PointArray::ensure(points);
+    if (!p || p.ndim() != 2 || (p.shape(1) != 3 && p.shape(1) != 2))
+        throw InvalidInput("Mesh: points must be an (N, 3) or (N, 2) array of numbers");
+    if (p.shape(1) == 2) p = PointArray::ensure(np.attr("hstack")(py::make_tuple(p, np.attr("zeros")(py::make_tuple(p.shape(0), 1)))));
+    d.points = p;
+    const py::ssize_t n = p.shape(0);
+    py::object blocks = py::isinstance<py::dict>(cells) ? py::object(cells.attr("items")()) : cells;
+    bool volume = false;
+    for (const auto& [type, data] : cell_blocks(blocks)) {
+        IndexArray a = IndexArray::ensure(data);
+        if (!a || a.ndim() != 2) throw InvalidInput("Mesh: the '" + type + "' block must be a 2D array of point indices");
+        for (py::ssize_t i = 0; i < a.size(); ++i)
+            if (a.data()[i] < 0 || a.data()[i] >= n)
+                throw InvalidInput("Mesh: the '" + type + "' block refers to point " + std::to_string(a.data()[i]) + " of " +
+                                   std::to_string(n));
+        CellType t;
+        volume = volume || cell_type_of(type, t);
+        d.cells.append(py::make_tuple(type, a));
+    }
+    d.kind = volume ? "volume" : "surface";
+    const std::size_t nb = py::len(d.cells);
+    if (!cell_data.is_none())
+        for (auto item : py::dict(cell_data)) {
+            py::list l(py::reinterpret_borrow<py::object>(item.second));
+            const std::string name = py::str(item.first);
+            if (py::len(l) != nb)
+                throw InvalidInput("Mesh: cell_data '" + name + "' has " + std::to_string(py::len(l)) + " arrays for " +
+                                   std::to_string(nb) + " cell blocks");
+            for (std::size_t b = 0; b < nb; ++b)
+                if (py::len(l[b]) != py::len(py::reinterpret_borrow<py::tuple>(d.cells[b])[1]))
+                    throw InvalidInput("Mesh: cell_data '" + name + "' block " + std::to_string(b) + " has " +
+                                       std::to_string(py::len(l[b])) + " values for " +
+                                       std::to_string(py::len(py::reinterpret_borrow<py::tuple>(d.cells[b])[1])) + " cells");
+            d.cell_data[item.first] = l;
+        }
+    if (!point_data.is_none())
+        for (auto item : py::dict(point_data)) {
+            if (py::len(item.second) != std::size_t(n))
+                throw InvalidInput("Mesh: point_data '" + std::string(py::str(item.first)) + "' has " +
+                                   std::to_string(py::len(item.second)) + " values for " + std::to_string(n) + " points");
+            d.point_data[item.first] = np.attr("asarray")(item.second);
+        }
+    if (!field_data.is_none()) d.field_data = py::dict(field_data);
+    return d;
+}
+
+// A meshio.Mesh (or anything with its attributes) as a meshbrep.Mesh.
+MeshData from_meshio(py::object m) {
+    auto get = [&](const char* a) { return py::hasattr(m, a) ? m.attr(a) : py::object(py::none()); };
+    return make_mesh(m.attr("points"), m.attr("cells"), get("cell_data"), get("point_data"), get("field_data"));
+}
+
 std::vector<std::string> write_py(py::object mesh, const std::string& path, const std::string& tag,
                                   const std::string& msh_version, const std::string& temperature) {
     Input in = mesh_from(mesh, tag);
@@ -513,6 +604,11 @@ PYBIND11_MODULE(meshbrep, m) {
     m.doc() = "meshbrep: boundary representation of meshes (Krysl & Ortiz) and TetGen remeshing. "
               "Meshes are meshio-like: points (N,3), cells [(type, array)], cell_data {name: [array per block]}.";
     py::register_exception<IoError>(m, "IoError", PyExc_OSError);
+    // A file that is not there: both meshbrep.IoError and the built-in FileNotFoundError.
+    static auto* not_found = new py::object(py::module_::import("builtins").attr("type")(
+        "FileNotFound", py::make_tuple(m.attr("IoError"), py::reinterpret_borrow<py::object>(PyExc_FileNotFoundError)),
+        py::dict("__module__"_a = "meshbrep", "__doc__"_a = "the input file does not exist (errno, strerror, filename)")));
+    m.attr("FileNotFound") = *not_found;
     py::register_exception<InvalidInput>(m, "InvalidInput", PyExc_ValueError);
     py::register_exception<TetgenError>(m, "TetgenError", PyExc_RuntimeError);
     // RemeshError carries the verification's problems as its `problems` attribute (a list of str).
@@ -522,6 +618,12 @@ PYBIND11_MODULE(meshbrep, m) {
         if (!p) return;
         try {
             std::rethrow_exception(p);
+        } catch (const IoError& e) {
+            // a file that is not there: the built-in FileNotFoundError (an OSError, as IoError is)
+            std::error_code ec;
+            if (e.file().empty() || std::filesystem::exists(e.file(), ec)) throw;
+            py::object err = (*not_found)(ENOENT, e.what(), e.file());
+            PyErr_SetObject(not_found->ptr(), err.ptr());
         } catch (const RemeshError& e) {
             py::object err = py::reinterpret_borrow<py::object>(*remesh_error)(e.what());
             err.attr("problems") = py::cast(e.problems());
@@ -532,14 +634,29 @@ PYBIND11_MODULE(meshbrep, m) {
     py::class_<MeshData>(m, "Mesh", "points / cells / cell_data / point_data as meshio has them; cell_data['tag'] "
                                     "holds the region tag of cells and the surface tag of triangles/quads, the other "
                                     "entries the file's fields (NaN on triangles and quads)")
-        .def_readonly("points", &MeshData::points)
-        .def_readonly("cells", &MeshData::cells)
-        .def_readonly("cell_data", &MeshData::cell_data)
-        .def_readonly("point_data", &MeshData::point_data)
-        .def_readonly("kind", &MeshData::kind)
-        .def_readonly("format", &MeshData::format)
-        .def_readonly("notes", &MeshData::notes)
-        .def("to_meshio", &MeshData::to_meshio, "this mesh as a meshio.Mesh (same arrays)");
+        .def(py::init(&make_mesh), py::arg("points"), py::arg("cells"), py::arg("cell_data") = py::none(),
+             py::arg("point_data") = py::none(), py::arg("field_data") = py::none(),
+             "A mesh from arrays, as meshio.Mesh takes them: points (N,3) or (N,2); cells a list of (type, array) "
+             "or a dict {type: array}, meshio's type names; cell_data {name: [array per block]} ('tag', 'region', "
+             "'gmsh:physical' or 'medit:ref' hold the tags); point_data {name: array}; field_data {name: [tag, dim]}. "
+             "Raises InvalidInput (a ValueError) on indices out of range or arrays of the wrong length.")
+        .def_static("from_meshio", &from_meshio, py::arg("mesh"), "a meshio.Mesh as a meshbrep.Mesh (its arrays, names)")
+        .def_readonly("points", &MeshData::points, "(N,3) float64: the points")
+        .def_readonly("cells", &MeshData::cells, "[(type, (n,k) int64)]: the cell blocks, meshio's type names")
+        .def_readonly("cell_data", &MeshData::cell_data, "{name: [array per block]}: 'tag' and the fields")
+        .def_readonly("point_data", &MeshData::point_data, "{name: (N,) or (N,k)}: the node fields")
+        .def_readonly("field_data", &MeshData::field_data, "{physical name: [tag, dimension]}, as meshio has Gmsh's names")
+        .def_readonly("kind", &MeshData::kind, "'volume' or 'surface'")
+        .def_readonly("format", &MeshData::format, "the format it was read from, 'remesh' or 'python'")
+        .def_readonly("notes", &MeshData::notes, "what the reader noted (skipped sections, ...)")
+        .def("to_meshio", &MeshData::to_meshio, "this mesh as a meshio.Mesh (same arrays; the tags also as "
+                                                "gmsh:physical and gmsh:geometrical, names as field_data)")
+        .def("write", [](py::object self, const std::string& path, const std::string& msh_version, const std::string& temperature) {
+            return write_py(self, path, "", msh_version, temperature);
+        }, py::arg("path"), py::arg("msh_version") = "4.1", py::arg("temperature") = "",
+           "meshbrep.write(self, path, ...): a volume mesh by the extension (.msh .mesh .vtu .inp .node)")
+        .def("__repr__", &MeshData::repr);
+    m.attr("__version__") = "0.1.0";
 
     m.def("write", &write_py, py::arg("mesh"), py::arg("path"), py::arg("tag") = "", py::arg("msh_version") = "4.1",
           py::arg("temperature") = "",
@@ -556,7 +673,7 @@ PYBIND11_MODULE(meshbrep, m) {
             py::dict d;
             d["tv"] = s.tv, d["te"] = s.te, d["tl"] = s.tl, d["tf"] = s.tf, d["ts"] = s.ts, d["tr"] = s.tr;
             return d;
-        })
+        }, "{'tv', 'te', 'tl', 'tf', 'ts', 'tr'}: the counts of each kind")
         .def_property_readonly("points", [](py::object self) {
             const auto& p = self.cast<const PyBrep&>().result.brep.mesh.points.raw();
             return view(p.empty() ? nullptr : p[0].data(), {py::ssize_t(p.size()), 3}, self);
@@ -580,7 +697,7 @@ PYBIND11_MODULE(meshbrep, m) {
             std::vector<std::int64_t> v;
             for (const RegionPair& p : b.result.brep.face_regions) v.insert(v.end(), {rid(p.front), rid(p.back)});
             const py::ssize_t n = py::ssize_t(v.size() / 2);
-            return give(std::move(v), {n, 2});
+            return frozen(give(std::move(v), {n, 2}));
         }, "(F,2) int64: region index in front (normal side) and behind each TF; -1 = outside (do not index "
            "region_tag with it: face_tags gives the tags)")
         .def_property_readonly("face_tags", [](const PyBrep& b) {
@@ -589,13 +706,13 @@ PYBIND11_MODULE(meshbrep, m) {
             auto tag = [&](RegionId r) { return r.valid() ? std::int64_t(region_attribute(brep, r)) : std::int64_t(-1); };
             for (const RegionPair& p : brep.face_regions) v.insert(v.end(), {tag(p.front), tag(p.back)});
             const py::ssize_t n = py::ssize_t(v.size() / 2);
-            return give(std::move(v), {n, 2});
+            return frozen(give(std::move(v), {n, 2}));
         }, "(F,2) int64: tag of the region in front (normal side) and behind each TF, as every output gives it "
            "(the TR index + 1 where the input had no tags); meshbrep.OUTSIDE (-1) = outside")
         .def_property_readonly("face_surface_tag", [](const PyBrep& b) {
             std::vector<std::int32_t> v(b.result.brep.face_surface_tag.raw());
-            return give(std::move(v), {py::ssize_t(b.result.brep.face_surface_tag.size())});
-        })
+            return frozen(give(std::move(v), {py::ssize_t(b.result.brep.face_surface_tag.size())}));
+        }, "(F,) int32: the input surface tag of each TF (INT32_MIN: none)")
         .def_property_readonly("edge_ends", [](py::object self) {
             const auto& e = self.cast<const PyBrep&>().result.brep.edge_ends.raw();
             return view(reinterpret_cast<const std::uint32_t*>(e.data()), {py::ssize_t(e.size()), 2}, self);
@@ -603,7 +720,7 @@ PYBIND11_MODULE(meshbrep, m) {
         .def_property_readonly("vertex_mesh_vertex", [](py::object self) {
             const auto& v = self.cast<const PyBrep&>().result.brep.vertex_mesh_vertex.raw();
             return view(reinterpret_cast<const std::uint32_t*>(v.data()), {py::ssize_t(v.size())}, self);
-        })
+        }, "(V,) uint32: the MV of each TV")
         .def_property_readonly("edge_chains", [](const PyBrep& b) {
             return csr(b.result.brep.edge_chain, [](MeshVertexId v) { return std::int64_t(v.value); });
         }, "(offsets, mesh vertices): CSR of each TE's MV chain")
@@ -612,7 +729,7 @@ PYBIND11_MODULE(meshbrep, m) {
         }, "(offsets, uses): CSR; a use is the TE id, or -1 - id when reversed")
         .def_property_readonly("face_loops", [](const PyBrep& b) {
             return csr(b.result.brep.face_loops, [](LoopId l) { return std::int64_t(l.value); });
-        })
+        }, "(offsets, loops): CSR of each TF's TLs")
         .def_property_readonly("shell_uses", [](const PyBrep& b) {
             return csr(b.result.brep.shell_uses, [](FaceUse u) { return u.reversed ? -1 - std::int64_t(u.face.value) : std::int64_t(u.face.value); });
         }, "(offsets, uses): CSR; a use is the TF id, or -1 - id when reversed")
@@ -620,8 +737,8 @@ PYBIND11_MODULE(meshbrep, m) {
             std::vector<std::int64_t> v;
             for (RegionId r : b.result.brep.shell_region) v.push_back(rid(r));
             const py::ssize_t n = py::ssize_t(v.size());
-            return give(std::move(v), {n});
-        })
+            return frozen(give(std::move(v), {n}));
+        }, "(S,) int64: the TR each TS bounds (-1: a shell of the outside)")
         .def_property_readonly("shell_checks", [](const PyBrep& b) {
             py::list l;
             for (const ShellCheck& c : b.result.brep.shell_checks) {
@@ -632,24 +749,34 @@ PYBIND11_MODULE(meshbrep, m) {
                 l.append(d);
             }
             return l;
-        })
+        }, "per TS: components, orientable, closed, euler, boundary_loops, genus (None when undefined)")
         .def_property_readonly("region_tag", [](const PyBrep& b) {
             std::vector<std::int32_t> v(b.result.brep.region_tag.raw());
             const py::ssize_t n = py::ssize_t(v.size());
-            return give(std::move(v), {n});
+            return frozen(give(std::move(v), {n}));
         }, "(R,) int32: input tag of each TR (INT32_MIN without tags)")
         .def_property_readonly("region_volume", [](const PyBrep& b) {
             std::vector<double> v(b.result.brep.region_volume.raw());
             const py::ssize_t n = py::ssize_t(v.size());
-            return give(std::move(v), {n});
-        })
+            return frozen(give(std::move(v), {n}));
+        }, "(R,) float64: the volume each TR encloses")
         .def_property_readonly("region_shells", [](const PyBrep& b) {
             return csr(b.result.brep.region_shells, [](ShellId s) { return std::int64_t(s.value); });
+        }, "(offsets, shells): CSR of each TR's TSs, the outer one first")
+        .def_property_readonly("shells_ok", [](const PyBrep& b) { return shells_ok(b.result.brep); },
+                               "every TS closed and orientable")
+        .def_property_readonly("verify_ok", [](const PyBrep& b) { return b.result.verify.ok(); },
+                               "the verifier found nothing wrong")
+        .def_property_readonly("problems", [](const PyBrep& b) { return b.result.verify.problems; },
+                               "what the verifier found, one line each")
+        .def_property_readonly("notes", [](const PyBrep& b) { return b.result.notes; },
+                               "what was dropped, repaired or decided, and the balances")
+        .def("__repr__", [](const PyBrep& b) {
+            const Summary c = summary(b.result.brep);
+            return "<meshbrep.Brep " + std::to_string(c.tv) + " TV, " + std::to_string(c.te) + " TE, " + std::to_string(c.tl) +
+                   " TL, " + std::to_string(c.tf) + " TF, " + std::to_string(c.ts) + " TS, " + std::to_string(c.tr) +
+                   " TR; verify " + (b.result.verify.ok() ? "ok" : "failed") + ">";
         })
-        .def_property_readonly("shells_ok", [](const PyBrep& b) { return shells_ok(b.result.brep); })
-        .def_property_readonly("verify_ok", [](const PyBrep& b) { return b.result.verify.ok(); })
-        .def_property_readonly("problems", [](const PyBrep& b) { return b.result.verify.problems; })
-        .def_property_readonly("notes", [](const PyBrep& b) { return b.result.notes; })
         .def("faces_between", [](const PyBrep& b, Tag x, Tag y) {
             std::vector<std::int64_t> v;
             auto side = [](Tag t) { return t == -1 ? kNoTag : t; };  // meshbrep.OUTSIDE
