@@ -4,6 +4,7 @@ target_sources(meshbrep PRIVATE
   huge_pages.hpp
   number_text.hpp
   parallel.hpp
+  point_triangle.hpp
   small_sort.hpp
   stopwatch.hpp
   tagged_hash_table.hpp
