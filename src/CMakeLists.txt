@@ -1,11 +1,12 @@
 # The library's sources, one folder per part of the pipeline (docs/design.md has the map):
-# input -> topology -> shells -> verify -> remesh, with pipeline/ driving them and io/ at the edges.
+# input -> topology -> shells -> verify -> remesh -> transfer, with pipeline/ driving them and io/ at the edges.
 add_subdirectory(util)
 add_subdirectory(input)
 add_subdirectory(topology)
 add_subdirectory(shells)
 add_subdirectory(verify)
 add_subdirectory(remesh)
+add_subdirectory(transfer)
 add_subdirectory(pipeline)
 add_subdirectory(io)
 add_subdirectory(cli)

@@ -1,0 +1,72 @@
+// Node fields: every new node located once in an old tet of its own regions, then each field
+// interpolated there (P1, exact for a field linear in space, extrapolated just outside).
+// O(#nodes log #old tets), nodes split over the threads.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "transfer/transfer_stages.hpp"
+#include "util/parallel.hpp"
+
+namespace meshbrep::detail {
+
+std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads) {
+    // The region tags of the cells around each node, as CSR, sorted, no repeats.
+    const std::size_t n = new_mesh.points.size();
+    std::vector<std::size_t> start(n + 1, 0);
+    for (CellId c : new_mesh.cell_ids())
+        for (MeshVertexId v : new_mesh.cell_nodes[c]) ++start[v.value + 1];
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<Tag> tags(start[n]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (CellId c : new_mesh.cell_ids())
+        for (MeshVertexId v : new_mesh.cell_nodes[c]) tags[fill[v.value]++] = new_mesh.cell_tag[c];
+    std::vector<Tag> every;
+    for (const auto& [tag, locator] : old_tets) every.push_back(tag);
+
+    std::vector<NodeSite> sites(n);
+    for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
+        std::vector<Tag> mine;
+        for (std::size_t v = begin; v < end; ++v) {
+            mine.assign(tags.begin() + std::ptrdiff_t(start[v]), tags.begin() + std::ptrdiff_t(start[v + 1]));
+            std::sort(mine.begin(), mine.end());
+            mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+            if (mine.empty()) mine = every;
+            NodeSite best;
+            best.at.distance = std::numeric_limits<double>::infinity();
+            for (Tag t : mine) {
+                const auto it = old_tets.find(t);
+                if (it == old_tets.end()) continue;  // checked by the caller
+                const Located at = it->second.locate(new_mesh.points[MeshVertexId(std::uint32_t(v))]);
+                if (at.tet != UINT32_MAX && at.distance < best.at.distance) best = {t, at};
+                if (best.at.distance == 0) break;
+            }
+            sites[v] = best;
+        }
+    });
+    return sites;
+}
+
+MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
+                            bool integer) {
+    const int k = old.components;
+    MeshField out{k, std::vector<double>(sites.size() * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
+    for (std::size_t v = 0; v < sites.size(); ++v) {
+        const NodeSite& s = sites[v];
+        if (s.at.tet == UINT32_MAX) continue;
+        const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
+        if (integer) {
+            const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
+            for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];
+            continue;
+        }
+        for (int c = 0; c < k; ++c) {
+            double sum = 0;
+            for (int i = 0; i < 4; ++i) sum += s.at.bary[i] * old.values[std::size_t(corners[i].value) * k + c];
+            out.values[v * k + c] = sum;  // NaN when a corner has none
+        }
+    }
+    return out;
+}
+
+}  // namespace meshbrep::detail

@@ -1,0 +1,192 @@
+// The old mesh's cells as tets per region, and the BVH that finds the tet holding a point (or the
+// nearest one). Median splits on the longest axis, leaves of at most 4 tets; explicit stacks.
+#include "transfer/tet_locator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "util/point_triangle.hpp"
+#include "util/vec3.hpp"
+
+namespace meshbrep::detail {
+namespace {
+
+constexpr std::uint32_t kLeafSize = 4;
+
+// The split of each cell kind into tets, by corner position (mesh.hpp's corner order).
+constexpr std::array<std::array<int, 4>, 6> kHexTets{{{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}}};
+constexpr std::array<std::array<int, 4>, 3> kWedgeTets{{{0, 1, 2, 5}, {0, 1, 5, 4}, {0, 4, 5, 3}}};
+constexpr std::array<std::array<int, 4>, 2> kPyramidTets{{{0, 1, 2, 4}, {0, 2, 3, 4}}};
+
+double box_distance2(const Box& b, const Point& p) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+        const double d = std::max({b.lo[k] - p[k], 0.0, p[k] - b.hi[k]});
+        d2 += d * d;
+    }
+    return d2;
+}
+
+}  // namespace
+
+int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out) {
+    const auto nodes = mesh.cell_nodes[c];
+    int count = 0;
+    auto add = [&](const auto& split) {
+        for (const auto& t : split) out[count++] = {nodes[t[0]], nodes[t[1]], nodes[t[2]], nodes[t[3]]};
+    };
+    switch (mesh.cell_type[c]) {
+        case CellType::tet: add(std::array<std::array<int, 4>, 1>{{{0, 1, 2, 3}}}); break;
+        case CellType::hex: add(kHexTets); break;
+        case CellType::wedge: add(kWedgeTets); break;
+        case CellType::pyramid: add(kPyramidTets); break;
+    }
+    return count;
+}
+
+std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
+    std::map<Tag, RegionTets> out;
+    std::array<std::array<MeshVertexId, 4>, 6> split;
+    for (CellId c : mesh.cell_ids()) {
+        RegionTets& r = out[mesh.cell_tag[c]];
+        for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) {
+            r.tets.push_back(split[i]);
+            r.cell.push_back(c);
+        }
+    }
+    return out;
+}
+
+bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary) {
+    const Point b = sub(x[1], x[0]), c = sub(x[2], x[0]), d = sub(x[3], x[0]), q = sub(p, x[0]);
+    const double vol = det(b, c, d);
+    if (vol == 0 || !std::isfinite(vol)) return false;
+    bary[1] = det(q, c, d) / vol;
+    bary[2] = det(b, q, d) / vol;
+    bary[3] = det(b, c, q) / vol;
+    bary[0] = 1 - bary[1] - bary[2] - bary[3];
+    return true;
+}
+
+double tet_volume(const std::array<Point, 4>& x) {
+    return std::abs(det(sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]))) / 6;
+}
+
+TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), tets_(std::move(tets)) {
+    const std::size_t n = tets_.tets.size();
+    tet_box_.resize(n);
+    std::vector<Point> centre(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto x = tet_points(mesh, tets_.tets[i]);
+        Box b{x[0], x[0]};
+        for (const Point& p : x)
+            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+        tet_box_[i] = b;
+        centre[i] = mul(add(b.lo, b.hi), 0.5);
+    }
+    order_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order_[i] = std::uint32_t(i);
+    if (n == 0) return;
+    nodes_.reserve(2 * (n / kLeafSize + 1));
+    nodes_.push_back({});
+    struct Todo {
+        std::uint32_t node, first, count;
+    };
+    std::vector<Todo> todo{{0, 0, std::uint32_t(n)}};
+    while (!todo.empty()) {
+        const Todo t = todo.back();
+        todo.pop_back();
+        Box b = tet_box_[order_[t.first]];
+        for (std::uint32_t i = t.first; i < t.first + t.count; ++i)
+            for (int k = 0; k < 3; ++k)
+                b.lo[k] = std::min(b.lo[k], tet_box_[order_[i]].lo[k]), b.hi[k] = std::max(b.hi[k], tet_box_[order_[i]].hi[k]);
+        nodes_[t.node].box = b;
+        if (t.count <= kLeafSize) {
+            nodes_[t.node].first = t.first;
+            nodes_[t.node].count = t.count;
+            continue;
+        }
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (b.hi[k] - b.lo[k] > b.hi[axis] - b.lo[axis]) axis = k;
+        const std::uint32_t half = t.count / 2;
+        std::nth_element(order_.begin() + t.first, order_.begin() + t.first + half, order_.begin() + t.first + t.count,
+                         [&](std::uint32_t a, std::uint32_t c) { return centre[a][axis] < centre[c][axis]; });
+        const std::uint32_t left = std::uint32_t(nodes_.size());
+        nodes_.push_back({});
+        nodes_.push_back({});
+        nodes_[t.node].left = left;
+        nodes_[t.node].right = left + 1;
+        todo.push_back({left, t.first, half});
+        todo.push_back({left + 1, t.first + half, t.count - half});
+    }
+}
+
+// Distance from P to tet T (0 inside), with P's barycentric coordinates in it.
+double TetLocator::distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const {
+    const auto x = tet_points(*mesh_, tets_.tets[tet]);
+    if (!barycentric(x, p, bary)) {
+        bary = {0.25, 0.25, 0.25, 0.25};  // a flat tet: its centroid's values, at its distance
+        double d2 = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 4; ++i) d2 = std::min(d2, point_triangle_dist2(p, x[(i + 1) % 4], x[(i + 2) % 4], x[(i + 3) % 4]));
+        return std::sqrt(d2);
+    }
+    if (*std::min_element(bary.begin(), bary.end()) >= 0) return 0;
+    // The nearest point lies on a face whose opposite corner has a negative coordinate.
+    double d2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i)
+        if (bary[i] < 0) d2 = std::min(d2, point_triangle_dist2(p, x[(i + 1) % 4], x[(i + 2) % 4], x[(i + 3) % 4]));
+    return std::sqrt(d2);
+}
+
+Located TetLocator::locate(const Point& p) const {
+    Located best;
+    if (nodes_.empty()) return best;
+    // Tets whose box holds P: the one P lies deepest in (largest smallest coordinate).
+    double deepest = -std::numeric_limits<double>::infinity();
+    std::vector<std::uint32_t> stack{0};
+    while (!stack.empty()) {
+        const Node& n = nodes_[stack.back()];
+        stack.pop_back();
+        if (box_distance2(n.box, p) > 0) continue;
+        if (n.count == 0) {
+            stack.push_back(n.left);
+            stack.push_back(n.right);
+            continue;
+        }
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+            const std::uint32_t t = order_[i];
+            std::array<double, 4> bary;
+            if (box_distance2(tet_box_[t], p) > 0 || !barycentric(tet_points(*mesh_, tets_.tets[t]), p, bary)) continue;
+            const double depth = *std::min_element(bary.begin(), bary.end());
+            if (depth > deepest) deepest = depth, best = {t, bary, 0};
+        }
+        if (deepest > 1e-6) return best;  // well inside: no other tet of a valid mesh holds it
+    }
+    if (deepest >= -1e-12) return best;
+    // Outside every tet: the nearest, nearer boxes first.
+    best.distance = std::numeric_limits<double>::infinity();
+    stack.assign(1, 0);
+    while (!stack.empty()) {
+        const Node& n = nodes_[stack.back()];
+        stack.pop_back();
+        if (box_distance2(n.box, p) >= best.distance * best.distance) continue;
+        if (n.count == 0) {
+            const double dl = box_distance2(nodes_[n.left].box, p), dr = box_distance2(nodes_[n.right].box, p);
+            stack.push_back(dl < dr ? n.right : n.left);  // the nearer one on top
+            stack.push_back(dl < dr ? n.left : n.right);
+            continue;
+        }
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+            const std::uint32_t t = order_[i];
+            if (box_distance2(tet_box_[t], p) >= best.distance * best.distance) continue;
+            std::array<double, 4> bary;
+            const double d = distance(t, p, bary);
+            if (d < best.distance || (d == best.distance && t < best.tet)) best = {t, bary, d};
+        }
+    }
+    return best;
+}
+
+}  // namespace meshbrep::detail

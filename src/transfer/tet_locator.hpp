@@ -1,0 +1,100 @@
+// Point location in the old mesh for the field transfer: its cells split into tets, one bounding
+// volume hierarchy (BVH) per region tag. Built in O(n log n); queries O(log n) in practice and
+// read-only, so any number of threads may run them at once.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "meshbrep/mesh.hpp"
+
+namespace meshbrep::detail {
+
+// One region's cells as tets: the four old nodes of each, and the old cell it came from.
+struct RegionTets {
+    std::vector<std::array<MeshVertexId, 4>> tets;
+    std::vector<CellId> cell;
+};
+
+// Cell C as tets into OUT (hex: 6 around its 0-6 diagonal, wedge: 3, pyramid: 2); returns how many.
+int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out);
+
+// The cells of each region tag as tets (cell_tets).
+std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh);
+
+// The corners of tet T of MESH.
+inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<MeshVertexId, 4>& t) {
+    return {mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]};
+}
+
+// Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
+bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
+
+// |volume| of tet X.
+double tet_volume(const std::array<Point, 4>& x);
+
+struct Box {
+    Point lo{}, hi{};
+};
+
+struct Located {
+    std::uint32_t tet = UINT32_MAX;  // index in the region's tets; UINT32_MAX: the region is empty
+    std::array<double, 4> bary{};    // of the point in that tet (outside it: some < 0)
+    double distance = 0;             // from the tet; 0 inside
+};
+
+class TetLocator {
+public:
+    TetLocator(const VolumeMesh& mesh, RegionTets tets);
+
+    // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
+    Located locate(const Point& p) const;
+    // Calls VISIT(tet index) for every tet whose bounding box overlaps BOX.
+    template <class Visit>
+    void for_overlapping(const Box& box, Visit&& visit) const;
+
+    const RegionTets& tets() const { return tets_; }
+    const VolumeMesh& mesh() const { return *mesh_; }
+
+private:
+    struct Node {
+        Box box;
+        std::uint32_t first = 0, count = 0;  // leaf: order_[first, first + count); inner: count 0
+        std::uint32_t left = 0, right = 0;   // children (inner nodes)
+    };
+    double distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const;
+
+    const VolumeMesh* mesh_;
+    RegionTets tets_;
+    std::vector<Box> tet_box_;
+    std::vector<std::uint32_t> order_;
+    std::vector<Node> nodes_;
+};
+
+inline bool overlaps(const Box& a, const Box& b) {
+    for (int k = 0; k < 3; ++k)
+        if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+    return true;
+}
+
+template <class Visit>
+void TetLocator::for_overlapping(const Box& box, Visit&& visit) const {
+    if (nodes_.empty()) return;
+    std::vector<std::uint32_t> stack{0};
+    while (!stack.empty()) {
+        const Node& n = nodes_[stack.back()];
+        stack.pop_back();
+        if (!overlaps(n.box, box)) continue;
+        if (n.count == 0) {
+            stack.push_back(n.left);
+            stack.push_back(n.right);
+            continue;
+        }
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+            if (overlaps(tet_box_[order_[i]], box)) visit(order_[i]);
+    }
+}
+
+}  // namespace meshbrep::detail

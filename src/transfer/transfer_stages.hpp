@@ -1,0 +1,58 @@
+// The stages of transfer_fields (meshbrep/transfer.hpp), each in its own file: where the new nodes
+// and cells lie in the old mesh (computed once, shared by every field), the values carried, the
+// report's per-region figures.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "meshbrep/transfer.hpp"
+#include "transfer/tet_locator.hpp"
+
+namespace meshbrep::detail {
+
+using Locators = std::map<Tag, TetLocator>;
+
+// A new node's place in the old mesh: a tet of one of its regions (region tag, index in it).
+struct NodeSite {
+    Tag region = kNoTag;
+    Located at;
+};
+
+// Each new node located among the old tets of the regions of its new cells (all regions for a
+// node on no cell): the first tet holding it, by ascending tag, else the nearest of them.
+std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads);
+
+// OLD (a node field of the old mesh) at the new nodes: barycentric, or the nearest corner's value
+// for an integer field.
+MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
+                            bool integer);
+
+// Where each new cell takes its values, as weights over old cells (summing to 1 per new cell), and
+// the old cell holding its vertex centroid (the integer rule).
+struct CellSamples {
+    std::vector<std::size_t> offsets{0};  // per new cell, into cell / weight
+    std::vector<CellId> cell;
+    std::vector<double> weight;
+    std::vector<CellId> centroid_cell;
+};
+
+// The 5-point rule (average) or the overlap volumes (conservative) of every new cell.
+CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads);
+
+// OLD (a cell field of the old mesh) on the new cells: the weighted mean of the non-NaN values
+// (NaN when there is none), or the centroid cell's value for an integer field.
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer);
+
+// Per region and component, one constant added to the non-NaN values of NEW so that its integral
+// over the region is OLD's there.
+void correct_integrals(const VolumeMesh& old_mesh, const MeshField& old, const VolumeMesh& new_mesh, MeshField& now);
+
+// Every cell's |volume| (the sum of its tets').
+std::vector<double> cell_volumes(const VolumeMesh& mesh);
+
+// The report rows of one field (every component and region of either mesh).
+void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh, const MeshField& old,
+                  const VolumeMesh& new_mesh, const MeshField& now, std::vector<FieldRegionReport>& rows);
+
+}  // namespace meshbrep::detail
