@@ -1,4 +1,4 @@
-# The command-line tool `meshbrep` (info, extract, remesh): a thin layer over the library that maps
+# The command-line tool `meshbrep` (info, extract, remesh, transfer): a thin layer over the library that maps
 # its typed errors to one line and an exit status.
 add_executable(meshbrep_cli
   main.cpp
@@ -8,6 +8,9 @@ add_executable(meshbrep_cli
   features.cpp
   features.hpp
   remesh.cpp
+  transfer.cpp
+  field_transfer.cpp
+  field_transfer.hpp
   sizing.cpp
   sizing.hpp
   brep_report.cpp

@@ -13,6 +13,7 @@ namespace meshbrep::cli {
 void add_info_command(CLI::App& app);
 void add_extract_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
+void add_transfer_command(CLI::App& app);
 
 // --order auto|input|morton (ExtractOptions::order) into NAME, the same on every command that builds
 // a BRep; triangle_order(NAME) is the option (CLI11 has checked the name).

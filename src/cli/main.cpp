@@ -1,4 +1,4 @@
-// meshbrep command-line tool: info, extract, remesh. Every failure ends in one line
+// meshbrep command-line tool: info, extract, remesh, transfer. Every failure ends in one line
 // "meshbrep: error: WHAT" on stderr and a non-zero exit status (1: bad input, 2: bad usage).
 #include <cstdio>
 #include <exception>
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     meshbrep::cli::add_info_command(app);
     meshbrep::cli::add_extract_command(app);
     meshbrep::cli::add_remesh_command(app);
+    meshbrep::cli::add_transfer_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
+#include "cli/field_transfer.hpp"
 #include "cli/memory.hpp"
 #include "cli/sizing.hpp"
 #include "meshbrep/errors.hpp"
@@ -24,8 +25,8 @@
 #include "meshbrep/resurface.hpp"
 #include "util/number_text.hpp"
 #include "meshbrep/surface_remesh.hpp"
+#include "meshbrep/transfer.hpp"
 #include "meshbrep/write.hpp"
-#include "util/number_text.hpp"
 #include "util/stopwatch.hpp"
 
 namespace meshbrep::cli {
@@ -132,7 +133,8 @@ void add_remesh_command(CLI::App& app) {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
         SizingArgs sizing;
         std::vector<std::string> region_volumes;
-        bool refine_surface = false, no_check = false;
+        bool refine_surface = false, no_check = false, no_fields = false;
+        FieldTransferArgs fields;
         double quality = 0, max_volume = 0, min_dihedral = 10;
         std::size_t max_tets = 0;
         ExtractOptions extract;
@@ -179,6 +181,10 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     add_order_option(cmd, args->order);
     add_features_option(cmd, args->features_from);
+    add_field_transfer_options(cmd, args->fields);
+    cmd->add_flag("--no-fields", args->no_fields,
+                  "write the output without the input's fields (by default every node and cell field of a volume "
+                  "input is carried onto the new tets, region by region, see --fields and --transfer)");
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
         args->extract.order = triangle_order(args->order);
@@ -218,6 +224,18 @@ void add_remesh_command(CLI::App& app) {
         MeshInput in = read_input(a.input, read);
         lend_features(a.features_from, a.input, in, read, a.extract);
         const double t_read = watch.lap();
+        if (a.no_fields && !a.fields.fields.empty()) throw CLI::ValidationError("--no-fields", "contradicts --fields");
+        const TransferOptions transfer = field_transfer_options(a.fields, a.extract.threads);
+        const VolumeMesh* fields_from = nullptr;  // the mesh whose fields the output carries
+        if (in.is_volume() && !a.no_fields) {
+            const VolumeMesh& vm = std::get<VolumeMesh>(in.mesh);
+            for (const std::string& name : transfer.fields)
+                if (!vm.node_fields.count(name) && !vm.cell_fields.count(name))
+                    throw InvalidInput(a.input + ": --fields: no field '" + name + "' in the input");
+            if (!vm.node_fields.empty() || !vm.cell_fields.empty()) fields_from = &vm;
+        } else if (!transfer.fields.empty()) {
+            throw InvalidInput(a.input + ": --fields: a surface input has no fields");
+        }
         std::map<Tag, std::string> region_names;
         ExtractResult ex;
         if (in.is_volume()) {
@@ -299,6 +317,7 @@ void add_remesh_command(CLI::App& app) {
                 throw CLI::ValidationError(a.input + ": " + problem);
 
         RemeshResult r;
+        TransferReport transfer_report;
         StagedOutputs staged;
         try {
             if (!a.poly.empty()) {
@@ -309,10 +328,14 @@ void add_remesh_command(CLI::App& app) {
             // The output is written while remesh verifies the mesh (on a second thread).
             o.region_names = region_names;
             const std::string output = staged.stage(a.output);
+            // The fields go onto a copy of the mesh: with_mesh must leave the result as it is.
             o.with_mesh = [&](const RemeshResult& res) {
                 WriteOptions w;
                 w.msh_version = a.msh_version;
-                write_remesh(output, b, res, w);
+                if (!fields_from) return write_remesh(output, b, res, w);
+                RemeshResult with_fields = res;
+                transfer_report = transfer_fields(*fields_from, with_fields.mesh, transfer);
+                write_remesh(output, b, with_fields, w);
             };
             r = remesh(b, o);
         } catch (const InvalidInput& e) {
@@ -335,6 +358,7 @@ void add_remesh_command(CLI::App& app) {
         for (const auto& rr : rep.regions)
             std::printf("%8u %10g %10zu %16.10g %16.10g\n", rr.region.value, rr.attribute, rr.tets, rr.volume,
                         rr.brep_volume);
+        if (fields_from) print_transfer(transfer_report, transfer);
         print_improvement(rep, rep.timings);
         std::printf("quality: radius-edge min %.3f median %.3f max %.3f; dihedral min %.2f max %.2f deg; %zu tets "
                     "(%.3g%%) under 10 deg\n",

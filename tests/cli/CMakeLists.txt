@@ -96,3 +96,5 @@ set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60)
 add_test(NAME floor_counts COMMAND ${MESHBREP_PYTHON} ${HERE}/floor_counts.py $<TARGET_FILE_DIR:meshbrep_cli>
   ${DATA}/surface/hinge.stl ${DATA}/surface/abc5.stl ${DATA}/cad-truth/two_cubes/surface.stl
   ${DATA}/cad-truth/tube/surface.stl)
+# `transfer` and remesh's --fields / --no-fields / --transfer on a deformed loop mesh, from the report.
+add_test(NAME transfer_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/transfer_cli.py ${CLI} ${DATA} ${OUT}/transfer_cli)
