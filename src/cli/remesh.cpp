@@ -247,6 +247,15 @@ void add_remesh_command(CLI::App& app) {
         }
         const double t_extract = watch.lap();
         const Brep& b = ex.brep;
+        // Untagged cells: the output's tags are their TRs' (TR id + 1), so the fields come from a
+        // copy of the input tagged the same way.
+        VolumeMesh tagged;
+        if (fields_from && std::count(fields_from->cell_tag.begin(), fields_from->cell_tag.end(), kNoTag)) {
+            tagged = *fields_from;
+            for (CellId c : tagged.cell_ids())
+                tagged.cell_tag[c] = ex.cell_region[c].valid() ? Tag(region_attribute(b, ex.cell_region[c])) : kNoTag;
+            fields_from = &tagged;
+        }
         std::printf("input: %s (%s), read %.3f s\n", in.report.path.c_str(), in.report.format.c_str(), t_read);
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
                     b.num_edges(), b.num_loops(), b.num_faces(), b.num_shells(), b.num_regions(), t_extract);

@@ -8,6 +8,7 @@ eps = 0.1 x region tag, sig = 100 x centroid x, integrals per region in meta.jso
 - `transfer input.msh remeshed.msh -o OUT`: eps's range in each region is meta's value, sig's
   integral per region within 1% of meta's (average) and within 1e-9 of the old one (conservative),
   T's range matches the linear field's on the new nodes' range (min <= max, finite);
+- a VTU without region tags: remesh's output tags are TR id + 1, and the fields follow them;
 - errors, one line: --fields nosuch (status 1, names it), a mesh of other region tags (status 1,
   names the tag), --transfer bogus (status 2).
 
@@ -80,6 +81,17 @@ for mode in ("average", "conservative"):
         check(f"{mode}: sig's integral in region {tag} within {bound}", ok, str(s))
     t = got.get(("T", 100))
     check(f"{mode}: T carried", t is not None and t["nan_after"] == 0 and t["min_after"] < t["max_after"], str(t))
+
+import meshio  # noqa: E402
+
+m = meshio.read(inp)
+untagged = os.path.join(WORK, "untagged.vtu")
+meshio.write(untagged, meshio.Mesh(m.points, m.cells, point_data={"T": m.point_data["T"]},
+                                   cell_data={"sig": m.cell_data["sig"]}))
+r = run("remesh", untagged, "-o", os.path.join(WORK, "untagged_out.msh"))
+got = rows(r.stdout)
+check("untagged input: the fields follow the TRs' tags", r.returncode == 0 and ("T", 1) in got and ("sig", 1) in got
+      and got[("T", 1)]["nan_after"] == 0, r.stderr.strip() + str(got))
 
 r = run("transfer", inp, remeshed, "-o", os.path.join(WORK, "bad.msh"), "--fields", "T,nosuch")
 lines = r.stderr.strip().splitlines()
