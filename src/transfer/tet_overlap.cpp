@@ -1,9 +1,10 @@
 // The exact volume shared by two tets (the supermesh piece of the conservative transfer): tet A as
 // four polygons, clipped by each of B's four planes (Sutherland-Hodgman on every face, the cut
 // closed by a cap polygon), then the convex piece's volume as cones from its vertex centroid. O(1).
+// Most pairs a box query gives are apart or nested, so a face plane of either tet with the other
+// wholly outside (0) or both tets wholly inside the other's planes (its volume) is decided first.
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "meshbrep/transfer.hpp"
 #include "util/vec3.hpp"
@@ -11,45 +12,89 @@
 namespace meshbrep {
 namespace {
 
-using Polygon = std::vector<Point>;
+// A convex piece of A as its face polygons, in fixed storage: 4 faces and at most one cap per
+// clipping plane; a face of a tet clipped by 4 planes has at most 7 corners, a cap at most 8.
+struct Polygon {
+    std::array<Point, 12> p;
+    int n = 0;
+    void push(const Point& x) { p[n++] = x; }
+};
+struct Piece {
+    std::array<Polygon, 8> face;
+    int n = 0;
+};
 
 // Keeps the part of every face on the side n.p <= offset and closes the cut with a cap.
-void clip(std::vector<Polygon>& faces, const Point& n, double offset) {
-    std::vector<Polygon> out;
+void clip(Piece& piece, const Point& n, double offset) {
+    Piece out;
     Polygon cap;
-    for (const Polygon& f : faces) {
-        Polygon kept;
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const Point& p = f[i];
-            const Point& q = f[(i + 1) % f.size()];
+    for (int f = 0; f < piece.n; ++f) {
+        const Polygon& poly = piece.face[f];
+        Polygon& kept = out.face[out.n];
+        kept.n = 0;
+        for (int i = 0; i < poly.n; ++i) {
+            const Point& p = poly.p[i];
+            const Point& q = poly.p[(i + 1) % poly.n];
             const double dp = dot(n, p) - offset, dq = dot(n, q) - offset;
-            if (dp <= 0) kept.push_back(p);
+            if (dp <= 0) kept.push(p);
             if ((dp <= 0) != (dq <= 0)) {
                 const Point x = add(p, mul(sub(q, p), dp / (dp - dq)));
-                kept.push_back(x);
-                cap.push_back(x);
+                kept.push(x);
+                if (cap.n < int(cap.p.size())) cap.push(x);
             }
         }
-        if (kept.size() >= 3) out.push_back(std::move(kept));
+        if (kept.n >= 3) ++out.n;
     }
-    if (cap.size() >= 3) {
+    if (cap.n >= 3 && out.n < int(out.face.size())) {
         // Convex: the cut points in angular order around their centroid, in the plane.
         Point c{0, 0, 0};
-        for (const Point& p : cap) c = add(c, p);
-        c = mul(c, 1.0 / double(cap.size()));
+        for (int i = 0; i < cap.n; ++i) c = add(c, cap.p[i]);
+        c = mul(c, 1.0 / cap.n);
         Point u{0, 0, 0};  // an in-plane axis: towards the farthest cut point
-        for (const Point& p : cap)
-            if (norm(sub(p, c)) > norm(u)) u = sub(p, c);
+        for (int i = 0; i < cap.n; ++i)
+            if (norm(sub(cap.p[i], c)) > norm(u)) u = sub(cap.p[i], c);
         const Point v = cross(n, u);
-        std::vector<std::pair<double, Point>> by_angle;
-        for (const Point& p : cap) by_angle.emplace_back(std::atan2(dot(sub(p, c), v), dot(sub(p, c), u)), p);
-        std::sort(by_angle.begin(), by_angle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        Polygon ordered;
-        for (const auto& [angle, p] : by_angle) ordered.push_back(p);
-        out.push_back(std::move(ordered));
+        std::array<double, 12> angle;
+        for (int i = 0; i < cap.n; ++i) angle[i] = std::atan2(dot(sub(cap.p[i], c), v), dot(sub(cap.p[i], c), u));
+        for (int i = 1; i < cap.n; ++i)  // insertion sort: a handful of points
+            for (int j = i; j > 0 && angle[j] < angle[j - 1]; --j) std::swap(angle[j], angle[j - 1]), std::swap(cap.p[j], cap.p[j - 1]);
+        out.face[out.n++] = cap;
     }
-    faces = std::move(out);
+    piece = out;
 }
+
+struct Planes {
+    std::array<Point, 4> normal;  // outward
+    std::array<double, 4> offset;
+};
+
+Planes planes_of(const std::array<Point, 4>& t) {
+    Planes out;
+    for (int i = 0; i < 4; ++i) {
+        const Point& p = t[(i + 1) % 4];
+        Point n = cross(sub(t[(i + 2) % 4], p), sub(t[(i + 3) % 4], p));
+        if (dot(n, sub(t[i], p)) > 0) n = mul(n, -1);
+        out.normal[i] = n;
+        out.offset[i] = dot(n, p);
+    }
+    return out;
+}
+
+enum class Side { apart, inside, cut };
+
+// Where tet X lies against the planes of tet T: wholly outside one of them, inside all, or cut.
+Side side(const Planes& t, const std::array<Point, 4>& x) {
+    bool inside = true;
+    for (int i = 0; i < 4; ++i) {
+        int out = 0;
+        for (const Point& p : x) out += dot(t.normal[i], p) - t.offset[i] > 0;
+        if (out == 4) return Side::apart;
+        inside = inside && out == 0;
+    }
+    return inside ? Side::inside : Side::cut;
+}
+
+double volume(const std::array<Point, 4>& x) { return std::abs(det(sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]))) / 6; }
 
 }  // namespace
 
@@ -60,24 +105,32 @@ double tet_overlap_volume(const std::array<Point, 4>& a, const std::array<Point,
             alo = std::min(alo, a[i][k]), ahi = std::max(ahi, a[i][k]), blo = std::min(blo, b[i][k]), bhi = std::max(bhi, b[i][k]);
         if (ahi <= blo || bhi <= alo) return 0;
     }
-    std::vector<Polygon> faces;
-    for (int i = 0; i < 4; ++i) faces.push_back({a[(i + 1) % 4], a[(i + 2) % 4], a[(i + 3) % 4]});
-    for (int i = 0; i < 4 && !faces.empty(); ++i) {
-        const Point& p = b[(i + 1) % 4];
-        Point n = cross(sub(b[(i + 2) % 4], p), sub(b[(i + 3) % 4], p));
-        if (dot(n, sub(b[i], p)) > 0) n = mul(n, -1);  // B's inside on the negative side
-        if (norm(n) == 0) return 0;                     // B is flat
-        clip(faces, n, dot(n, p));
+    const Planes pa = planes_of(a), pb = planes_of(b);
+    for (const Point& n : pb.normal)
+        if (norm(n) == 0) return 0;  // B is flat
+    const Side a_in_b = side(pb, a);
+    if (a_in_b == Side::apart) return 0;
+    if (a_in_b == Side::inside) return volume(a);
+    const Side b_in_a = side(pa, b);
+    if (b_in_a == Side::apart) return 0;
+    if (b_in_a == Side::inside) return volume(b);
+    Piece piece;
+    for (int i = 0; i < 4; ++i) {
+        Polygon& f = piece.face[piece.n++];
+        for (int k = 1; k < 4; ++k) f.push(a[(i + k) % 4]);
     }
-    if (faces.size() < 4) return 0;
+    for (int i = 0; i < 4 && piece.n > 0; ++i) clip(piece, pb.normal[i], pb.offset[i]);  // B's inside: n.p <= offset
+    if (piece.n < 4) return 0;
     Point c{0, 0, 0};
-    std::size_t count = 0;
-    for (const Polygon& f : faces)
-        for (const Point& p : f) c = add(c, p), ++count;
-    c = mul(c, 1.0 / double(count));
+    int count = 0;
+    for (int f = 0; f < piece.n; ++f)
+        for (int i = 0; i < piece.face[f].n; ++i) c = add(c, piece.face[f].p[i]), ++count;
+    c = mul(c, 1.0 / count);
     double six_volume = 0;
-    for (const Polygon& f : faces)
-        for (std::size_t i = 1; i + 1 < f.size(); ++i) six_volume += std::abs(det(sub(f[0], c), sub(f[i], c), sub(f[i + 1], c)));
+    for (int f = 0; f < piece.n; ++f) {
+        const Polygon& poly = piece.face[f];
+        for (int i = 1; i + 1 < poly.n; ++i) six_volume += std::abs(det(sub(poly.p[0], c), sub(poly.p[i], c), sub(poly.p[i + 1], c)));
+    }
     return six_volume / 6;
 }
 
