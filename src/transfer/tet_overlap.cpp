@@ -13,22 +13,25 @@ namespace meshbrep {
 namespace {
 
 // A convex piece of A as its face polygons, in fixed storage: 4 faces and at most one cap per
-// clipping plane; a face of a tet clipped by 4 planes has at most 7 corners, a cap at most 8.
+// clipping plane; a face of a tet clipped by 4 planes has at most 7 corners, a cap at most 8
+// (room for more: a corner on a plane can repeat).
 struct Polygon {
-    std::array<Point, 12> p;
+    std::array<Point, 24> p;
     int n = 0;
-    void push(const Point& x) { p[n++] = x; }
+    void push(const Point& x) {
+        if (n < int(p.size())) p[n++] = x;
+    }
 };
 struct Piece {
     std::array<Polygon, 8> face;
     int n = 0;
 };
 
-// Keeps the part of every face on the side n.p <= offset and closes the cut with a cap.
-void clip(Piece& piece, const Point& n, double offset) {
-    Piece out;
+// OUT = the part of PIECE on the side n.p <= offset, the cut closed with a cap.
+void clip(const Piece& piece, const Point& n, double offset, Piece& out) {
+    out.n = 0;
     Polygon cap;
-    for (int f = 0; f < piece.n; ++f) {
+    for (int f = 0; f < piece.n && out.n < int(out.face.size()); ++f) {
         const Polygon& poly = piece.face[f];
         Polygon& kept = out.face[out.n];
         kept.n = 0;
@@ -38,9 +41,15 @@ void clip(Piece& piece, const Point& n, double offset) {
             const double dp = dot(n, p) - offset, dq = dot(n, q) - offset;
             if (dp <= 0) kept.push(p);
             if ((dp <= 0) != (dq <= 0)) {
-                const Point x = add(p, mul(sub(q, p), dp / (dp - dq)));
+                // From the lexicographically smaller end, so that the two faces of the edge give
+                // the same bits and the cap gets each cut point once.
+                const bool forward = p < q;
+                const Point& from = forward ? p : q;
+                const Point& to = forward ? q : p;
+                const double df = forward ? dp : dq, dt = forward ? dq : dp;
+                const Point x = add(from, mul(sub(to, from), df / (df - dt)));
                 kept.push(x);
-                if (cap.n < int(cap.p.size())) cap.push(x);
+                if (std::find(cap.p.begin(), cap.p.begin() + cap.n, x) == cap.p.begin() + cap.n) cap.push(x);
             }
         }
         if (kept.n >= 3) ++out.n;
@@ -54,13 +63,12 @@ void clip(Piece& piece, const Point& n, double offset) {
         for (int i = 0; i < cap.n; ++i)
             if (norm(sub(cap.p[i], c)) > norm(u)) u = sub(cap.p[i], c);
         const Point v = cross(n, u);
-        std::array<double, 12> angle;
+        std::array<double, 24> angle;
         for (int i = 0; i < cap.n; ++i) angle[i] = std::atan2(dot(sub(cap.p[i], c), v), dot(sub(cap.p[i], c), u));
         for (int i = 1; i < cap.n; ++i)  // insertion sort: a handful of points
             for (int j = i; j > 0 && angle[j] < angle[j - 1]; --j) std::swap(angle[j], angle[j - 1]), std::swap(cap.p[j], cap.p[j - 1]);
         out.face[out.n++] = cap;
     }
-    piece = out;
 }
 
 struct Planes {
@@ -114,12 +122,17 @@ double tet_overlap_volume(const std::array<Point, 4>& a, const std::array<Point,
     const Side b_in_a = side(pa, b);
     if (b_in_a == Side::apart) return 0;
     if (b_in_a == Side::inside) return volume(b);
-    Piece piece;
+    std::array<Piece, 2> buffer;  // clipped from one into the other
     for (int i = 0; i < 4; ++i) {
-        Polygon& f = piece.face[piece.n++];
+        Polygon& f = buffer[0].face[buffer[0].n++];
         for (int k = 1; k < 4; ++k) f.push(a[(i + k) % 4]);
     }
-    for (int i = 0; i < 4 && piece.n > 0; ++i) clip(piece, pb.normal[i], pb.offset[i]);  // B's inside: n.p <= offset
+    int now = 0;
+    for (int i = 0; i < 4; ++i, now = 1 - now) {
+        if (buffer[now].n == 0) return 0;
+        clip(buffer[now], pb.normal[i], pb.offset[i], buffer[1 - now]);  // B's inside: n.p <= offset
+    }
+    const Piece& piece = buffer[now];
     if (piece.n < 4) return 0;
     Point c{0, 0, 0};
     int count = 0;

@@ -15,6 +15,8 @@ using meshbrep::test::GridCells;
 
 namespace {
 
+Point sub3(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
 double linear(const Point& p) { return 300 + 50 * p[0] - 20 * p[1] + 5 * p[2]; }
 
 TransferOptions options(CellTransfer mode, unsigned threads = 0) {
@@ -122,6 +124,34 @@ TEST_CASE("the overlap of two known tets", "[transfer][overlap]") {
     CHECK(tet_overlap_volume(unit, half_space) == Approx(7.0 / 48).epsilon(1e-14));
     CHECK(tet_overlap_volume(half_space, unit) == Approx(7.0 / 48).epsilon(1e-14));
     CHECK(tet_overlap_volume(unit, far) == 0);
+}
+
+TEST_CASE("the overlaps of a tet with the cells of another mesh of its cube add up to its volume", "[transfer][overlap]") {
+    // Two tet meshes of the unit cube (3 and 4 hexes a side, inside nodes moved): every new tet
+    // lies in the old cells, so its overlaps sum to its volume; and every old tet's to its own.
+    auto inside_jitter = [](const Point& p) {
+        Point q = p;
+        for (int k = 0; k < 3; ++k)
+            if (p[k] > 1e-9 && p[k] < 1 - 1e-9) q[k] += 0.03 * std::sin(7 * p[0] + 3 * p[1] + 5 * p[2] + k);
+        return q;
+    };
+    const VolumeMesh a = cube_grid(3, GridCells::tet5, {}, inside_jitter), b = cube_grid(4, GridCells::tet5);
+    auto corners = [](const VolumeMesh& m, CellId c) {
+        const auto n = m.cell_nodes[c];
+        return std::array<Point, 4>{m.points[n[0]], m.points[n[1]], m.points[n[2]], m.points[n[3]]};
+    };
+    auto volume = [](const std::array<Point, 4>& x) {
+        const Point u = sub3(x[1], x[0]), v = sub3(x[2], x[0]), w = sub3(x[3], x[0]);
+        return std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+    };
+    double total = 0;
+    for (CellId cb : b.cell_ids()) {
+        double sum = 0;
+        for (CellId ca : a.cell_ids()) sum += tet_overlap_volume(corners(b, cb), corners(a, ca));
+        CHECK(sum == Approx(volume(corners(b, cb))).epsilon(1e-12));
+        total += sum;
+    }
+    CHECK(total == Approx(1).epsilon(1e-12));
 }
 
 TEST_CASE("an integer cell field takes the holding cell's value, never an average", "[transfer]") {
