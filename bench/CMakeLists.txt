@@ -23,3 +23,7 @@ if(MESHBREP_BENCH_MESH3)
   target_compile_features(meshbrep_bench_mesh3 PRIVATE cxx_std_17)
   target_link_libraries(meshbrep_bench_mesh3 PRIVATE CGAL::CGAL meshbrep_build_flags)
 endif()
+# Field transfer: meshbrep_bench_transfer OLD NEW [RUNS] [THREADS] (scripts/bench-transfer).
+add_executable(meshbrep_bench_transfer transfer_bench.cpp)
+target_include_directories(meshbrep_bench_transfer PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(meshbrep_bench_transfer PRIVATE meshbrep meshbrep_build_flags)
