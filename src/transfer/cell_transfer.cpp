@@ -69,7 +69,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                     for (const Point& p : x)
                         for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
                     loc.for_overlapping(box, [&](std::uint32_t t) {
-                        const double v = tet_overlap_volume(x, tet_points(loc.mesh(), old.tets[t]));
+                        const double v = tet_overlap_volume(x, loc.corners(t));
                         if (v > 0) out.cell.push_back(old.cell[t]), out.weight.push_back(v), covered += v;
                     });
                 }

@@ -73,7 +73,7 @@ double tet_volume(const std::array<Point, 4>& x) {
     return std::abs(det(sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]))) / 6;
 }
 
-TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), tets_(std::move(tets)) {
+TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::move(tets)) {
     const std::size_t n = tets_.tets.size();
     tet_box_.resize(n);
     std::vector<Point> centre(n);
@@ -85,8 +85,8 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), 
         tet_box_[i] = b;
         centre[i] = mul(add(b.lo, b.hi), 0.5);
     }
-    order_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) order_[i] = std::uint32_t(i);
+    std::vector<std::uint32_t> order(n);  // the tets' leaf order, built with the tree
+    for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
     if (n == 0) return;
     nodes_.reserve(2 * (n / kLeafSize + 1));
     nodes_.push_back({});
@@ -97,10 +97,10 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), 
     while (!todo.empty()) {
         const Todo t = todo.back();
         todo.pop_back();
-        Box b = tet_box_[order_[t.first]];
+        Box b = tet_box_[order[t.first]];
         for (std::uint32_t i = t.first; i < t.first + t.count; ++i)
             for (int k = 0; k < 3; ++k)
-                b.lo[k] = std::min(b.lo[k], tet_box_[order_[i]].lo[k]), b.hi[k] = std::max(b.hi[k], tet_box_[order_[i]].hi[k]);
+                b.lo[k] = std::min(b.lo[k], tet_box_[order[i]].lo[k]), b.hi[k] = std::max(b.hi[k], tet_box_[order[i]].hi[k]);
         nodes_[t.node].box = b;
         if (t.count <= kLeafSize) {
             nodes_[t.node].first = t.first;
@@ -111,7 +111,7 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), 
         for (int k = 1; k < 3; ++k)
             if (b.hi[k] - b.lo[k] > b.hi[axis] - b.lo[axis]) axis = k;
         const std::uint32_t half = t.count / 2;
-        std::nth_element(order_.begin() + t.first, order_.begin() + t.first + half, order_.begin() + t.first + t.count,
+        std::nth_element(order.begin() + t.first, order.begin() + t.first + half, order.begin() + t.first + t.count,
                          [&](std::uint32_t a, std::uint32_t c) { return centre[a][axis] < centre[c][axis]; });
         const std::uint32_t left = std::uint32_t(nodes_.size());
         nodes_.push_back({});
@@ -121,11 +121,23 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : mesh_(&mesh), 
         todo.push_back({left, t.first, half});
         todo.push_back({left + 1, t.first + half, t.count - half});
     }
+    // The tets in leaf order with their corners beside them: a query reads contiguous memory.
+    RegionTets sorted;
+    std::vector<Box> boxes(n);
+    corners_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        sorted.tets.push_back(tets_.tets[order[i]]);
+        sorted.cell.push_back(tets_.cell[order[i]]);
+        boxes[i] = tet_box_[order[i]];
+        corners_[i] = tet_points(mesh, sorted.tets[i]);
+    }
+    tets_ = std::move(sorted);
+    tet_box_ = std::move(boxes);
 }
 
 // Distance from P to tet T (0 inside), with P's barycentric coordinates in it.
 double TetLocator::distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const {
-    const auto x = tet_points(*mesh_, tets_.tets[tet]);
+    const auto& x = corners_[tet];
     if (!barycentric(x, p, bary)) {
         bary = {0.25, 0.25, 0.25, 0.25};  // a flat tet: its centroid's values, at its distance
         double d2 = std::numeric_limits<double>::infinity();
@@ -155,10 +167,9 @@ Located TetLocator::locate(const Point& p) const {
             stack.push_back(n.right);
             continue;
         }
-        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-            const std::uint32_t t = order_[i];
+        for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
             std::array<double, 4> bary;
-            if (box_distance2(tet_box_[t], p) > 0 || !barycentric(tet_points(*mesh_, tets_.tets[t]), p, bary)) continue;
+            if (box_distance2(tet_box_[t], p) > 0 || !barycentric(corners_[t], p, bary)) continue;
             const double depth = *std::min_element(bary.begin(), bary.end());
             if (depth > deepest) deepest = depth, best = {t, bary, 0};
         }
@@ -178,8 +189,7 @@ Located TetLocator::locate(const Point& p) const {
             stack.push_back(dl < dr ? n.left : n.right);
             continue;
         }
-        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-            const std::uint32_t t = order_[i];
+        for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
             if (box_distance2(tet_box_[t], p) >= best.distance * best.distance) continue;
             std::array<double, 4> bary;
             const double d = distance(t, p, bary);

@@ -47,7 +47,7 @@ struct Located {
 
 class TetLocator {
 public:
-    TetLocator(const VolumeMesh& mesh, RegionTets tets);
+    TetLocator(const VolumeMesh& mesh, RegionTets tets);  // keeps the corners, not MESH
 
     // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
     Located locate(const Point& p) const;
@@ -55,21 +55,21 @@ public:
     template <class Visit>
     void for_overlapping(const Box& box, Visit&& visit) const;
 
+    // The region's tets, in the locator's own order (tet indices are positions in it).
     const RegionTets& tets() const { return tets_; }
-    const VolumeMesh& mesh() const { return *mesh_; }
+    const std::array<Point, 4>& corners(std::uint32_t tet) const { return corners_[tet]; }
 
 private:
     struct Node {
         Box box;
-        std::uint32_t first = 0, count = 0;  // leaf: order_[first, first + count); inner: count 0
+        std::uint32_t first = 0, count = 0;  // leaf: tets [first, first + count); inner: count 0
         std::uint32_t left = 0, right = 0;   // children (inner nodes)
     };
     double distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const;
 
-    const VolumeMesh* mesh_;
     RegionTets tets_;
     std::vector<Box> tet_box_;
-    std::vector<std::uint32_t> order_;
+    std::vector<std::array<Point, 4>> corners_;
     std::vector<Node> nodes_;
 };
 
@@ -92,8 +92,8 @@ void TetLocator::for_overlapping(const Box& box, Visit&& visit) const {
             stack.push_back(n.right);
             continue;
         }
-        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-            if (overlaps(tet_box_[order_[i]], box)) visit(order_[i]);
+        for (std::uint32_t t = n.first; t < n.first + n.count; ++t)
+            if (overlaps(tet_box_[t], box)) visit(t);
     }
 }
 
