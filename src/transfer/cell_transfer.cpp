@@ -43,22 +43,32 @@ std::vector<double> cell_volumes(const VolumeMesh& mesh) {
 CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads) {
     const std::size_t n = new_mesh.num_cells();
     const unsigned chunks = thread_count(threads);
-    std::vector<CellSamples> part(chunks);
+    std::vector<Point> centroids(n, Point{0, 0, 0});
+    for (CellId c : new_mesh.cell_ids()) {
+        for (MeshVertexId v : new_mesh.cell_nodes[c]) centroids[c.value] = add(centroids[c.value], new_mesh.points[v]);
+        centroids[c.value] = mul(centroids[c.value], 1.0 / double(new_mesh.cell_nodes[c].size()));
+    }
+    // Cells visited in a spatial order, so that neighbours' queries share the tree's cached paths.
+    const std::vector<std::uint32_t> order = spatial_order(centroids);
+    struct Part {
+        std::size_t begin = 0, end = 0;  // positions in ORDER
+        CellSamples samples;             // offsets: per position, the end of its samples
+    };
+    std::vector<Part> part(chunks);
     CellSamples all;
     all.centroid_cell.resize(n);
     for_chunks(chunks, n, 256, [&](unsigned chunk, std::size_t begin, std::size_t end) {
-        CellSamples& out = part[chunk];
+        part[chunk].begin = begin, part[chunk].end = end;
+        CellSamples& out = part[chunk].samples;
         out.offsets.clear();
         std::array<std::array<MeshVertexId, 4>, 6> split;
-        for (std::size_t ci = begin; ci < end; ++ci) {
+        for (std::size_t pos = begin; pos < end; ++pos) {
+            const std::size_t ci = order[pos];
             const CellId c(static_cast<std::uint32_t>(ci));
             const TetLocator& loc = old_tets.at(new_mesh.cell_tag[c]);
             const RegionTets& old = loc.tets();
             const std::size_t first = out.cell.size();
-            Point centroid{0, 0, 0};
-            for (MeshVertexId v : new_mesh.cell_nodes[c]) centroid = add(centroid, new_mesh.points[v]);
-            centroid = mul(centroid, 1.0 / double(new_mesh.cell_nodes[c].size()));
-            const Located hold = loc.locate(centroid);
+            const Located hold = loc.locate(centroids[ci]);
             all.centroid_cell[ci] = hold.tet == UINT32_MAX ? CellId() : old.cell[hold.tet];
             const int pieces = cell_tets(new_mesh, c, split);
             if (mode == CellTransfer::conservative) {
@@ -95,11 +105,17 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             out.offsets.push_back(out.cell.size());
         }
     });
-    for (const CellSamples& p : part) {
+    all.first.resize(n);
+    all.last.resize(n);
+    for (const Part& p : part) {
         const std::size_t base = all.cell.size();
-        for (std::size_t o : p.offsets) all.offsets.push_back(base + o);
-        all.cell.insert(all.cell.end(), p.cell.begin(), p.cell.end());
-        all.weight.insert(all.weight.end(), p.weight.begin(), p.weight.end());
+        for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {
+            const std::size_t stop = p.samples.offsets[pos - p.begin];
+            all.first[order[pos]] = base + start, all.last[order[pos]] = base + stop;
+            start = stop;
+        }
+        all.cell.insert(all.cell.end(), p.samples.cell.begin(), p.samples.cell.end());
+        all.weight.insert(all.weight.end(), p.samples.weight.begin(), p.samples.weight.end());
     }
     return all;
 }
@@ -117,7 +133,7 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
         }
         for (int j = 0; j < k; ++j) {
             double sum = 0, weight = 0;
-            for (std::size_t i = samples.offsets[c]; i < samples.offsets[c + 1]; ++i) {
+            for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
                 const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
                 if (std::isnan(v)) continue;
                 sum += samples.weight[i] * v;

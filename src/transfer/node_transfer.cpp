@@ -25,9 +25,11 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     for (const auto& [tag, locator] : old_tets) every.push_back(tag);
 
     std::vector<NodeSite> sites(n);
+    const std::vector<std::uint32_t> order = spatial_order({new_mesh.points.begin(), new_mesh.points.end()});
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
-        for (std::size_t v = begin; v < end; ++v) {
+        for (std::size_t pos = begin; pos < end; ++pos) {
+            const std::size_t v = order[pos];
             mine.assign(tags.begin() + std::ptrdiff_t(start[v]), tags.begin() + std::ptrdiff_t(start[v + 1]));
             std::sort(mine.begin(), mine.end());
             mine.erase(std::unique(mine.begin(), mine.end()), mine.end());

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "meshbrep/spatial_order.hpp"
 #include "util/point_triangle.hpp"
 #include "util/vec3.hpp"
 
@@ -55,6 +56,27 @@ std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
             r.cell.push_back(c);
         }
     }
+    return out;
+}
+
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) {
+    Box b{};
+    if (!points.empty()) b = {points[0], points[0]};
+    for (const Point& p : points)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        std::array<std::uint32_t, 3> q{};
+        for (int k = 0; k < 3; ++k) {
+            const double extent = b.hi[k] - b.lo[k];
+            const double t = extent > 0 ? (points[i][k] - b.lo[k]) / extent : 0;
+            q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);
+        }
+        keyed[i] = {morton_code(q[0], q[1], q[2]), std::uint32_t(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::uint32_t> out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = keyed[i].second;
     return out;
 }
 

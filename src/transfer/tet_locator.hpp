@@ -29,6 +29,10 @@ inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<
     return {mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]};
 }
 
+// The indices of POINTS along a Morton curve of their bounding box (ties by index): queries in
+// this order walk the same paths of a tree one after another.
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points);
+
 // Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
 

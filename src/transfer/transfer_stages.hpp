@@ -31,7 +31,8 @@ MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite
 // Where each new cell takes its values, as weights over old cells (summing to 1 per new cell), and
 // the old cell holding its vertex centroid (the integer rule).
 struct CellSamples {
-    std::vector<std::size_t> offsets{0};  // per new cell, into cell / weight
+    std::vector<std::size_t> first, last;  // per new cell: its range in cell / weight
+    std::vector<std::size_t> offsets;      // while sampling: the end of each cell's range
     std::vector<CellId> cell;
     std::vector<double> weight;
     std::vector<CellId> centroid_cell;

@@ -217,3 +217,17 @@ TEST_CASE("transfer refuses what it cannot carry, in one line", "[transfer][erro
         CHECK_THROWS_AS(transfer_fields(old_mesh, new_mesh), InvalidInput);
     }
 }
+
+TEST_CASE("the transfer gives the same values for any thread count", "[transfer][threads]") {
+    VolumeMesh old_mesh = cube_grid(4, GridCells::hex, halves);
+    old_mesh.node_fields["T"] = node_field(old_mesh, linear);
+    MeshField sig;
+    for (CellId c : old_mesh.cell_ids()) sig.values.push_back(100 * test::centroid(old_mesh, c)[0]);
+    old_mesh.cell_fields["sig"] = sig;
+    const CellTransfer mode = GENERATE(CellTransfer::average, CellTransfer::conservative);
+    VolumeMesh one = cube_grid(10, GridCells::tet5, halves, jittered), two = one;
+    transfer_fields(old_mesh, one, options(mode, 1));
+    transfer_fields(old_mesh, two, options(mode, 2));
+    CHECK(one.node_fields.at("T").values == two.node_fields.at("T").values);
+    CHECK(one.cell_fields.at("sig").values == two.cell_fields.at("sig").values);
+}
