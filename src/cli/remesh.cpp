@@ -1,6 +1,7 @@
-// `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
-// prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails, and then
-// leaves no output: the files are written under temporary names and renamed once verified.
+// `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, carry the
+// input's fields over, write; prints a report (regions, quality, fields, checks, timings). Fails
+// (exit 1) when a check fails, and then leaves no output: the files are written under temporary
+// names and renamed once verified.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -128,7 +129,8 @@ void add_remesh_command(CLI::App& app) {
     auto* cmd = app.add_subcommand(
         "remesh", "Extract the BRep and hand it to TetGen: tets with the region tags, boundary and interface "
                   "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
-                  "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
+                  "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities; the input's node and "
+                  "cell fields are carried onto the tets region by region");
     struct Args {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
         SizingArgs sizing;
