@@ -27,8 +27,22 @@ struct Piece {
     int n = 0;
 };
 
+// The signed distance (times |n|) of X from the plane n.x = offset, 0 within TOL of it: a corner
+// within rounding of a plane is on it, so that a face lying in the plane is not cut again.
+double distance(const Point& n, double offset, double tol, const Point& x) {
+    const double d = dot(n, x) - offset;
+    return std::abs(d) <= tol ? 0.0 : d;
+}
+
 // OUT = the part of PIECE on the side n.p <= offset, the cut closed with a cap.
-void clip(const Piece& piece, const Point& n, double offset, Piece& out) {
+void clip(const Piece& piece, const Point& n, double offset, double tol, Piece& out) {
+    bool cut = false;  // some corner strictly outside: else the piece stays as it is, without a cap
+    for (int f = 0; f < piece.n && !cut; ++f)
+        for (int i = 0; i < piece.face[f].n; ++i) cut = cut || distance(n, offset, tol, piece.face[f].p[i]) > 0;
+    if (!cut) {
+        out = piece;
+        return;
+    }
     out.n = 0;
     Polygon cap;
     for (int f = 0; f < piece.n && out.n < int(out.face.size()); ++f) {
@@ -38,8 +52,12 @@ void clip(const Piece& piece, const Point& n, double offset, Piece& out) {
         for (int i = 0; i < poly.n; ++i) {
             const Point& p = poly.p[i];
             const Point& q = poly.p[(i + 1) % poly.n];
-            const double dp = dot(n, p) - offset, dq = dot(n, q) - offset;
+            const double dp = distance(n, offset, tol, p), dq = distance(n, offset, tol, q);
+            auto to_cap = [&](const Point& x) {
+                if (std::find(cap.p.begin(), cap.p.begin() + cap.n, x) == cap.p.begin() + cap.n) cap.push(x);
+            };
             if (dp <= 0) kept.push(p);
+            if (dp == 0) to_cap(p);  // a corner on the plane is a corner of the cap
             if ((dp <= 0) != (dq <= 0)) {
                 // From the lexicographically smaller end, so that the two faces of the edge give
                 // the same bits and the cap gets each cut point once.
@@ -47,9 +65,9 @@ void clip(const Piece& piece, const Point& n, double offset, Piece& out) {
                 const Point& from = forward ? p : q;
                 const Point& to = forward ? q : p;
                 const double df = forward ? dp : dq, dt = forward ? dq : dp;
-                const Point x = add(from, mul(sub(to, from), df / (df - dt)));
+                const Point x = df == 0 ? from : dt == 0 ? to : add(from, mul(sub(to, from), df / (df - dt)));
                 kept.push(x);
-                if (std::find(cap.p.begin(), cap.p.begin() + cap.n, x) == cap.p.begin() + cap.n) cap.push(x);
+                to_cap(x);
             }
         }
         if (kept.n >= 3) ++out.n;
@@ -90,12 +108,15 @@ Planes planes_of(const std::array<Point, 4>& t) {
 
 enum class Side { apart, inside, cut };
 
+// Within this share of |n| x the points' scale a corner is on a plane (rounding of n.x - offset).
+constexpr double kTolerance = 1e-12;
+
 // Where tet X lies against the planes of tet T: wholly outside one of them, inside all, or cut.
-Side side(const Planes& t, const std::array<Point, 4>& x) {
+Side side(const Planes& t, const std::array<Point, 4>& x, double scale) {
     bool inside = true;
     for (int i = 0; i < 4; ++i) {
         int out = 0;
-        for (const Point& p : x) out += dot(t.normal[i], p) - t.offset[i] > 0;
+        for (const Point& p : x) out += distance(t.normal[i], t.offset[i], kTolerance * norm(t.normal[i]) * scale, p) > 0;
         if (out == 4) return Side::apart;
         inside = inside && out == 0;
     }
@@ -113,13 +134,16 @@ double tet_overlap_volume(const std::array<Point, 4>& a, const std::array<Point,
             alo = std::min(alo, a[i][k]), ahi = std::max(ahi, a[i][k]), blo = std::min(blo, b[i][k]), bhi = std::max(bhi, b[i][k]);
         if (ahi <= blo || bhi <= alo) return 0;
     }
+    if (volume(a) == 0 || volume(b) == 0) return 0;  // a flat tet: no volume, and no inside to clip by
+    double scale = 0;  // the largest coordinate: what n.x - offset is rounded against
+    for (const auto* t : {&a, &b})
+        for (const Point& p : *t)
+            for (double c : p) scale = std::max(scale, std::abs(c));
     const Planes pa = planes_of(a), pb = planes_of(b);
-    for (const Point& n : pb.normal)
-        if (norm(n) == 0) return 0;  // B is flat
-    const Side a_in_b = side(pb, a);
+    const Side a_in_b = side(pb, a, scale);
     if (a_in_b == Side::apart) return 0;
     if (a_in_b == Side::inside) return volume(a);
-    const Side b_in_a = side(pa, b);
+    const Side b_in_a = side(pa, b, scale);
     if (b_in_a == Side::apart) return 0;
     if (b_in_a == Side::inside) return volume(b);
     std::array<Piece, 2> buffer;  // clipped from one into the other
@@ -130,7 +154,8 @@ double tet_overlap_volume(const std::array<Point, 4>& a, const std::array<Point,
     int now = 0;
     for (int i = 0; i < 4; ++i, now = 1 - now) {
         if (buffer[now].n == 0) return 0;
-        clip(buffer[now], pb.normal[i], pb.offset[i], buffer[1 - now]);  // B's inside: n.p <= offset
+        // B's inside: n.p <= offset
+        clip(buffer[now], pb.normal[i], pb.offset[i], kTolerance * norm(pb.normal[i]) * scale, buffer[1 - now]);
     }
     const Piece& piece = buffer[now];
     if (piece.n < 4) return 0;

@@ -126,6 +126,33 @@ TEST_CASE("the overlap of two known tets", "[transfer][overlap]") {
     CHECK(tet_overlap_volume(unit, far) == 0);
 }
 
+TEST_CASE("the overlap is symmetric and at most the smaller volume, on tets with corners on each other's planes", "[transfer][overlap]") {
+    // Corners on a 5 x 5 x 5 grid of the unit cube: shared corners, corners on the other's edges,
+    // coplanar faces; half the pairs share two corners.
+    std::uint32_t seed = 12345;
+    auto grid = [&] {
+        seed = seed * 1664525u + 1013904223u;
+        return double((seed >> 16) % 5) / 4;
+    };
+    auto volume = [](const std::array<Point, 4>& x) {
+        const Point u = sub3(x[1], x[0]), v = sub3(x[2], x[0]), w = sub3(x[3], x[0]);
+        return std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+    };
+    int checked = 0;
+    for (int i = 0; i < 40000; ++i) {
+        std::array<Point, 4> a, b;
+        for (auto* t : {&a, &b})
+            for (Point& p : *t) p = {grid(), grid(), grid()};
+        if (i % 2) b[0] = a[0], b[1] = a[1];
+        const double smaller = std::min(volume(a), volume(b)), ab = tet_overlap_volume(a, b), ba = tet_overlap_volume(b, a);
+        if (smaller == 0) continue;
+        ++checked;
+        CHECK(ab <= smaller * (1 + 1e-12));
+        CHECK(std::abs(ab - ba) <= 1e-12 * smaller);
+    }
+    CHECK(checked > 10000);
+}
+
 TEST_CASE("the overlaps of a tet with the cells of another mesh of its cube add up to its volume", "[transfer][overlap]") {
     // Two tet meshes of the unit cube (3 and 4 hexes a side, inside nodes moved): every new tet
     // lies in the old cells, so its overlaps sum to its volume; and every old tet's to its own.
