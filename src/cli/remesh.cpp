@@ -1,6 +1,7 @@
-// `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, write;
-// prints a report (regions, quality, checks, timings). Fails (exit 1) when a check fails, and then
-// leaves no output: the files are written under temporary names and renamed once verified.
+// `meshbrep remesh INPUT -o OUTPUT`: read, extract the BRep, hand it to TetGen, verify, carry the
+// input's fields over, write; prints a report (regions, quality, fields, checks, timings). Fails
+// (exit 1) when a check fails, and then leaves no output: the files are written under temporary
+// names and renamed once verified.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
+#include "cli/field_transfer.hpp"
 #include "cli/memory.hpp"
 #include "cli/sizing.hpp"
 #include "meshbrep/errors.hpp"
@@ -24,8 +26,8 @@
 #include "meshbrep/resurface.hpp"
 #include "util/number_text.hpp"
 #include "meshbrep/surface_remesh.hpp"
+#include "meshbrep/transfer.hpp"
 #include "meshbrep/write.hpp"
-#include "util/number_text.hpp"
 #include "util/stopwatch.hpp"
 #include "io/read/file_bytes.hpp"
 
@@ -144,7 +146,8 @@ void add_remesh_command(CLI::App& app) {
     auto* cmd = app.add_subcommand(
         "remesh", "Extract the BRep and hand it to TetGen: tets with the region tags, boundary and interface "
                   "triangles with the input's surface tags (a TF without one: a tag per region pair, named "
-                  "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities");
+                  "'A|B' or 'A|outside'); the MSH 4.1 output carries the BRep as its entities; the input's node and "
+                  "cell fields are carried onto the tets region by region");
     cmd->footer("Examples:\n"
                 "  meshbrep remesh model.msh -o tets.msh --quality 1.5          boundary kept, tets improved\n"
                 "  meshbrep remesh deformed.msh -o cycle1.msh --features-from undeformed.msh --size auto\n"
@@ -155,7 +158,8 @@ void add_remesh_command(CLI::App& app) {
         std::string temperature;  // .inp: the node field written as the initial temperature
         SizingArgs sizing;
         std::vector<std::string> region_volumes;
-        bool refine_surface = false, no_check = false;
+        bool refine_surface = false, no_check = false, no_fields = false;
+        FieldTransferArgs fields;
         double quality = 0, max_volume = 0, min_dihedral = 10;
         std::size_t max_tets = 0;
         ExtractOptions extract;
@@ -205,6 +209,10 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--format", args->read.format, "force the input format instead of guessing it");
     add_order_option(cmd, args->order);
     add_features_option(cmd, args->features_from);
+    add_field_transfer_options(cmd, args->fields);
+    cmd->add_flag("--no-fields", args->no_fields,
+                  "write the output without the input's fields (by default every node and cell field of a volume "
+                  "input is carried onto the new tets, region by region, see --fields and --transfer)");
     cmd->add_flag("--no-check", args->no_check, "skip the PLC checks before TetGen (self-intersections, ...)");
     cmd->callback([args] {
         args->extract.order = triangle_order(args->order);
@@ -246,7 +254,25 @@ void add_remesh_command(CLI::App& app) {
         MeshInput in = read_input(a.input, read);
         lend_features(a.features_from, a.input, in, read, a.extract);
         const double t_read = watch.lap();
-        if (!a.temperature.empty()) check_temperature(a.temperature, in);
+        if (!a.temperature.empty()) {
+            check_temperature(a.temperature, in);
+            if (a.no_fields) throw CLI::ValidationError("--temperature", "needs the fields carried (drop --no-fields)");
+            if (!a.fields.fields.empty() &&
+                std::find(a.fields.fields.begin(), a.fields.fields.end(), a.temperature) == a.fields.fields.end())
+                throw CLI::ValidationError("--temperature", "'" + a.temperature + "' must be one of --fields");
+        }
+        if (a.no_fields && !a.fields.fields.empty()) throw CLI::ValidationError("--no-fields", "contradicts --fields");
+        const TransferOptions transfer = field_transfer_options(a.fields, a.extract.threads);
+        const VolumeMesh* fields_from = nullptr;  // the mesh whose fields the output carries
+        if (in.is_volume() && !a.no_fields) {
+            const VolumeMesh& vm = std::get<VolumeMesh>(in.mesh);
+            for (const std::string& name : transfer.fields)
+                if (!vm.node_fields.count(name) && !vm.cell_fields.count(name))
+                    throw InvalidInput(a.input + ": --fields: no field '" + name + "' in the input");
+            if (!vm.node_fields.empty() || !vm.cell_fields.empty()) fields_from = &vm;
+        } else if (!transfer.fields.empty()) {
+            throw InvalidInput(a.input + ": --fields: a surface input has no fields");
+        }
         std::map<Tag, std::string> region_names;
         ExtractResult ex;
         if (in.is_volume()) {
@@ -258,6 +284,15 @@ void add_remesh_command(CLI::App& app) {
         }
         const double t_extract = watch.lap();
         const Brep& b = ex.brep;
+        // Untagged cells: the output's tags are their TRs' (TR id + 1), so the fields come from a
+        // copy of the input tagged the same way.
+        VolumeMesh tagged;
+        if (fields_from && std::count(fields_from->cell_tag.begin(), fields_from->cell_tag.end(), kNoTag)) {
+            tagged = *fields_from;
+            for (CellId c : tagged.cell_ids())
+                tagged.cell_tag[c] = ex.cell_region[c].valid() ? Tag(region_attribute(b, ex.cell_region[c])) : kNoTag;
+            fields_from = &tagged;
+        }
         std::printf("input: %s (%s), read %.3f s\n", in.report.path.c_str(), in.report.format.c_str(), t_read);
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
                     b.num_edges(), b.num_loops(), b.num_faces(), b.num_shells(), b.num_regions(), t_extract);
@@ -328,6 +363,7 @@ void add_remesh_command(CLI::App& app) {
                 throw CLI::ValidationError(a.input + ": " + problem);
 
         RemeshResult r;
+        TransferReport transfer_report;
         StagedOutputs staged;
         std::vector<std::string> write_notes;
         try {
@@ -339,11 +375,18 @@ void add_remesh_command(CLI::App& app) {
             // The output is written while remesh verifies the mesh (on a second thread).
             o.region_names = region_names;
             const std::string output = staged.stage(a.output);
+            // The fields go onto a copy of the mesh: with_mesh must leave the result as it is.
             o.with_mesh = [&](const RemeshResult& res) {
                 WriteOptions w;
                 w.msh_version = a.msh_version;
                 w.temperature_field = a.temperature;
-                write_notes = write_remesh(output, b, res, w);
+                if (!fields_from) {
+                    write_notes = write_remesh(output, b, res, w);
+                    return;
+                }
+                RemeshResult with_fields = res;
+                transfer_report = transfer_fields(*fields_from, with_fields.mesh, transfer);
+                write_notes = write_remesh(output, b, with_fields, w);
             };
             r = remesh(b, o);
         } catch (const InvalidInput& e) {
@@ -366,6 +409,7 @@ void add_remesh_command(CLI::App& app) {
         for (const auto& rr : rep.regions)
             std::printf("%8u %10g %10zu %16.10g %16.10g\n", rr.region.value, rr.attribute, rr.tets, rr.volume,
                         rr.brep_volume);
+        if (fields_from) print_transfer(transfer_report, transfer);
         print_improvement(rep, rep.timings);
         std::printf("quality: radius-edge min %.3f median %.3f max %.3f; dihedral min %.2f max %.2f deg; %zu tets "
                     "(%.3g%%) under 10 deg\n",
