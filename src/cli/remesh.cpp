@@ -18,6 +18,7 @@
 #include "cli/field_transfer.hpp"
 #include "cli/memory.hpp"
 #include "cli/sizing.hpp"
+#include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/extract.hpp"
 #include "meshbrep/read.hpp"
@@ -219,6 +220,7 @@ void add_remesh_command(CLI::App& app) {
         args->extract.input_name = args->input;
         const Args& a = *args;
         if (a.output.empty() && a.poly.empty()) throw CLI::ValidationError("remesh: give -o OUTPUT (or --poly F)");
+        quiet_stdout();
         if (!a.output.empty() && !is_volume_output(a.output))
             throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu, .inp or .node/.ele/.face)");
         if (!a.temperature.empty() && io::extension_of(a.output) != "inp")
@@ -257,8 +259,8 @@ void add_remesh_command(CLI::App& app) {
         if (!a.temperature.empty()) {
             check_temperature(a.temperature, in);
             if (a.no_fields) throw CLI::ValidationError("--temperature", "needs the fields carried (drop --no-fields)");
-            if (!a.fields.fields.empty() &&
-                std::find(a.fields.fields.begin(), a.fields.fields.end(), a.temperature) == a.fields.fields.end())
+            const std::vector<std::string> chosen = field_transfer_options(a.fields, 0).fields;
+            if (!chosen.empty() && std::find(chosen.begin(), chosen.end(), a.temperature) == chosen.end())
                 throw CLI::ValidationError("--temperature", "'" + a.temperature + "' must be one of --fields");
         }
         if (a.no_fields && !a.fields.fields.empty()) throw CLI::ValidationError("--no-fields", "contradicts --fields");
@@ -306,7 +308,7 @@ void add_remesh_command(CLI::App& app) {
                             q.tets, q.min_dihedral, q.median_min_dihedral, q.median_radius_edge, q.max_radius_edge,
                             q.inverted ? (", " + std::to_string(q.inverted) + " inverted").c_str() : "");
         }
-        for (const auto& n : ex.notes) std::printf("note: %s\n", n.c_str());
+        print_notes(ex.notes);
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
         if (surface == "remesh") {
@@ -329,7 +331,7 @@ void add_remesh_command(CLI::App& app) {
                 throw InvalidInput(a.input + ": " + e.what());
             }
             if (!so.region_size.empty() || so.hausdorff > 0) std::printf("%s\n", sizes_line(b, so, re.sizes).c_str());
-            for (const auto& n : re.notes) std::printf("note: surface: %s\n", n.c_str());
+            print_notes(re.notes, "surface: ");
             const auto [hmin, hmax] = std::minmax_element(re.sizes.face_size.begin(), re.sizes.face_size.end());
             const std::string lengths =
                 hmin == re.sizes.face_size.end() || *hmin == *hmax ? "edge length " + fmt(hmin == re.sizes.face_size.end() ? so.size : *hmin)
@@ -384,7 +386,14 @@ void add_remesh_command(CLI::App& app) {
                     write_notes = write_remesh(output, b, res, w);
                     return;
                 }
-                RemeshResult with_fields = res;
+                // Not the report: the verification beside this thread writes into it.
+                RemeshResult with_fields;
+                with_fields.mesh = res.mesh;
+                with_fields.cell_region = res.cell_region;
+                with_fields.facet_face = res.facet_face;
+                with_fields.face_tag = res.face_tag;
+                with_fields.vertex_node = res.vertex_node;
+                with_fields.edge_nodes = res.edge_nodes;
                 transfer_report = transfer_fields(*fields_from, with_fields.mesh, transfer);
                 write_notes = write_remesh(output, b, with_fields, w);
             };
@@ -430,8 +439,8 @@ void add_remesh_command(CLI::App& app) {
                     "verify %.3f, write %.3f)\n",
                     rep.timings.cpu_tetgen, cpu_around, rep.timings.cpu_tetgen > 0 ? 100 * cpu_around / rep.timings.cpu_tetgen : 0.0,
                     rep.timings.cpu_plc, rep.timings.cpu_check, rep.timings.cpu_transfer, rep.timings.cpu_verify - cpu_write, cpu_write);
-        for (const auto& n : rep.notes) std::printf("note: %s\n", n.c_str());
-        for (const auto& n : write_notes) std::printf("note: %s: %s\n", a.output.c_str(), n.c_str());
+        print_notes(rep.notes);
+        print_notes(write_notes, a.output + ": ");
         if (!rep.ok()) {
             std::string all;
             for (const auto& p : rep.problems) all += (all.empty() ? "" : "; ") + p;

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/field_transfer.hpp"
 #include "cli/memory.hpp"
+#include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/write.hpp"
@@ -36,9 +37,12 @@ void add_transfer_command(CLI::App& app) {
         ReadOptions read;
     };
     auto args = std::make_shared<Args>();
+    cmd->footer("Examples:\n"
+                "  meshbrep transfer solver_state.msh remeshed.msh -o remeshed_with_fields.msh\n"
+                "  meshbrep transfer old.vtu new.msh -o new.vtu --fields T,eps --transfer conservative");
     cmd->add_option("OLD", args->old_path, "the volume mesh with the fields")->required();
     cmd->add_option("NEW", args->new_path, "the volume mesh to carry them onto (its region tags must be OLD's)")->required();
-    cmd->add_option("-o,--output", args->output, "output volume mesh (.msh .mesh .vtu .node/.ele/.face)")->required();
+    cmd->add_option("-o,--output", args->output, "output volume mesh (.msh .mesh .vtu .inp .node/.ele/.face)")->required();
     cmd->add_option("--msh-version", args->msh_version, "MSH version of a .msh output: 4.1 (default) or 2.2")
         ->check(CLI::IsMember({"4.1", "2.2"}));
     add_field_transfer_options(cmd, args->fields);
@@ -51,7 +55,8 @@ void add_transfer_command(CLI::App& app) {
     cmd->callback([args] {
         const Args& a = *args;
         if (!is_volume_output(a.output))
-            throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu or .node/.ele/.face)");
+            throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu, .inp or .node/.ele/.face)");
+        quiet_stdout();
         ReadOptions read = a.read;
         read.threads = a.threads;
         const VolumeMesh old_mesh = read_volume(a.old_path, read);

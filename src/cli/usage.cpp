@@ -42,10 +42,16 @@ void add_verbosity_flags(CLI::App& app) {
 
 Verbosity verbosity() { return quiet_flag ? Verbosity::quiet : verbose_flag ? Verbosity::verbose : Verbosity::normal; }
 
-void print_notes(const std::vector<std::string>& notes) {
+void print_notes(const std::vector<std::string>& notes, const std::string& prefix) {
     if (verbosity() == Verbosity::quiet) return;
     for (const std::string& n : notes)
-        if (verbosity() == Verbosity::verbose || n.rfind("balance:", 0) != 0) std::printf("note: %s\n", n.c_str());
+        if (verbosity() == Verbosity::verbose || n.rfind("balance:", 0) != 0) std::printf("note: %s%s\n", prefix.c_str(), n.c_str());
+}
+
+void quiet_stdout() {
+    if (verbosity() != Verbosity::quiet) return;
+    std::fflush(stdout);
+    if (!std::freopen("/dev/null", "w", stdout)) return;  // keep printing rather than fail
 }
 
 std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {

@@ -16,9 +16,13 @@ enum class Verbosity { quiet, normal, verbose };
 void add_verbosity_flags(CLI::App& app);
 Verbosity verbosity();
 
-// Prints "note: N" for each note: the balance notes (what every input element became) only with
-// -v, nothing with -q.
-void print_notes(const std::vector<std::string>& notes);
+// Prints "note: PREFIX N" for each note: the balance notes (what every input element became) only
+// with -v, nothing with -q.
+void print_notes(const std::vector<std::string>& notes, const std::string& prefix = "");
+
+// With -q, stdout goes to /dev/null from here on (a command's report); warnings and errors are on
+// stderr and stay.
+void quiet_stdout();
 
 // The message for a command-line error: CLI11's, with "did you mean --X?" when an unknown option is
 // within a few edits of one of the command's own.

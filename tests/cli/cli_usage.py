@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """What every command does for its user, through the CLI:
 - a mistyped option is status 2 with one line that names it and the closest option of the command;
-- -q prints nothing on stdout, the default leaves out the balance notes, -v prints them (before or
+- -q prints nothing on stdout (extract, remesh), the default leaves out the balance notes, -v prints them (before or
   after the command);
 - extract without an output says that nothing was written and how to write;
 - every command's --help has examples, and every option its --help lists is in docs/cli.md.
@@ -28,6 +28,8 @@ for cmd, typo, meant in (("extract", "--jsn", "--json"), ("extract", "--cres", "
 
 r, _ = run_cli(CLI, "extract", t5, "-q")
 checks.that(r.returncode == 0 and r.stdout == "", "extract -q: nothing on stdout", r.stdout[:200])
+r, _ = run_cli(CLI, "remesh", t5, "-o", os.path.join(os.environ.get("TMPDIR", "/tmp"), f"cli_usage_{os.getpid()}.msh"), "-q")
+checks.that(r.returncode == 0 and r.stdout == "", "remesh -q: nothing on stdout", r.stdout[:200] + r.stderr[:200])
 r, _ = run_cli(CLI, "extract", t5)
 checks.that("note: balance" not in r.stdout, "extract: no balance notes by default")
 checks.that("wrote nothing: give --json F" in r.stdout, "extract without an output says nothing was written")
