@@ -59,12 +59,25 @@ std::string msh_quoted(std::string name) {
     return "\"" + name + "\"";
 }
 
-void write_msh_fields(TextOut& o, const VolumeMesh& m, std::span<const std::uint64_t> cell_element) {
+void write_msh_fields(TextOut& o, const VolumeMesh& m, std::span<const std::uint64_t> cell_element, std::uint64_t num_elements) {
     for (const auto& [name, f] : m.node_fields)
         if (fits(f, m.points.size())) msh_section(o, "NodeData", name, f, m.points.size(), [](std::size_t i) { return i + 1; });
-    for (const auto& [name, f] : m.cell_fields)
-        if (fits(f, m.num_cells()) && cell_element.size() == m.num_cells())
-            msh_section(o, "ElementData", name, f, m.num_cells(), [&](std::size_t i) { return cell_element[i]; });
+    if (m.cell_fields.empty() || cell_element.size() != m.num_cells()) return;
+    std::vector<std::int64_t> cell_of(num_elements, -1);  // element tag - 1 -> cell
+    for (std::size_t c = 0; c < cell_element.size(); ++c)
+        if (cell_element[c] >= 1 && cell_element[c] <= num_elements) cell_of[cell_element[c] - 1] = std::int64_t(c);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [name, f] : m.cell_fields) {
+        if (!fits(f, m.num_cells())) continue;
+        const auto k = static_cast<std::size_t>(f.components);
+        o << "$ElementData\n1\n" << msh_quoted(name) << "\n1\n0\n3\n0\n" << f.components << '\n' << num_elements << '\n';
+        for (std::uint64_t e = 0; e < num_elements; ++e) {
+            o << e + 1;
+            for (std::size_t j = 0; j < k; ++j) o << ' ' << (cell_of[e] >= 0 ? f.values[std::size_t(cell_of[e]) * k + j] : nan);
+            o << '\n';
+        }
+        o << "$EndElementData\n";
+    }
 }
 
 void write_vtu_point_fields(TextOut& o, const VolumeMesh& m) {

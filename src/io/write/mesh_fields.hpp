@@ -17,9 +17,10 @@ namespace meshbrep::io {
 std::string msh_quoted(std::string name);
 
 // Every field as one $NodeData or $ElementData section (time 0, step 0). Node i is tag i + 1;
-// cell c is element tag cell_element[c]. Every node (cell) has an entry, a missing value written
-// as `nan`: meshio reads a section only when it has an entry for each node.
-void write_msh_fields(TextOut& o, const VolumeMesh& m, std::span<const std::uint64_t> cell_element);
+// cell c is element tag cell_element[c], of NUM_ELEMENTS tagged 1 to NUM_ELEMENTS. Every node and
+// every element has an entry, a missing value (and every element that is not a cell: points,
+// lines, triangles) written as `nan`: meshio reads a section only when it covers them all.
+void write_msh_fields(TextOut& o, const VolumeMesh& m, std::span<const std::uint64_t> cell_element, std::uint64_t num_elements);
 
 // <PointData>...</PointData> with every node field (nothing when there is none).
 void write_vtu_point_fields(TextOut& o, const VolumeMesh& m);

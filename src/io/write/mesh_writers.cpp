@@ -211,7 +211,7 @@ void write_msh4(const std::string& path, const VolumeMesh& m) {
         }
     }
     o << "$EndElements\n";
-    io::write_msh_fields(o, m, cell_element);
+    io::write_msh_fields(o, m, cell_element, id - 1);
     o.save();
 }
 
@@ -239,7 +239,7 @@ void write_msh2(const std::string& path, const VolumeMesh& m) {
         }
     }
     o << "$EndElements\n";
-    io::write_msh_fields(o, m, cell_element);
+    io::write_msh_fields(o, m, cell_element, m.num_cells() + m.num_facets());
     o.save();
 }
 

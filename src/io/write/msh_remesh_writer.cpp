@@ -271,7 +271,7 @@ bool write_msh4_remesh(const std::string& path, const Brep& brep, const RemeshRe
         }
     }
     o << "$EndElements\n";
-    write_msh_fields(o, m, cell_element);
+    write_msh_fields(o, m, cell_element, num_elements);
     o.save();
     return true;
 }

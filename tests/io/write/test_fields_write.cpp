@@ -148,8 +148,8 @@ TEST_CASE("node and cell fields read back bit for bit from MSH 2.2, MSH 4.1 and 
         }
 }
 
-// meshio reads an MSH $ElementData only when it has an entry for every element (points, lines and
-// triangles too): it reads the MSH outputs' node fields, and the cell fields from the VTU.
+// meshio reads an MSH $ElementData only when it has an entry for every element: the writers give
+// the points, lines and triangles NaN, so meshio reads the cell fields of the MSH outputs too.
 TEST_CASE("Gmsh opens the fields as views, meshio as point_data and cell_data", "[writers][fields][gmsh]") {
     const std::string script = std::string(MESHBREP_SOURCE_DIR) + "/tests/py/fields_seen.py";
     const std::map<std::string, int> kComponents = {
@@ -173,9 +173,11 @@ TEST_CASE("Gmsh opens the fields as views, meshio as point_data and cell_data", 
                     const auto& g = s["gmsh"][field];
                     CHECK(g["components"] == components);
                     CHECK(g["type"] == (on_nodes ? "NodeData" : "ElementData"));
-                    CHECK(g["entries"] == (on_nodes ? r->mesh.points.size() : r->mesh.num_cells()));
+                    if (on_nodes) CHECK(g["entries"] == r->mesh.points.size());
+                    else CHECK(g["entries"].get<std::size_t>() > r->mesh.num_cells());  // every element
                 }
-            if (msh && cells) {
+            if (std::string(name) == "g22.msh" && cells) {
+                // meshio 5's MSH 2.2 reader fails on any $ElementData, its own writer's too
                 CHECK(s["meshio_error"].get<std::string>().find("cell data") != std::string::npos);
                 continue;
             }
@@ -185,7 +187,7 @@ TEST_CASE("Gmsh opens the fields as views, meshio as point_data and cell_data", 
                 const auto& m = s["meshio"][on_nodes ? "point_data" : "cell_data"];
                 REQUIRE(m.contains(field));
                 CHECK(m[field]["components"] == components);
-                // The rows not all NaN: one less than the nodes or tets (the VTU's triangles carry NaN).
+                // The rows not all NaN: one less than the nodes or tets (the other elements carry NaN).
                 CHECK(m[field]["count"] == (on_nodes ? r->mesh.points.size() : r->mesh.num_cells()) - 1);
             }
         }
