@@ -20,3 +20,4 @@
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "meshbrep/resurface.hpp"
+#include "meshbrep/view.hpp"

@@ -13,6 +13,7 @@
 #include "meshbrep/interfaces.hpp"
 #include "meshbrep/json.hpp"
 #include "meshbrep/read.hpp"
+#include "meshbrep/view.hpp"
 #include "meshbrep/write_brep.hpp"
 #include "util/stopwatch.hpp"
 
@@ -21,7 +22,7 @@ namespace meshbrep::cli {
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json, msh, vtu, interfaces, features_from;
+        std::string input, json, msh, vtu, interfaces, features_from, png, view = "iso";
         bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
@@ -49,6 +50,10 @@ void add_extract_command(CLI::App& app) {
             return is_interfaces_output(path) ? std::string()
                                               : "no surface writer for '" + path + "' (use .stl, .obj, .vtu or .msh)";
         });
+    cmd->add_option("--png", args->png, "write a shaded picture of the BRep (PNG, 800x600): each TF in its palette "
+                                        "colour, TEs as dark lines, TVs as dots, drawn by meshbrep itself");
+    cmd->add_option("--view", args->view, "with --png: look from iso (default: +x+y+z), x, y, z, -x, -y or -z")
+        ->check(CLI::IsMember({"iso", "x", "y", "z", "-x", "-y", "-z"}));
     cmd->add_option("--crease", args->extract.crease_deg,
                     "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
                     "than this angle, degrees 0..180 (default 30)");
@@ -114,6 +119,11 @@ void add_extract_command(CLI::App& app) {
             result.timings.push_back({"outputs", watch.seconds()});
         }
 
+        if (!args->png.empty()) {
+            const Stopwatch watch;
+            write_png(args->png, render_brep(result.brep, {.view = args->view}));
+            result.timings.push_back({"png", watch.seconds()});
+        }
         const Brep& b = result.brep;
         const std::vector<InterfacePair> pairs = interface_pairs(b);
         if (!args->interfaces.empty()) {
@@ -141,8 +151,9 @@ void add_extract_command(CLI::App& app) {
         }
         std::cout.flush();
         print_notes(notes);
-        if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty())
-            std::cout << "wrote nothing: give --json F, --msh F, --vtu F or --interfaces F to write the BRep\n";
+        if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty() &&
+            args->png.empty())
+            std::cout << "wrote nothing: give --json F, --msh F, --vtu F, --interfaces F or --png F to write the BRep\n";
         if (args->timings) {
             double total = 0;
             for (const auto& t : result.timings) {

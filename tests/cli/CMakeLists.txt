@@ -103,3 +103,5 @@ set_tests_properties(bench_smoke PROPERTIES TIMEOUT 60)
 add_test(NAME floor_counts COMMAND ${MESHBREP_PYTHON} ${HERE}/floor_counts.py $<TARGET_FILE_DIR:meshbrep_cli>
   ${DATA}/surface/hinge.stl ${DATA}/surface/abc5.stl ${DATA}/cad-truth/two_cubes/surface.stl
   ${DATA}/cad-truth/tube/surface.stl)
+# extract --png: the PNG read back here (zlib), the same bytes for any --threads, every --view.
+add_test(NAME view_png COMMAND ${MESHBREP_PYTHON} ${HERE}/view_png.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${OUT}/view_png)

@@ -1,0 +1,56 @@
+// Pictures of a BRep: a PNG drawn by meshbrep's own software rasterizer (no display, no browser).
+// Each TF is coloured from a fixed palette, so a TF has one colour in every picture and run.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "meshbrep/brep.hpp"
+
+namespace meshbrep {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// The palette colour of TF f: hues a golden-ratio step apart, so neighbouring ids differ clearly.
+// Deterministic, depends on the id alone.
+Rgb face_colour(FaceId f);
+
+// Where the camera looks from (an orthographic camera fitted to the bounding box): "iso" (from
+// +x+y+z), "x", "y", "z" (from the + side of that axis), "-x", "-y", "-z". Invalid: InvalidInput.
+Point view_direction(const std::string& view);
+
+struct RenderOptions {
+    std::string view = "iso";
+    int width = 800, height = 600;
+};
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgb;  // row-major from the top, 3 bytes per pixel
+    // The camera: pixel (x, y) of a point p is (cx + dot(p, right) * scale, cy - dot(p, up) * scale).
+    Point right{}, up{}, eye{};
+    double scale = 0, cx = 0, cy = 0;
+    Rgb at(int x, int y) const {
+        const std::size_t k = (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3;
+        return {rgb[k], rgb[k + 1], rgb[k + 2]};
+    }
+    std::array<double, 2> pixel(const Point& p) const;
+};
+
+inline constexpr Rgb kBackground{255, 255, 255};
+inline constexpr Rgb kEdgeColour{30, 30, 30};
+inline constexpr Rgb kVertexColour{0, 0, 0};
+
+// Z-buffered triangles of every TF in its palette colour, Lambert-shaded by the angle to the view
+// (brightness 0.35..1 of the colour, the hue kept), the TEs as dark lines and the TVs as dots where
+// not hidden. Single-threaded: the same pixels on any machine. O(pixels + #MF + #ME).
+Image render_brep(const Brep& brep, const RenderOptions& options = {});
+
+// PNG bytes (8-bit RGB, zlib level 9): deterministic.
+std::vector<std::uint8_t> encode_png(const Image& image);
+// Writes through PATH.part + rename: a failure leaves no file. Throws IoError.
+void write_png(const std::string& path, const Image& image);
+
+}  // namespace meshbrep
