@@ -1,5 +1,6 @@
-// Pictures of a BRep: a PNG drawn by meshbrep's own software rasterizer (no display, no browser).
-// Each TF is coloured from a fixed palette, so a TF has one colour in every picture and run.
+// Pictures of a BRep: a PNG drawn by meshbrep's own software rasterizer (no display, no browser)
+// and a self-contained HTML page with a WebGL viewer. Both colour each TF from the same fixed
+// palette, so a TF has one colour in every picture of a run and across runs.
 #pragma once
 
 #include <array>
@@ -52,5 +53,16 @@ Image render_brep(const Brep& brep, const RenderOptions& options = {});
 std::vector<std::uint8_t> encode_png(const Image& image);
 // Writes through PATH.part + rename: a failure leaves no file. Throws IoError.
 void write_png(const std::string& path, const Image& image);
+
+struct HtmlOptions {
+    std::string title = "meshbrep";
+    std::vector<std::string> notes;  // shown under the shell table
+};
+// One HTML file, everything inline (no network): the BRep's data as JSON (per TF its palette
+// colour, tags, area, loop count, shells; per TS its checks; the summary box; the notes), each
+// TF's triangles, each TE's segments and the TVs as base64 Float32 arrays, and the WebGL viewer.
+// window.meshbrep in the page: ready, status, faceAt(x, y), visibleFaces(), draw(), reset().
+// Written through PATH.part + rename. Throws IoError.
+void write_brep_html(const std::string& path, const Brep& brep, const HtmlOptions& options = {});
 
 }  // namespace meshbrep

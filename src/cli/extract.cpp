@@ -22,7 +22,7 @@ namespace meshbrep::cli {
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json, msh, vtu, interfaces, features_from, png, view = "iso";
+        std::string input, json, msh, vtu, interfaces, features_from, png, html, view = "iso";
         bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
@@ -54,6 +54,9 @@ void add_extract_command(CLI::App& app) {
                                         "colour, TEs as dark lines, TVs as dots, drawn by meshbrep itself");
     cmd->add_option("--view", args->view, "with --png: look from iso (default: +x+y+z), x, y, z, -x, -y or -z")
         ->check(CLI::IsMember({"iso", "x", "y", "z", "-x", "-y", "-z"}));
+    cmd->add_option("--html", args->html, "write one self-contained HTML page (no network) with a WebGL viewer of the "
+                                          "BRep: orbit, pan, zoom, toggles per region/shell/surface tag, click a face "
+                                          "for its TF, tags, area and loops; the summary box and the shell checks");
     cmd->add_option("--crease", args->extract.crease_deg,
                     "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
                     "than this angle, degrees 0..180 (default 30)");
@@ -124,6 +127,13 @@ void add_extract_command(CLI::App& app) {
             write_png(args->png, render_brep(result.brep, {.view = args->view}));
             result.timings.push_back({"png", watch.seconds()});
         }
+        if (!args->html.empty()) {
+            const Stopwatch watch;
+            const std::size_t slash = args->input.find_last_of('/');
+            write_brep_html(args->html, result.brep,
+                            {.title = slash == std::string::npos ? args->input : args->input.substr(slash + 1), .notes = notes});
+            result.timings.push_back({"html", watch.seconds()});
+        }
         const Brep& b = result.brep;
         const std::vector<InterfacePair> pairs = interface_pairs(b);
         if (!args->interfaces.empty()) {
@@ -152,8 +162,8 @@ void add_extract_command(CLI::App& app) {
         std::cout.flush();
         print_notes(notes);
         if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty() &&
-            args->png.empty())
-            std::cout << "wrote nothing: give --json F, --msh F, --vtu F, --interfaces F or --png F to write the BRep\n";
+            args->png.empty() && args->html.empty())
+            std::cout << "wrote nothing: give --json F, --msh F, --vtu F, --interfaces F, --png F or --html F to write the BRep\n";
         if (args->timings) {
             double total = 0;
             for (const auto& t : result.timings) {

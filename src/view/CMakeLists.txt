@@ -3,4 +3,7 @@ target_sources(meshbrep PRIVATE
   palette.cpp
   raster.cpp
   png_writer.cpp
+  html_page.cpp
+  html_page.hpp
+  html_writer.cpp
 )

@@ -105,3 +105,6 @@ add_test(NAME floor_counts COMMAND ${MESHBREP_PYTHON} ${HERE}/floor_counts.py $<
   ${DATA}/cad-truth/tube/surface.stl)
 # extract --png: the PNG read back here (zlib), the same bytes for any --threads, every --view.
 add_test(NAME view_png COMMAND ${MESHBREP_PYTHON} ${HERE}/view_png.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${OUT}/view_png)
+# extract --html in headless Chromium (no network): loads clean, picks the TF a ray hits, palette hues.
+add_test(NAME view_html COMMAND ${MESHBREP_PYTHON} ${HERE}/view_html.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${DATA} ${OUT}/view_html)
+set_tests_properties(view_html PROPERTIES SKIP_RETURN_CODE 77)

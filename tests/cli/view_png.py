@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""`meshbrep extract --png F [--view DIR]` end to end, read back by a PNG reader written here
-(zlib + the filters None/Sub/Up/Average/Paeth, every chunk's CRC checked):
+"""`meshbrep extract --png F [--view DIR]` end to end, read back by tests/tools/png_read.py:
 - examples/three_blocks.msh: 800x600 RGB, the same bytes with --threads 1 and 2, a white
   background at the corners, dark TE pixels, and many more shaded colours than grey ones;
 - each view gives a picture; looking from x and from -x differ;
@@ -10,55 +9,16 @@
 Usage: view_png.py MESHBREP_CLI EXAMPLES_DIR WORK_DIR
 """
 import os
-import struct
 import sys
-import zlib
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
 from cli_checks import Checks, run_cli  # noqa: E402
+from png_read import read_png  # noqa: E402
 
 CLI, EXAMPLES, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
 checks = Checks(verbose=True)
 blocks = os.path.join(EXAMPLES, "three_blocks.msh")
-
-
-def read_png(path):
-    """(width, height, rows of bytes RGB)."""
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", "PNG signature"
-    at, idat, width, height = 8, b"", 0, 0
-    while at < len(data):
-        size, kind = struct.unpack(">I4s", data[at:at + 8])
-        body = data[at + 8:at + 8 + size]
-        crc, = struct.unpack(">I", data[at + 8 + size:at + 12 + size])
-        assert crc == zlib.crc32(kind + body), f"CRC of {kind}"
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            assert (depth, colour) == (8, 2), "8-bit RGB"
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + size
-    raw = zlib.decompress(idat)
-    stride, rows, prev = width * 3, [], bytearray(width * 3)
-    for y in range(height):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - 3] if i >= 3 else 0
-            b, c = prev[i], prev[i - 3] if i >= 3 else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pr = min((abs(p - a), a), (abs(p - b), b), (abs(p - c), c), key=lambda t: t[0])[1]
-                line[i] = (line[i] + pr) & 255
-        rows.append(bytes(line))
-        prev = line
-    return width, height, rows
 
 
 def pixel(rows, x, y):

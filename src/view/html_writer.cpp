@@ -1,0 +1,125 @@
+// `extract --html`: one self-contained HTML file (no network): the BRep's data as one JSON block
+// (per TF: its palette colour, tags, area, loop count, shells; per TS its checks; the summary and
+// notes) and the geometry as base64 Float32 arrays grouped by TF and TE (each TF's triangles and
+// each TE's segments contiguous, so the viewer draws and picks one range per entity), then the
+// viewer page of html_page.cpp. O(#MF + #ME); written through io::TextOut (PATH.part, renamed).
+#include <nlohmann/json.hpp>
+
+#include <string_view>
+
+#include "io/write/base64.hpp"
+#include "io/write/text_out.hpp"
+#include "meshbrep/view.hpp"
+#include "util/vec3.hpp"
+#include "view/html_page.hpp"
+
+namespace meshbrep {
+
+namespace {
+
+nlohmann::json tag_or_outside(const Brep& b, RegionId r) {
+    if (!r.valid()) return "outside";
+    const Tag t = b.region_tag[r];
+    return t == kNoTag ? nlohmann::json("TR " + std::to_string(r.value)) : nlohmann::json(t);
+}
+
+std::string base64_floats(const std::vector<float>& v) {
+    std::string s;
+    io::append_base64(s, reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(float));
+    return s;
+}
+
+}  // namespace
+
+void write_brep_html(const std::string& path, const Brep& b, const HtmlOptions& options) {
+    using nlohmann::json;
+    const auto& pts = b.mesh.points;
+    auto push = [](std::vector<float>& v, const Point& p) {
+        for (int k = 0; k < 3; ++k) v.push_back(float(p[k]));
+    };
+
+    std::vector<std::vector<std::uint32_t>> face_shells(b.num_faces());
+    for (ShellId s : b.shell_ids())
+        for (const FaceUse& u : b.shell_uses[s]) face_shells[u.face.value].push_back(s.value);
+    std::vector<std::vector<std::uint32_t>> edge_faces(b.num_edges());
+    for (LoopId l : b.loop_ids())
+        for (const EdgeUse& u : b.loop_uses[l]) {
+            auto& fs = edge_faces[u.edge.value];
+            if (fs.empty() || fs.back() != b.loop_face[l].value) fs.push_back(b.loop_face[l].value);
+        }
+
+    std::vector<float> triangles, segments, corners;
+    json faces = json::array(), edges = json::array(), shells = json::array(), regions = json::array();
+    for (FaceId f : b.face_ids()) {
+        const std::size_t first = triangles.size() / 9;
+        double area = 0;
+        for (MeshFaceId t : b.face_mesh_faces[f]) {
+            const auto& tri = b.mesh.triangles[t];
+            for (MeshVertexId v : tri) push(triangles, pts[v]);
+            area += 0.5 * norm(cross(sub(pts[tri[1]], pts[tri[0]]), sub(pts[tri[2]], pts[tri[0]])));
+        }
+        const Rgb c = face_colour(f);
+        const Tag st = b.face_surface_tag[f];
+        faces.push_back({{"id", f.value},
+                         {"first", first},
+                         {"count", triangles.size() / 9 - first},
+                         {"colour", {c[0], c[1], c[2]}},
+                         {"front", tag_or_outside(b, b.face_regions[f].front)},
+                         {"back", tag_or_outside(b, b.face_regions[f].back)},
+                         {"interface", b.face_regions[f].front.valid() && b.face_regions[f].back.valid()},
+                         {"surface", st == kNoTag ? json(nullptr) : json(st)},
+                         {"area", area},
+                         {"loops", b.face_loops.row_size(f)},
+                         {"shells", face_shells[f.value]}});
+    }
+    for (EdgeId e : b.edge_ids()) {
+        const std::size_t first = segments.size() / 6;
+        const auto chain = b.edge_chain[e];
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k) push(segments, pts[chain[k]]), push(segments, pts[chain[k + 1]]);
+        edges.push_back({{"first", first}, {"count", segments.size() / 6 - first}, {"faces", edge_faces[e.value]}});
+    }
+    for (VertexId v : b.vertex_ids()) push(corners, pts[b.vertex_mesh_vertex[v]]);
+    for (ShellId s : b.shell_ids()) {
+        const ShellCheck& k = b.shell_checks[s];
+        shells.push_back({{"id", s.value},
+                          {"region", b.shell_region[s].valid() ? json(b.shell_region[s].value) : json(nullptr)},
+                          {"tag", tag_or_outside(b, b.shell_region[s])},
+                          {"faces", b.shell_uses.row_size(s)},
+                          {"closed", k.closed},
+                          {"orientable", k.orientable},
+                          {"euler", k.euler},
+                          {"boundary", k.boundary_loops},
+                          {"genus", k.genus ? json(*k.genus) : json(nullptr)}});
+    }
+    for (RegionId r : b.region_ids()) {
+        json ids = json::array();
+        for (ShellId s : b.region_shells[r]) ids.push_back(s.value);
+        regions.push_back({{"id", r.value}, {"tag", tag_or_outside(b, r)}, {"volume", b.region_volume[r]}, {"shells", ids}});
+    }
+    const Summary s = summary(b);
+    json data = {{"title", options.title},
+                 {"summary", {{"TV", s.tv}, {"TE", s.te}, {"TL", s.tl}, {"TF", s.tf}, {"TS", s.ts}, {"TR", s.tr}}},
+                 {"faces", faces},
+                 {"edges", edges},
+                 {"shells", shells},
+                 {"regions", regions},
+                 {"notes", options.notes}};
+    // '<' only ever occurs inside JSON strings, where \u003c means the same: no "</script>" inside.
+    std::string text = data.dump(-1, ' ', false, json::error_handler_t::replace);
+    std::string escaped;
+    escaped.reserve(text.size());
+    for (char ch : text) ch == '<' ? escaped += "\\u003c" : escaped += ch;
+
+    io::TextOut out(path);
+    const std::string_view page = view::kViewerPage;
+    const std::size_t at = page.find(view::kDataMark);
+    out << page.substr(0, at);
+    out << "<script type=\"application/json\" id=\"meshbrep-data\">" << escaped << "</script>\n";
+    out << "<script type=\"application/octet-stream\" id=\"meshbrep-triangles\">" << base64_floats(triangles) << "</script>\n";
+    out << "<script type=\"application/octet-stream\" id=\"meshbrep-segments\">" << base64_floats(segments) << "</script>\n";
+    out << "<script type=\"application/octet-stream\" id=\"meshbrep-vertices\">" << base64_floats(corners) << "</script>\n";
+    out << page.substr(at + view::kDataMark.size());
+    out.save();
+}
+
+}  // namespace meshbrep

@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""`meshbrep extract --html F` in headless Chromium (SwiftShader WebGL, every host name unresolvable:
+no network), for examples/three_blocks.msh and the cad-truth case two_cubes:
+- the file is self-contained: no http(s) address, no external script or style sheet;
+- the page loads without an error (body data-status="ok", #errors empty, read with --dump-dom);
+- at a pixel near the canvas centre well inside one TF (rays 1.5 pixels around it all hit it),
+  the TF the page picks (faceAt, exact through the id framebuffer) is the one a ray cast here
+  along the initial view (from +x+y+z, the box's centre in the middle) hits first, on the
+  triangles decoded from the page's own base64 arrays;
+- the screenshot's pixel there has that TF's palette hue (the shading only scales brightness), and
+  the palette hues of at least 3 TFs are in the picture;
+- "interfaces only" shows exactly the TFs with a region on both sides, and with every shell hidden
+  nothing is picked (the page's #selftest);
+- an HTML into a folder that does not exist: status 1, one line, nothing left.
+Exit 77 (skipped) without chromium.
+
+Usage: view_html.py MESHBREP_CLI EXAMPLES_DIR TESTS_DATA_DIR WORK_DIR
+"""
+import base64
+import colorsys
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
+from cli_checks import Checks, run_cli  # noqa: E402
+from png_read import read_png  # noqa: E402
+
+CLI, EXAMPLES, DATA, WORK = sys.argv[1:5]
+os.makedirs(WORK, exist_ok=True)
+chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+if not chromium:
+    print("no chromium: skipped")
+    sys.exit(77)
+checks = Checks(verbose=True)
+FLAGS = ["--headless=new", "--disable-gpu", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+         "--host-resolver-rules=MAP * ~NOTFOUND", "--window-size=1000,700", "--virtual-time-budget=5000",
+         "--hide-scrollbars", "--no-first-run", "--user-data-dir=" + os.path.join(WORK, "profile")]
+
+
+def browser(*args):
+    return subprocess.run([chromium, *FLAGS, *args], capture_output=True, text=True, timeout=120)
+
+
+def hue(c):
+    h, s, v = colorsys.rgb_to_hsv(*(x / 255 for x in c))
+    return h * 360 if s > 0.15 and v > 0.1 else None
+
+
+def hue_distance(a, b):
+    d = abs(a - b)
+    return min(d, 360 - d)
+
+
+def block(page, name):
+    m = re.search(f'<script type="[^"]+" id="meshbrep-{name}">(.*?)</script>', page, re.S)
+    return m.group(1)
+
+
+def first_hit(tris, origin, direction):
+    """Index of the triangle the ray hits first (Moller-Trumbore), or -1."""
+    a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
+    e1, e2 = b - a, c - a
+    p = np.cross(direction, e2)
+    det = (e1 * p).sum(1)
+    ok = np.abs(det) > 1e-14
+    inv = np.where(ok, 1 / np.where(ok, det, 1), 0)
+    s = origin - a
+    u = (s * p).sum(1) * inv
+    q = np.cross(s, e1)
+    v = (q @ direction) * inv
+    t = (e2 * q).sum(1) * inv
+    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+    if not hit.any():
+        return -1
+    return int(np.argmin(np.where(hit, t, np.inf)))
+
+
+def check(name, mesh):
+    html = os.path.join(WORK, name + ".html")
+    r, dt = run_cli(CLI, "extract", mesh, "--html", html)
+    if not checks.that(r.returncode == 0, f"{name}: extract --html ({dt:.2f} s, {os.path.getsize(html)} bytes)"
+                       if r.returncode == 0 else f"{name}: extract --html", r.stderr.strip()):
+        return
+    page = open(html).read()
+    external = re.findall(r'https?://|<script[^>]* src=|<link[^>]*>', page)
+    checks.that(not external, f"{name}: self-contained (no address, no external script or style)", str(external[:3]))
+
+    url = "file://" + os.path.abspath(html) + "#selftest"
+    dom = browser("--dump-dom", url).stdout
+    body = re.search(r"<body([^>]*)>", dom)
+    attrs = dict(re.findall(r'([\w-]+)="([^"]*)"', body.group(1))) if body else {}
+    errors = re.search(r'<div id="errors">(.*?)</div>', dom, re.S)
+    checks.that(attrs.get("data-status") == "ok" and errors is not None and not errors.group(1).strip(),
+                f"{name}: the page loads without an error", f"{attrs} {errors.group(1)[:300] if errors else dom[:300]}")
+    if attrs.get("data-status") != "ok":
+        return
+
+    data = json.loads(block(page, "data"))
+    tri = np.frombuffer(base64.b64decode(block(page, "triangles")), dtype="<f4").astype(float).reshape(-1, 3, 3)
+    owner = np.zeros(len(tri), dtype=int)
+    for f in data["faces"]:
+        owner[f["first"]:f["first"] + f["count"]] = f["id"]
+    pts = tri.reshape(-1, 3)
+    lo, hi = pts.min(0), pts.max(0)
+    centre, radius = (lo + hi) / 2, np.linalg.norm(hi - lo) / 2
+    w, h = (int(x) for x in attrs["data-canvas"].split("x"))
+    eye = np.ones(3) / np.sqrt(3)
+    right = np.array([-eye[1], eye[0], 0]) / np.hypot(eye[0], eye[1])
+    up = np.cross(right, -eye)
+    px = 2 * 1.1 * radius / min(w, h)  # world length of a pixel
+
+    def ray(x, y):  # the TF seen at (x, y) pixels from the canvas's top left, -1 for none
+        o = centre + right * (x - w / 2) * px - up * (y - h / 2) * px + eye * 4 * radius
+        k = first_hit(tri, o, -eye)
+        return int(owner[k]) if k >= 0 else -1
+
+    # A pixel near the centre inside one TF: every ray within 1.5 pixels of its centre hits it.
+    probe = None
+    for r in range(0, 40, 3):
+        for x, y in [(w // 2 + r, h // 2), (w // 2 - r, h // 2), (w // 2, h // 2 + r), (w // 2, h // 2 - r)]:
+            hits = {ray(x + 0.5 + ox, y + 0.5 + oy) for ox in (-1.5, 0, 1.5) for oy in (-1.5, 0, 1.5)}
+            if len(hits) == 1 and -1 not in hits:
+                probe = (x, y, hits.pop())
+                break
+        if probe:
+            break
+    if not checks.that(probe is not None, f"{name}: a pixel near the centre inside one TF"):
+        return
+    x, y, want = probe
+    dom = browser("--dump-dom", url + f"&probe={x},{y}").stdout
+    got = re.search(r'data-probe-face="(-?\d+)"', dom)
+    got = int(got.group(1)) if got else -2
+    checks.that(got == want, f"{name}: faceAt({x}, {y}) is the TF a ray hits there", f"page {got}, ray {want}")
+
+    shot = os.path.join(WORK, name + "_shot.png")
+    browser("--screenshot=" + shot, "file://" + os.path.abspath(html))
+    if not checks.that(os.path.exists(shot), f"{name}: screenshot"):
+        return
+    sw, sh, rows = read_png(shot)
+    def pixel(x, y):
+        return tuple(rows[y][3 * x:3 * x + 3])
+    # The screenshot's viewport is taller than --dump-dom's: the canvas is as high as the picture
+    # and ends at the side panel's border; the probe's point is found again in it.
+    w2 = next((i for i in range(sw) if pixel(i, sh // 2) == (204, 204, 204)), w)
+    px2 = 2 * 1.1 * radius / min(w2, sh)
+    x2, y2 = int(w2 / 2 + (x + 0.5 - w / 2) * px / px2), int(sh / 2 + (y + 0.5 - h / 2) * px / px2)
+    c, pal = pixel(x2, y2), data["faces"][want]["colour"]
+    checks.that(hue(c) is not None and hue_distance(hue(c), hue(pal)) < 4,
+                f"{name}: the screenshot at ({x2}, {y2}) has TF {want}'s palette hue", f"{c} vs {pal}")
+    seen = [hue(pixel(x, y)) for y in range(0, min(h, sh), 3) for x in range(0, min(w, sw), 3)]
+    seen = [x for x in seen if x is not None]
+    found = [f["id"] for f in data["faces"] if any(hue_distance(s, hue(f["colour"])) < 1.5 for s in seen)]
+    checks.that(len(found) >= 3, f"{name}: palette hues of at least 3 TFs in the picture", str(found))
+
+    interfaces = sum(1 for f in data["faces"] if f["interface"])
+    checks.that(attrs.get("data-interfaces-shown") == str(interfaces),
+                f"{name}: 'interfaces only' shows the {interfaces} TFs between two regions", attrs.get("data-interfaces-shown"))
+    checks.that(attrs.get("data-hidden-centre-face") == "-1", f"{name}: every shell hidden: nothing picked",
+                attrs.get("data-hidden-centre-face"))
+
+
+check("three_blocks", os.path.join(EXAMPLES, "three_blocks.msh"))
+check("two_cubes", os.path.join(DATA, "cad-truth", "two_cubes", "volume.msh"))
+bad = os.path.join(WORK, "no", "such", "dir", "b.html")
+r, _ = run_cli(CLI, "extract", os.path.join(EXAMPLES, "three_blocks.msh"), "--html", bad)
+checks.that(r.returncode == 1 and len(r.stderr.strip().splitlines()) == 1 and not os.path.exists(bad + ".part"),
+            "an HTML into a missing folder: status 1, one line, nothing left", r.stderr.strip())
+checks.finish("all --html checks passed")
