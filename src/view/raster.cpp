@@ -123,9 +123,11 @@ Image render_brep(const Brep& brep, const RenderOptions& options) {
         umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
     }
     const double margin = 0.06;
-    const double du = std::max(umax - umin, 1e-300), dv = std::max(vmax - vmin, 1e-300);
-    image.scale = std::min(image.width * (1 - 2 * margin) / du, image.height * (1 - 2 * margin) / dv);
-    if (!std::isfinite(image.scale) || umax < umin) image.scale = 1;
+    // A flat extent (a plane seen edge-on, a single point) does not limit the scale.
+    const double du = umax - umin, dv = vmax - vmin, inf = std::numeric_limits<double>::infinity();
+    image.scale = std::min(du > 0 ? image.width * (1 - 2 * margin) / du : inf,
+                           dv > 0 ? image.height * (1 - 2 * margin) / dv : inf);
+    if (!std::isfinite(image.scale) || !(image.scale > 0)) image.scale = 1;
     image.cx = image.width / 2.0 - (umin + umax) / 2 * image.scale;
     image.cy = image.height / 2.0 + (vmin + vmax) / 2 * image.scale;
 

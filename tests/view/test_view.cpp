@@ -165,6 +165,19 @@ TEST_CASE("view: the other views see the face on their side", "[view]") {
     CHECK_THROWS_AS(render_brep(b, {.width = 4}), InvalidInput);
 }
 
+TEST_CASE("view: a flat square seen edge-on and an empty BRep draw without failing", "[view]") {
+    //   3---2   a square in z = 0 (two triangles), seen from x: a line across the picture
+    //   | / |
+    //   0---1
+    const Brep square = extract_surface(test::make_mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}})).brep;
+    const Image side = render_brep(square, {.view = "x", .width = 64, .height = 48});
+    CHECK(std::isfinite(side.scale));
+    CHECK(side.at(0, 0) == kBackground);
+    CHECK(dark(side.at(32, 24)));  // the TEs along the square's rim, edge-on
+    const Image empty = render_brep(Brep{}, {.width = 32, .height = 32});
+    CHECK(std::all_of(empty.rgb.begin(), empty.rgb.end(), [](std::uint8_t c) { return c == 255; }));
+}
+
 TEST_CASE("view: the PNG decodes to the picture, the same bytes for any thread count", "[view]") {
     const SurfaceMesh mesh = test::box(4, 3, 2, {2, 1.5, 1});
     ExtractOptions one, two;
