@@ -33,6 +33,7 @@ void add_extract_command(CLI::App& app) {
     cmd->footer("Examples:\n"
                 "  meshbrep extract part.stl --json part.json --vtu part.vtu   BRep for programs and ParaView\n"
                 "  meshbrep extract model.msh --interfaces contact.stl         the surfaces between materials\n"
+                "  meshbrep extract model.msh --png model.png --html model.html   a picture and a 3D viewer\n"
                 "  meshbrep extract deformed.msh --features-from undeformed.msh --msh brep.msh");
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
     cmd->add_option("--json", args->json, "write the BRep as JSON to this file");
