@@ -274,7 +274,8 @@ document.body.setAttribute("data-centre-face", String(cf));
 document.body.setAttribute("data-canvas", b.width + "x" + b.height);
 // With #selftest in the address, the toggles are exercised once at load, the results left in the
 // body's attributes for tests/cli/view_html.py: TFs shown with "interfaces only", the TF at the
-// centre with every shell hidden (-1: nothing drawn); with #selftest&probe=X,Y the TF at that pixel.
+// centre with every shell hidden (-1: nothing drawn); with #selftest&probe=X,Y the TF at that pixel,
+// shown in the picked-face box as a click would show it.
 if (location.hash.includes("selftest")) {
   interfacesOnly = true;
   document.body.setAttribute("data-interfaces-shown", String(api.visibleFaces().length));
@@ -283,7 +284,11 @@ if (location.hash.includes("selftest")) {
   document.body.setAttribute("data-hidden-centre-face", String(faceAt(b.width / 2, b.height / 2)));
   shellOn.fill(true);
   const probe = /probe=(\d+),(\d+)/.exec(location.hash);
-  if (probe) document.body.setAttribute("data-probe-face", String(faceAt(+probe[1] + 0.5, +probe[2] + 0.5)));
+  if (probe) {  // as a click there would
+    const f = faceAt(+probe[1] + 0.5, +probe[2] + 0.5);
+    document.body.setAttribute("data-probe-face", String(f));
+    show(f);
+  }
 }
 draw();
 api.ready = true;

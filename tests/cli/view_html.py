@@ -6,7 +6,8 @@ no network), for examples/three_blocks.msh and the cad-truth case two_cubes:
 - at a pixel near the canvas centre well inside one TF (rays 1.5 pixels around it all hit it),
   the TF the page picks (faceAt, exact through the id framebuffer) is the one a ray cast here
   along the initial view (from +x+y+z, the box's centre in the middle) hits first, on the
-  triangles decoded from the page's own base64 arrays;
+  triangles decoded from the page's own base64 arrays, and the picked-face box shows its id,
+  the tags in front and behind, its loop count and area;
 - the screenshot's pixel there has that TF's palette hue (the shading only scales brightness), and
   the palette hues of at least 3 TFs are in the picture;
 - "interfaces only" shows exactly the TFs with a region on both sides, and with every shell hidden
@@ -137,6 +138,13 @@ def check(name, mesh):
     got = re.search(r'data-probe-face="(-?\d+)"', dom)
     got = int(got.group(1)) if got else -2
     checks.that(got == want, f"{name}: faceAt({x}, {y}) is the TF a ray hits there", f"page {got}, ray {want}")
+    box = re.search(r'<div id="pick">(.*?)</div></div>', dom, re.S) or re.search(r'<div id="pick">(.*)', dom, re.S)
+    shown = re.sub(r"<[^>]+>", "|", box.group(1)) if box else ""
+    f = data["faces"][want]
+    expect = [f"TF {want}", f"in front (normal side): {f['front']}", f"behind: {f['back']}", f"loops: {f['loops']}",
+              "area: "]
+    checks.that(all(e in shown for e in expect), f"{name}: the picked-face box names TF {want}, its sides, loops, area",
+                shown[:300])
 
     shot = os.path.join(WORK, name + "_shot.png")
     browser("--screenshot=" + shot, "file://" + os.path.abspath(html))
