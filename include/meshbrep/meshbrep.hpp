@@ -21,3 +21,4 @@
 #include "meshbrep/surface_distance.hpp"
 #include "meshbrep/resurface.hpp"
 #include "meshbrep/transfer.hpp"
+#include "meshbrep/view.hpp"

@@ -13,6 +13,7 @@
 #include "meshbrep/interfaces.hpp"
 #include "meshbrep/json.hpp"
 #include "meshbrep/read.hpp"
+#include "meshbrep/view.hpp"
 #include "meshbrep/write_brep.hpp"
 #include "util/stopwatch.hpp"
 
@@ -21,7 +22,7 @@ namespace meshbrep::cli {
 void add_extract_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("extract", "Build the BRep of a mesh (TV, TE, TL, TF, TS, TR), verify it and write it");
     struct Args {
-        std::string input, json, msh, vtu, interfaces, features_from;
+        std::string input, json, msh, vtu, interfaces, features_from, png, html, view = "iso";
         bool binary = false, vtu_volume = false;
         ReadOptions read;
         ExtractOptions extract;
@@ -32,6 +33,7 @@ void add_extract_command(CLI::App& app) {
     cmd->footer("Examples:\n"
                 "  meshbrep extract part.stl --json part.json --vtu part.vtu   BRep for programs and ParaView\n"
                 "  meshbrep extract model.msh --interfaces contact.stl         the surfaces between materials\n"
+                "  meshbrep extract model.msh --png model.png --html model.html   a picture and a 3D viewer\n"
                 "  meshbrep extract deformed.msh --features-from undeformed.msh --msh brep.msh");
     cmd->add_option("INPUT", args->input, "mesh file (any supported format, optionally .gz)")->required();
     cmd->add_option("--json", args->json, "write the BRep as JSON to this file");
@@ -49,6 +51,13 @@ void add_extract_command(CLI::App& app) {
             return is_interfaces_output(path) ? std::string()
                                               : "no surface writer for '" + path + "' (use .stl, .obj, .vtu or .msh)";
         });
+    cmd->add_option("--png", args->png, "write a shaded picture of the BRep (PNG, 800x600): each TF in its palette "
+                                        "colour, TEs as dark lines, TVs as dots, drawn by meshbrep itself");
+    cmd->add_option("--view", args->view, "with --png: look from iso (default: +x+y+z), x, y, z, -x, -y or -z")
+        ->check(CLI::IsMember({"iso", "x", "y", "z", "-x", "-y", "-z"}));
+    cmd->add_option("--html", args->html, "write one self-contained HTML page (no network) with a WebGL viewer of the "
+                                          "BRep: orbit, pan, zoom, toggles per region/shell/surface tag, click a face "
+                                          "for its TF, tags, area and loops; the summary box and the shell checks");
     cmd->add_option("--crease", args->extract.crease_deg,
                     "a manifold mesh edge is a crease (bounds faces) when its triangles' normals differ by more "
                     "than this angle, degrees 0..180 (default 30)");
@@ -114,6 +123,18 @@ void add_extract_command(CLI::App& app) {
             result.timings.push_back({"outputs", watch.seconds()});
         }
 
+        if (!args->png.empty()) {
+            const Stopwatch watch;
+            write_png(args->png, render_brep(result.brep, {.view = args->view}));
+            result.timings.push_back({"png", watch.seconds()});
+        }
+        if (!args->html.empty()) {
+            const Stopwatch watch;
+            const std::size_t slash = args->input.find_last_of('/');
+            write_brep_html(args->html, result.brep,
+                            {.title = slash == std::string::npos ? args->input : args->input.substr(slash + 1), .notes = notes});
+            result.timings.push_back({"html", watch.seconds()});
+        }
         const Brep& b = result.brep;
         const std::vector<InterfacePair> pairs = interface_pairs(b);
         if (!args->interfaces.empty()) {
@@ -141,8 +162,9 @@ void add_extract_command(CLI::App& app) {
         }
         std::cout.flush();
         print_notes(notes);
-        if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty())
-            std::cout << "wrote nothing: give --json F, --msh F, --vtu F or --interfaces F to write the BRep\n";
+        if (!quiet && args->json.empty() && args->msh.empty() && args->vtu.empty() && args->interfaces.empty() &&
+            args->png.empty() && args->html.empty())
+            std::cout << "wrote nothing: give --json F, --msh F, --vtu F, --interfaces F, --png F or --html F to write the BRep\n";
         if (args->timings) {
             double total = 0;
             for (const auto& t : result.timings) {
