@@ -438,7 +438,14 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
                    const std::string& surface_arg, py::object features_from, const std::map<Tag, double>& region_max_volume,
                    const std::vector<Tag>& only_regions, const std::vector<Tag>& skip_regions, double min_dihedral,
                    const std::map<Tag, double>& region_size, double hausdorff, double gradation, bool volume_sizing,
-                   bool keep_volumes, const std::string& size_field) {
+                   bool keep_volumes, const std::string& size_field, py::object fields, const std::string& transfer) {
+    if (transfer != "average" && transfer != "conservative")
+        throw InvalidInput("transfer: 'average' or 'conservative', got '" + transfer + "'");
+    TransferOptions carry;  // as remesh --fields / --no-fields / --transfer
+    carry.cell_mode = transfer == "conservative" ? CellTransfer::conservative : CellTransfer::average;
+    const bool no_fields = !fields.is_none() && py::len(fields) == 0;
+    if (!fields.is_none())
+        for (py::handle f : fields) carry.fields.push_back(py::str(f));
     std::string size_text = size_arg.is_none() ? "" : py::str(size_arg).cast<std::string>();
     // As the CLI: a Hausdorff bound or region sizes alone remesh the surface at the auto size.
     if (size_text.empty() && (hausdorff > 0 || !region_size.empty() || !size_field.empty()) && surface_arg != "keep" &&
@@ -479,7 +486,17 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
             }
             if (o.remesh.region_names.empty()) o.remesh.region_names = v->region_names;
             e = extract(*v, o);
-            if (!size_field.empty()) volume = std::move(*v), mv_node = e.mesh_vertex_node;
+            const bool has_fields = !v->node_fields.empty() || !v->cell_fields.empty();
+            for (const std::string& name : carry.fields)
+                if (!no_fields && !v->node_fields.count(name) && !v->cell_fields.count(name))
+                    throw InvalidInput(input + ": fields: no field '" + name + "' in the input");
+            if (!size_field.empty() || (has_fields && !no_fields)) {
+                volume = std::move(*v), mv_node = e.mesh_vertex_node;
+                // untagged cells: the output's tags are their TRs' (TR id + 1), and so the fields'
+                for (CellId c : volume->cell_ids())
+                    if (volume->cell_tag[c] == kNoTag && e.cell_region[c].valid())
+                        volume->cell_tag[c] = Tag(region_attribute(e.brep, e.cell_region[c]));
+            }
         } else {
             if (!features_from.is_none())
                 throw InvalidInput(input + ": --features-from needs a volume mesh input (its node ids are what it shares with the reference)");
@@ -521,6 +538,15 @@ MeshData remesh_py(py::object mesh, const std::string& tag, double crease, doubl
         }
     }
     RemeshOutput out = remesh_brep(std::move(brep), o);
+    if (volume && !no_fields && (!volume->node_fields.empty() || !volume->cell_fields.empty())) {
+        try {
+            const TransferReport rep = transfer_fields(*volume, out.mesh, carry);
+            notes.push_back("fields: carried region by region (" + transfer + " cell fields); " +
+                            std::to_string(rep.nodes_outside) + " new nodes extrapolated from just outside the old cells");
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(input + ": fields: " + e.what());
+        }
+    }
     MeshData d = remesh_out(std::move(out));
     d.notes.insert(d.notes.begin(), notes.begin(), notes.end());
     return d;
@@ -830,7 +856,7 @@ PYBIND11_MODULE(meshbrep, m) {
        py::arg("only_regions") = std::vector<Tag>{}, py::arg("skip_regions") = std::vector<Tag>{},
        py::arg("min_dihedral") = 10.0, py::arg("region_size") = std::map<Tag, double>{}, py::arg("hausdorff") = 0.0,
        py::arg("gradation") = 2.0, py::arg("volume_sizing") = true, py::arg("keep_volumes") = true,
-       py::arg("size_field") = "",
+       py::arg("size_field") = "", py::arg("fields") = py::none(), py::arg("transfer") = "average",
        "Tet mesh of a mesh or Brep by TetGen: a Mesh with cells [('tetra', T), ('triangle', B)], cell_data "
        "'tag' (region tag of tets; patch tag of boundary triangles) and 'face' (TF of each triangle, -1 for "
        "tets). order: as for extract (a Brep given keeps its own). quality: 0 (no bound) or >= 1.0. max_tets: "
@@ -841,7 +867,9 @@ PYBIND11_MODULE(meshbrep, m) {
        "({tag: volume}), only_regions / skip_regions (lists of region tags), min_dihedral (degrees, as "
        "--min-dihedral; 0: off), region_size ({tag: H}), hausdorff (a distance, 0: none), gradation, "
        "volume_sizing and keep_volumes (True/False, as --volume-sizing / --keep-volumes on|off), size_field "
-       "(the name of a node field of a file's mesh, as --size-field); notes gets "
+       "(the name of a node field of a file's mesh, as --size-field), fields (None: every node and cell field "
+       "of the input carried onto the tets region by region, as remesh does; a list of names; []: none, as "
+       "--no-fields), transfer ('average' or 'conservative', as --transfer); notes gets "
        "the 'surface:' lines. Raises InvalidInput (bad input or options, or more tets than max_tets), "
        "TetgenError (TetGen failed, or needed more memory than max_tets allows), RemeshError (the mesh fails "
        "the verification; its `problems` attribute lists what failed).");

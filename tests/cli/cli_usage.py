@@ -4,7 +4,8 @@
 - -q prints nothing on stdout (extract, remesh), the default leaves out the balance notes, -v prints them (before or
   after the command);
 - extract without an output says that nothing was written and how to write;
-- every command's --help has examples, and every option its --help lists is in docs/cli.md.
+- every command's --help has examples, every option its --help lists is in docs/cli.md, and every
+  option the README's command sections name is one a command has.
 
 Usage: cli_usage.py MESHBREP_CLI TESTS_DATA_DIR DOCS_DIR
 """
@@ -48,4 +49,12 @@ for cmd in commands:
     options = sorted(set(re.findall(r"(--[a-z][a-z0-9-]+)", r.stdout.split("Examples:")[0])) - {"--help"})
     missing = [o for o in options if f"`{o}" not in cli_md]
     checks.that(not missing, f"every option of {cmd} --help is in docs/cli.md", f"missing {missing}")
+readme = open(os.path.join(DOCS, "..", "README.md")).read()
+section = readme[readme.index("## Quick start"):readme.index("## Formats")]
+named = set(re.findall(r"`(--[a-z][a-z0-9-]+)", section))
+known = set()
+for cmd in commands:
+    r, _ = run_cli(CLI, cmd, "--help")
+    known |= set(re.findall(r"(--[a-z][a-z0-9-]+)", r.stdout))
+checks.that(named and not (named - known), "every option the README names exists", f"unknown {sorted(named - known)}")
 checks.finish("all usage checks passed")

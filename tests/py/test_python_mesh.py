@@ -95,3 +95,23 @@ def test_brep_arrays_are_read_only_and_version():
     with pytest.raises(ValueError):
         b.face_tags[0, 0] = 3
     assert meshbrep.__version__ == "0.1.0"
+
+
+def test_remesh_carries_the_fields_like_the_cli():
+    """The twisted two cubes' state (T = 300 + 50 x - 20 y + 5 z, eps per region): remesh carries it
+    by default, T exact at the new nodes, eps its region's value; fields=[] drops it; a name the
+    input lacks is an InvalidInput."""
+    d = os.path.join(DATA, "loop", "two_cubes_twisted")
+    m = meshbrep.read(os.path.join(d, "input.msh"))
+    out = meshbrep.remesh(m, features_from=os.path.join(d, "reference.msh"), size=0.134, quality=1.4)
+    p, T = out.points, out.point_data["T"]
+    assert np.abs(T - (300 + 50 * p[:, 0] - 20 * p[:, 1] + 5 * p[:, 2])).max() < 1e-9 * 300
+    tets = [i for i, (kind, _) in enumerate(out.cells) if kind == "tetra"][0]
+    tags, eps = out.cell_data["tag"][tets], out.cell_data["eps"][tets]
+    assert np.array_equal(eps, 0.1 * tags)
+    assert any(n.startswith("fields: carried region by region") for n in out.notes)
+    assert meshbrep.remesh(m, fields=[], quality=1.4).point_data == {}
+    with pytest.raises(ValueError, match="no field 'nope'"):
+        meshbrep.remesh(m, fields=["nope"])
+    with pytest.raises(ValueError, match="transfer"):
+        meshbrep.remesh(m, transfer="best")

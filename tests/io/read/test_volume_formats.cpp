@@ -147,6 +147,28 @@ TEST_CASE("MSH 4.1 ascii: pripyrtet.msh mixed cells", "[volume_formats][msh]") {
     CHECK(facets_with_corners(m, 4) == 36);
 }
 
+TEST_CASE("MSH 2.0 and 2.1 headers (Netgen, older Gmsh) read as 2.2", "[volume_formats][msh]") {
+    // two_boxes_22a.msh with only its version changed: the 2.x layout is the same
+    std::ifstream in(kDir + "two_boxes_22a.msh");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string original = text.str();
+    const VolumeMesh a = read_volume("two_boxes_22a.msh");
+    for (const char* version : {"2.0", "2.1"}) {
+        INFO(version);
+        std::string s = original;
+        const auto at = s.find("2.2 0 8");
+        REQUIRE(at != std::string::npos);
+        s.replace(at, 3, version);
+        MeshInput m = io::read_msh("old.msh", s, {});
+        const auto& b = std::get<VolumeMesh>(m.mesh);
+        CHECK(b.points == a.points);
+        CHECK(b.cell_nodes == a.cell_nodes);
+        CHECK(b.cell_tag == a.cell_tag);
+        CHECK(b.region_names == a.region_names);
+    }
+}
+
 TEST_CASE("MSH 2.2/4.1 ascii/binary of one mesh read identically", "[volume_formats][msh]") {
     ReadReport r;
     auto a = read_volume("two_boxes_22a.msh", &r);
