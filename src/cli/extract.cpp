@@ -84,7 +84,9 @@ void add_extract_command(CLI::App& app) {
             throw CLI::ValidationError("--weld-tolerance", "must be a non-negative fraction of the bounding-box diagonal");
 
         args->read.threads = args->extract.threads;
+        progress("reading " + args->input);
         MeshInput in = read_input(args->input, args->read);
+        progress("building the BRep");
         lend_features(args->features_from, args->input, in, args->read, o);
         ExtractResult result;
         try {
@@ -93,6 +95,7 @@ void add_extract_command(CLI::App& app) {
         } catch (const InvalidInput& e) {
             throw InvalidInput(args->input + ": " + e.what());  // name the file (DESIGN.md)
         }
+        progress("writing");
         result.timings.insert(result.timings.begin(), StageTime{"read", in.report.seconds});
         std::vector<std::string> notes = in.report.notes;
         notes.insert(notes.end(), result.notes.begin(), result.notes.end());
@@ -143,6 +146,7 @@ void add_extract_command(CLI::App& app) {
             if (pairs.empty()) notes.push_back("--interfaces: no TF has a region on both sides; " + args->interfaces + " holds none");
             result.timings.push_back({"interfaces", watch.seconds()});
         }
+        progress_done();
         const Summary s = summary(b);
         const bool quiet = verbosity() == Verbosity::quiet;
         if (!quiet) {

@@ -23,7 +23,11 @@ int main(int argc, char** argv) {
     meshbrep::cli::add_extract_command(app);
     meshbrep::cli::add_remesh_command(app);
     meshbrep::cli::add_transfer_command(app);
+    struct ClearProgress {  // an error or the end never lands after a progress line
+        ~ClearProgress() { meshbrep::cli::progress_done(); }
+    };
     try {
+        const ClearProgress clear;
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);

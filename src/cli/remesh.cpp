@@ -253,6 +253,7 @@ void add_remesh_command(CLI::App& app) {
         Stopwatch watch;
         ReadOptions read = a.read;
         read.threads = a.extract.threads;
+        progress("reading " + a.input);
         MeshInput in = read_input(a.input, read);
         lend_features(a.features_from, a.input, in, read, a.extract);
         const double t_read = watch.lap();
@@ -280,8 +281,10 @@ void add_remesh_command(CLI::App& app) {
         if (in.is_volume()) {
             const auto& vm = std::get<VolumeMesh>(in.mesh);
             region_names = vm.region_names;
+            progress("building the BRep");
             ex = extract_volume(vm, a.extract);
         } else {
+            progress("building the BRep");
             ex = extract_soup(std::get<PolygonSoup>(in.mesh), a.extract);
         }
         const double t_extract = watch.lap();
@@ -295,6 +298,7 @@ void add_remesh_command(CLI::App& app) {
                 tagged.cell_tag[c] = ex.cell_region[c].valid() ? Tag(region_attribute(b, ex.cell_region[c])) : kNoTag;
             fields_from = &tagged;
         }
+        progress_done();
         std::printf("input: %s (%s), read %.3f s\n", in.report.path.c_str(), in.report.format.c_str(), t_read);
         std::printf("brep: %zu TV, %zu TE, %zu TL, %zu TF, %zu TS, %zu TR (extract %.3f s)\n", b.num_vertices(),
                     b.num_edges(), b.num_loops(), b.num_faces(), b.num_shells(), b.num_regions(), t_extract);
@@ -326,7 +330,9 @@ void add_remesh_command(CLI::App& app) {
                 throw CLI::ValidationError(a.input + ": " + problem);
             Resurfaced re;
             try {
+                progress("remeshing the surface");
                 re = resurface(b, so, a.extract, sizing.keep_volumes);
+                progress_done();
             } catch (const InvalidInput& e) {
                 throw InvalidInput(a.input + ": " + e.what());
             }
@@ -397,7 +403,9 @@ void add_remesh_command(CLI::App& app) {
                 transfer_report = transfer_fields(*fields_from, with_fields.mesh, transfer);
                 write_notes = write_remesh(output, b, with_fields, w);
             };
+            progress(std::string("TetGen, improvement, verification") + (fields_from ? ", fields" : "") + ", writing");
             r = remesh(b, o);
+            progress_done();
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
         } catch (const TetgenError& e) {

@@ -59,8 +59,11 @@ void add_transfer_command(CLI::App& app) {
         quiet_stdout();
         ReadOptions read = a.read;
         read.threads = a.threads;
+        progress("reading " + a.old_path);
         const VolumeMesh old_mesh = read_volume(a.old_path, read);
+        progress("reading " + a.new_path);
         VolumeMesh new_mesh = read_volume(a.new_path, read);
+        progress("carrying the fields");
         TransferOptions o = field_transfer_options(a.fields, a.threads);
         o.max_outside = a.max_outside;
         TransferReport report;
@@ -69,11 +72,14 @@ void add_transfer_command(CLI::App& app) {
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.old_path + " -> " + a.new_path + ": " + e.what());
         }
-        print_transfer(report, o);
+        progress("writing " + a.output);
         WriteOptions w;
         w.msh_version = a.msh_version;
-        write_volume_mesh(a.output, new_mesh, w);
+        const std::vector<std::string> notes = write_volume_mesh(a.output, new_mesh, w);
+        progress_done();
+        print_transfer(report, o);
         std::printf("output: %s\n", a.output.c_str());
+        print_notes(notes, a.output + ": ");
     });
 }
 

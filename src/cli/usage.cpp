@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <string_view>
 
+#include <unistd.h>
+
 namespace meshbrep::cli {
 namespace {
 
 bool quiet_flag = false, verbose_flag = false;
+bool progress_shown = false;  // a progress line is on the terminal
 
 // Edit distance (insertions, deletions, substitutions, adjacent swaps), small strings only.
 std::size_t distance(std::string_view a, std::string_view b) {
@@ -52,6 +55,21 @@ void quiet_stdout() {
     if (verbosity() != Verbosity::quiet) return;
     std::fflush(stdout);
     if (!std::freopen("/dev/null", "w", stdout)) return;  // keep printing rather than fail
+}
+
+void progress(const std::string& stage) {
+    if (verbosity() == Verbosity::quiet || !::isatty(STDERR_FILENO)) return;
+    std::fflush(stdout);
+    std::fprintf(stderr, "\r\033[Kmeshbrep: %s ...", stage.c_str());
+    std::fflush(stderr);
+    progress_shown = true;
+}
+
+void progress_done() {
+    if (!progress_shown) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    progress_shown = false;
 }
 
 std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {

@@ -24,6 +24,12 @@ void print_notes(const std::vector<std::string>& notes, const std::string& prefi
 // stderr and stay.
 void quiet_stdout();
 
+// On a terminal (stderr a TTY, and not -q): "meshbrep: STAGE ..." on one line of stderr, rewritten
+// by the next stage, so that long work shows where it is; progress_done() clears it (before the
+// report or an error). Nothing when stderr is not a terminal.
+void progress(const std::string& stage);
+void progress_done();
+
 // The message for a command-line error: CLI11's, with "did you mean --X?" when an unknown option is
 // within a few edits of one of the command's own.
 std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv);

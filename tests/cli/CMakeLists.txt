@@ -19,6 +19,7 @@ add_test(NAME interfaces_cli COMMAND ${MESHBREP_PYTHON} ${HERE}/interfaces_cli.p
 add_test(NAME cli_usage COMMAND ${MESHBREP_PYTHON} ${HERE}/cli_usage.py ${CLI} ${DATA} ${PROJECT_SOURCE_DIR}/docs)
 add_test(NAME stable_numbering COMMAND ${MESHBREP_PYTHON} ${HERE}/stable_numbering.py ${CLI} ${DATA} ${OUT}/stable_numbering)
 add_test(NAME loop_fields COMMAND ${MESHBREP_PYTHON} ${HERE}/loop_fields.py ${CLI} ${DATA} ${OUT}/loop_fields)
+add_test(NAME progress_tty COMMAND ${MESHBREP_PYTHON} ${HERE}/progress_tty.py ${CLI} ${DATA} ${OUT}/progress_tty)
 add_test(NAME remesh_bad COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_bad.py ${CLI} ${OUT}/remesh_bad)
 # Option values TetGen cannot meet, --max-tets before / during / after TetGen, unknown region tags,
 # a void named, and no output left by a run that fails its verification.
