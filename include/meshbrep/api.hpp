@@ -146,6 +146,13 @@ struct Quality {
     std::size_t tets = 0, inverted = 0;  // inverted: non-positive signed volume
 };
 Quality tet_quality(const VolumeMesh& mesh);
+// The same per tet, in the order of the tet cells (others skipped): the smallest dihedral angle
+// (degrees, 0 when inverted) and the radius-edge ratio (infinite when inverted).
+struct TetMeasures {
+    std::vector<double> min_dihedral, radius_edge;
+    std::size_t inverted = 0;
+};
+TetMeasures tet_measures(const VolumeMesh& mesh);
 // Sum of |signed volume| of the cells of each tag; hexes/wedges/pyramids split as the boundary does.
 std::vector<std::pair<Tag, double>> tag_volumes(const VolumeMesh& mesh);
 

@@ -278,17 +278,17 @@ MeshArrays to_arrays(const RemeshOutput& out, std::int64_t index_base) {
     return a;
 }
 
-Quality tet_quality(const VolumeMesh& mesh) {
+TetMeasures tet_measures(const VolumeMesh& mesh) {
     using V = Point;
-    std::vector<double> dih, re;
-    Quality q;
+    TetMeasures q;
+    std::vector<double>& dih = q.min_dihedral;
+    std::vector<double>& re = q.radius_edge;
     for (CellId c : mesh.cell_ids()) {
         if (mesh.cell_type[c] != CellType::tet) continue;
         auto n = mesh.cell_nodes[c];
         const V &a = mesh.points[n[0]], &b = mesh.points[n[1]], &cc = mesh.points[n[2]], &d = mesh.points[n[3]];
         const V ab = sub(b, a), ac = sub(cc, a), ad = sub(d, a), bc = sub(cc, b), bd = sub(d, b), cd = sub(d, cc);
         const double det = dot(ab, cross(ac, ad));
-        ++q.tets;
         if (!(det > 0)) {
             ++q.inverted;
             dih.push_back(0);
@@ -312,6 +312,16 @@ Quality tet_quality(const VolumeMesh& mesh) {
             }
         dih.push_back(m);
     }
+    return q;
+}
+
+Quality tet_quality(const VolumeMesh& mesh) {
+    const TetMeasures t = tet_measures(mesh);
+    const std::vector<double>& dih = t.min_dihedral;
+    const std::vector<double>& re = t.radius_edge;
+    Quality q;
+    q.tets = dih.size();
+    q.inverted = t.inverted;
     if (dih.empty()) return q;
     auto median = [](std::vector<double> v) {
         std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
