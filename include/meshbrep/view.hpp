@@ -54,14 +54,39 @@ std::vector<std::uint8_t> encode_png(const Image& image);
 // Writes through PATH.part + rename: a failure leaves no file. Throws IoError.
 void write_png(const std::string& path, const Image& image);
 
+// What `remesh --report` adds to the page: the tets' quality before (the input's tets; empty for a
+// surface input) and after (the output's), per region the tets and volume before and after, the
+// checks and problems of the verification, and the worst output tets drawn in place.
+struct HtmlReport {
+    std::vector<double> dihedral_before, dihedral_after;        // per tet: its smallest dihedral angle, degrees
+    std::vector<double> radius_edge_before, radius_edge_after;  // per tet: circumradius / shortest edge
+    struct Region {
+        double tag = 0;
+        std::size_t tets_before = 0, tets_after = 0;  // before: the input's cells of the tag
+        double volume_before = 0, volume_after = 0;
+        bool before = false, after = false;  // whether the input / output has the tag
+    };
+    std::vector<Region> regions;
+    std::vector<std::string> checks, problems;
+    struct Tet {
+        double min_dihedral = 0;
+        std::array<Point, 4> corners{};
+    };
+    std::vector<Tet> worst;  // smallest dihedral first
+};
+
 struct HtmlOptions {
     std::string title = "meshbrep";
     std::vector<std::string> notes;  // shown under the shell table
+    const HtmlReport* report = nullptr;  // the remesh report, when given
 };
 // One HTML file, everything inline (no network): the BRep's data as JSON (per TF its palette
 // colour, tags, area, loop count, shells; per TS its checks; the summary box; the notes), each
 // TF's triangles, each TE's segments and the TVs as base64 Float32 arrays, and the WebGL viewer.
-// window.meshbrep in the page: ready, status, faceAt(x, y), visibleFaces(), draw(), reset().
+// window.meshbrep in the page: ready, status, faceAt(x, y), visibleFaces(), draw(), reset(). With
+// a report: its SVG histograms (5-degree bins of the smallest dihedral, 0.25-wide bins of the
+// radius-edge ratio from 0.5, the last open), the region table, the checks, and the worst tets in
+// red (a toggle); window.meshbrep.report (histograms, regions, checks) and worstTets.
 // Written through PATH.part + rename. Throws IoError.
 void write_brep_html(const std::string& path, const Brep& brep, const HtmlOptions& options = {});
 

@@ -6,6 +6,10 @@
 // and the per-shell table (paper §9 checks), the notes. window.meshbrep: ready, status, faceAt(x,
 // y) (the TF at a canvas pixel, -1 for none), visibleFaces(), draw(), reset(). Errors go into
 // body[data-status] and #errors; #selftest in the address runs the toggles once for the tests.
+// With the meshbrep-report block (`remesh --report`): SVG histograms before and after, the region
+// table, the checks, and the worst tets in red over the BRep (a toggle; #noworst starts with it
+// off); window.meshbrep.report and .worstTets, and under #selftest both as JSON in
+// #selftest-report.
 #include "view/html_page.hpp"
 
 namespace meshbrep::view {
@@ -22,7 +26,7 @@ h1{font-size:15px;margin:4px 0 8px}h2{font-size:13px;margin:12px 0 4px}
 table{border-collapse:collapse;width:100%}td,th{border:1px solid #ccc;padding:1px 3px;text-align:right}
 th{background:#e8e8e8}#pick{min-height:90px;background:#fff;border:1px solid #ccc;padding:4px}
 label{display:inline-block;margin-right:8px}#errors{color:#b00;white-space:pre-wrap}
-button{margin:4px 0}.swatch{display:inline-block;width:10px;height:10px;border:1px solid #444;margin-right:4px}
+button{margin:4px 0}svg{background:#fff;border:1px solid #ccc}.bad{color:#b00}.swatch{display:inline-block;width:10px;height:10px;border:1px solid #444;margin-right:4px}
 </style></head>
 <body data-status="loading">
 <div id="view"><canvas id="gl"></canvas></div>
@@ -36,6 +40,7 @@ button{margin:4px 0}.swatch{display:inline-block;width:10px;height:10px;border:1
 <div id="regions"></div><div id="shellboxes"></div><div id="tags"></div>
 <h2>shells</h2><table id="shells"></table>
 <h2>notes</h2><div id="notes"></div>
+<div id="report"></div>
 <div id="errors"></div>
 </div>
 <!--MESHBREP-DATA-->
@@ -61,6 +66,9 @@ const tri = floats("meshbrep-triangles"), seg = floats("meshbrep-segments"), tv 
 const el = id => document.getElementById(id);
 function text(tag, s) { const e = document.createElement(tag); e.textContent = s; return e; }
 el("title").textContent = D.title;
+const R = el("meshbrep-report") ? JSON.parse(el("meshbrep-report").textContent) : null;
+const worst = R ? floats("meshbrep-worst") : new Float32Array(0);
+let worstOn = worst.length > 0 && !location.hash.includes("noworst");
 document.title = D.title + " (meshbrep)";
 
 // Summary box and shell table.
@@ -131,15 +139,19 @@ const shaded = program(
 const U = {m: gl.getUniformLocation(shaded, "m"), eye: gl.getUniformLocation(shaded, "eye"),
            c: gl.getUniformLocation(shaded, "c"), lit: gl.getUniformLocation(shaded, "lit")};
 // Flat normals: each triangle's own.
-const nrm = new Float32Array(tri.length);
-for (let t = 0; t < tri.length; t += 9) {
-  const ax = tri[t+3]-tri[t], ay = tri[t+4]-tri[t+1], az = tri[t+5]-tri[t+2];
-  const bx = tri[t+6]-tri[t], by = tri[t+7]-tri[t+1], bz = tri[t+8]-tri[t+2];
-  let x = ay*bz-az*by, y = az*bx-ax*bz, z = ax*by-ay*bx; const l = Math.hypot(x, y, z) || 1;
-  for (let k = 0; k < 3; ++k) { nrm[t+3*k] = x/l; nrm[t+3*k+1] = y/l; nrm[t+3*k+2] = z/l; }
+function flatNormals(tri) {
+  const nrm = new Float32Array(tri.length);
+  for (let t = 0; t < tri.length; t += 9) {
+    const ax = tri[t+3]-tri[t], ay = tri[t+4]-tri[t+1], az = tri[t+5]-tri[t+2];
+    const bx = tri[t+6]-tri[t], by = tri[t+7]-tri[t+1], bz = tri[t+8]-tri[t+2];
+    let x = ay*bz-az*by, y = az*bx-ax*bz, z = ax*by-ay*bx; const l = Math.hypot(x, y, z) || 1;
+    for (let k = 0; k < 3; ++k) { nrm[t+3*k] = x/l; nrm[t+3*k+1] = y/l; nrm[t+3*k+2] = z/l; }
+  }
+  return nrm;
 }
 function buffer(a) { const b = gl.createBuffer(); gl.bindBuffer(gl.ARRAY_BUFFER, b); gl.bufferData(gl.ARRAY_BUFFER, a, gl.STATIC_DRAW); return b; }
-const triBuf = buffer(tri), nrmBuf = buffer(nrm), segBuf = buffer(seg), tvBuf = buffer(tv);
+const triBuf = buffer(tri), nrmBuf = buffer(flatNormals(tri)), segBuf = buffer(seg), tvBuf = buffer(tv);
+const worstBuf = buffer(worst), worstNrmBuf = buffer(flatNormals(worst));
 const zero = buffer(new Float32Array(Math.max(seg.length, tv.length, 3)));
 
 // Camera: orthographic, fitted to the bounding box; orbit by yaw about z and pitch.
@@ -190,6 +202,13 @@ function scene(pick) {
   const shownFace = D.faces.map(faceShown);
   for (const e of D.edges) if (e.count && (!e.faces.length || e.faces.some(f => shownFace[f]))) gl.drawArrays(gl.LINES, e.first * 2, e.count * 2);
   if (tv.length) { attrib(tvBuf, 0); gl.uniform3f(U.c, 0, 0, 0); gl.drawArrays(gl.POINTS, 0, tv.length / 3); }
+  // The worst tets in red over everything (they are mostly inside), shaded like the TFs.
+  if (worstOn && worst.length) {
+    gl.disable(gl.DEPTH_TEST);
+    attrib(worstBuf, 0); attrib(worstNrmBuf, 1); gl.uniform1f(U.lit, 1); gl.uniform3f(U.c, 0.85, 0.05, 0.05);
+    gl.drawArrays(gl.TRIANGLES, 0, worst.length / 3);
+    gl.enable(gl.DEPTH_TEST);
+  }
 }
 // The id framebuffer (an RGBA8 texture: exact ids up to 2^24 - 1), the canvas's size.
 const fb = gl.createFramebuffer(), idTex = gl.createTexture(), depth = gl.createRenderbuffer();
@@ -242,6 +261,65 @@ function show(id) {
                       "shells: " + (f.shells.length ? f.shells.join(", ") : "none")]) p.appendChild(text("div", line));
 }
 el("reset").addEventListener("click", () => { reset(); draw(); });
+// The remesh report: histograms before (grey) and after (blue) as SVG, each bar's count in its
+// data-count, the region table, the checks and problems, the worst tets' toggle and list.
+// SVG markup parsed by the HTML parser (which puts <svg> in the SVG namespace): numbers and fixed
+// words only.
+function histogramSvg(name, h, digits) {
+  const W = 360, H = 140, L = 36, B = 24, n = h.after.length, bw = (W - L - 4) / n;
+  const top = Math.max(1, ...h.after, ...(h.before || []));
+  let s = '<svg width="' + W + '" height="' + H + '" data-histogram="' + name + '">' +
+          '<line x1="' + L + '" y1="' + (H - B) + '" x2="' + (W - 2) + '" y2="' + (H - B) + '" stroke="#444"></line>';
+  const label = (x, y, t, anchor) => '<text x="' + x + '" y="' + y + '" font-size="9" text-anchor="' + anchor + '">' + t + '</text>';
+  s += label(L - 3, 12, top, "end") + label(L - 3, H - B, 0, "end");
+  for (const [which, counts, colour, dx] of [["before", h.before, "#999", 0], ["after", h.after, "#2a6fd6", 0.5]]) {
+    if (!counts) continue;
+    counts.forEach((c, i) => {
+      const hgt = (H - B - 8) * c / top;
+      s += '<rect x="' + (L + (i + dx) * bw) + '" y="' + (H - B - hgt) + '" width="' + bw / 2 + '" height="' + hgt +
+           '" fill="' + colour + '" data-which="' + which + '" data-count="' + c + '"><title>' + which + ' [' + h.edges[i] +
+           ', ' + (i === n - 1 ? '\u221e' : h.edges[i + 1]) + '): ' + c + '</title></rect>';
+    });
+  }
+  for (let i = 0; i <= n; i += 2) s += label(L + i * bw, H - B + 11, h.edges[i].toFixed(digits), "middle");
+  const d = document.createElement("div"); d.innerHTML = s + '</svg>';
+  return d;
+}
+if (R) {
+  const rp = el("report");
+  rp.appendChild(text("h2", "remesh report"));
+  rp.appendChild(text("div", "tets: " + (R.tets.before === null ? "-" : R.tets.before) + " before (grey), " + R.tets.after + " after (blue)"));
+  rp.appendChild(text("div", "smallest dihedral angle per tet (degrees):"));
+  rp.appendChild(histogramSvg("dihedral", R.histograms.dihedral, 0));
+  rp.appendChild(text("div", "radius-edge ratio per tet (the last bin open):"));
+  rp.appendChild(histogramSvg("radiusEdge", R.histograms.radiusEdge, 2));
+  rp.appendChild(text("h2", "regions"));
+  const rt = document.createElement("table"); rt.id = "regiontable";
+  const rh = document.createElement("tr");
+  for (const k of ["tag", "tets before", "volume before", "tets after", "volume after"]) rh.appendChild(text("th", k));
+  rt.appendChild(rh);
+  const num = v => v === null ? "-" : typeof v === "number" && !Number.isInteger(v) ? v.toPrecision(8) : String(v);
+  for (const g of R.regions) {
+    const tr = document.createElement("tr");
+    for (const v of [g.tag, g.tetsBefore, g.volumeBefore, g.tetsAfter, g.volumeAfter]) tr.appendChild(text("td", num(v)));
+    rt.appendChild(tr);
+  }
+  rp.appendChild(rt);
+  rp.appendChild(text("h2", "checks"));
+  for (const c of R.checks) rp.appendChild(text("div", "check: " + c + ": ok"));
+  for (const p of R.problems) { const d = text("div", "problem: " + p); d.className = "bad"; rp.appendChild(d); }
+  rp.appendChild(text("h2", "worst tets"));
+  const wl = document.createElement("label"), wc = document.createElement("input");
+  wc.type = "checkbox"; wc.id = "worst"; wc.checked = worstOn;
+  wc.addEventListener("change", () => { worstOn = wc.checked; draw(); });
+  wl.append(wc, " the " + R.worst.length + " tets with the smallest dihedral angle, in red"); rp.appendChild(wl);
+  if (R.worst.length)
+    rp.appendChild(text("div", "smallest dihedral " + R.worst[0].minDihedral.toFixed(2) + " to " +
+                                R.worst[R.worst.length - 1].minDihedral.toFixed(2) + " deg"));
+  api.report = {histograms: R.histograms, regions: R.regions, checks: R.checks, problems: R.problems, tets: R.tets};
+  api.worstTets = R.worst;
+  api.showWorst = on => { worstOn = on; wc.checked = on; draw(); };
+}
 let drag = null;
 canvas.addEventListener("contextmenu", e => e.preventDefault());
 canvas.addEventListener("mousedown", e => { drag = {x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY, pan: e.shiftKey || e.button === 2}; });
@@ -283,6 +361,11 @@ if (location.hash.includes("selftest")) {
   shellOn.fill(false);
   document.body.setAttribute("data-hidden-centre-face", String(faceAt(b.width / 2, b.height / 2)));
   shellOn.fill(true);
+  if (R) {  // the report's numbers, for tests/cli/remesh_report.py
+    const out = document.createElement("pre"); out.id = "selftest-report"; out.hidden = true;
+    out.textContent = JSON.stringify({report: api.report, worstTets: api.worstTets});
+    document.body.appendChild(out);
+  }
   const probe = /probe=(\d+),(\d+)/.exec(location.hash);
   if (probe) {  // as a click there would
     const f = faceAt(+probe[1] + 0.5, +probe[2] + 0.5);

@@ -5,6 +5,7 @@
 // viewer page of html_page.cpp. O(#MF + #ME); written through io::TextOut (PATH.part, renamed).
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <string_view>
 
 #include "io/write/base64.hpp"
@@ -27,6 +28,63 @@ std::string base64_floats(const std::vector<float>& v) {
     std::string s;
     io::append_base64(s, reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(float));
     return s;
+}
+
+// Counts of values in bins [edges[i], edges[i + 1]), the last bin open above; a value under the
+// first edge (or NaN) counts in the first bin, so the counts sum to the values.
+nlohmann::json histogram(const std::vector<double>& values, double first, double width, int bins) {
+    std::vector<std::size_t> counts(std::size_t(bins), 0);
+    for (double v : values) {
+        const double k = std::floor((v - first) / width);
+        counts[!(k > 0) ? 0 : k >= bins - 1 ? std::size_t(bins - 1) : std::size_t(k)]++;
+    }
+    return counts;
+}
+
+nlohmann::json histograms(const std::vector<double>& before, const std::vector<double>& after, double first,
+                          double width, int bins, bool has_before) {
+    nlohmann::json edges = nlohmann::json::array();
+    for (int i = 0; i <= bins; ++i) edges.push_back(first + width * i);
+    return {{"edges", edges},
+            {"before", has_before ? histogram(before, first, width, bins) : nlohmann::json(nullptr)},
+            {"after", histogram(after, first, width, bins)}};
+}
+
+// The report's JSON and the worst tets' faces (4 triangles a tet) as floats.
+nlohmann::json report_json(const HtmlReport& r, std::vector<float>& worst_triangles) {
+    using nlohmann::json;
+    const bool before = !r.dihedral_before.empty();
+    json regions = json::array(), worst = json::array();
+    for (const auto& g : r.regions)
+        regions.push_back({{"tag", g.tag},
+                           {"tetsBefore", g.before ? json(g.tets_before) : json(nullptr)},
+                           {"volumeBefore", g.before ? json(g.volume_before) : json(nullptr)},
+                           {"tetsAfter", g.after ? json(g.tets_after) : json(nullptr)},
+                           {"volumeAfter", g.after ? json(g.volume_after) : json(nullptr)}});
+    static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    for (const auto& t : r.worst) {
+        worst.push_back({{"minDihedral", t.min_dihedral}});
+        for (const auto& f : kFaces)
+            for (int k : f)
+                for (int i = 0; i < 3; ++i) worst_triangles.push_back(float(t.corners[std::size_t(k)][std::size_t(i)]));
+    }
+    return {{"histograms",
+             {{"dihedral", histograms(r.dihedral_before, r.dihedral_after, 0, 5, 18, before)},
+              {"radiusEdge", histograms(r.radius_edge_before, r.radius_edge_after, 0.5, 0.25, 11, before)}}},
+            {"tets", {{"before", before ? json(r.dihedral_before.size()) : json(nullptr)}, {"after", r.dihedral_after.size()}}},
+            {"regions", regions},
+            {"checks", r.checks},
+            {"problems", r.problems},
+            {"worst", worst}};
+}
+
+// '<' only ever occurs inside JSON strings, where \u003c means the same: no "</script>" inside.
+std::string script_json(const nlohmann::json& data) {
+    std::string text = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    std::string escaped;
+    escaped.reserve(text.size());
+    for (char ch : text) ch == '<' ? escaped += "\\u003c" : escaped += ch;
+    return escaped;
 }
 
 }  // namespace
@@ -104,20 +162,21 @@ void write_brep_html(const std::string& path, const Brep& b, const HtmlOptions& 
                  {"shells", shells},
                  {"regions", regions},
                  {"notes", options.notes}};
-    // '<' only ever occurs inside JSON strings, where \u003c means the same: no "</script>" inside.
-    std::string text = data.dump(-1, ' ', false, json::error_handler_t::replace);
-    std::string escaped;
-    escaped.reserve(text.size());
-    for (char ch : text) ch == '<' ? escaped += "\\u003c" : escaped += ch;
 
     io::TextOut out(path);
     const std::string_view page = view::kViewerPage;
     const std::size_t at = page.find(view::kDataMark);
     out << page.substr(0, at);
-    out << "<script type=\"application/json\" id=\"meshbrep-data\">" << escaped << "</script>\n";
+    out << "<script type=\"application/json\" id=\"meshbrep-data\">" << script_json(data) << "</script>\n";
     out << "<script type=\"application/octet-stream\" id=\"meshbrep-triangles\">" << base64_floats(triangles) << "</script>\n";
     out << "<script type=\"application/octet-stream\" id=\"meshbrep-segments\">" << base64_floats(segments) << "</script>\n";
     out << "<script type=\"application/octet-stream\" id=\"meshbrep-vertices\">" << base64_floats(corners) << "</script>\n";
+    if (options.report) {
+        std::vector<float> worst;
+        const json report = report_json(*options.report, worst);
+        out << "<script type=\"application/json\" id=\"meshbrep-report\">" << script_json(report) << "</script>\n";
+        out << "<script type=\"application/octet-stream\" id=\"meshbrep-worst\">" << base64_floats(worst) << "</script>\n";
+    }
     out << page.substr(at + view::kDataMark.size());
     out.save();
 }
