@@ -16,6 +16,8 @@ add_executable(meshbrep_cli
   brep_report.cpp
   brep_report.hpp
   memory.cpp
+  pictures.cpp
+  pictures.hpp
   memory.hpp
   signals.cpp
   signals.hpp

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/features.hpp"
+#include "cli/pictures.hpp"
 #include "cli/memory.hpp"
 #include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
@@ -51,10 +52,7 @@ void add_extract_command(CLI::App& app) {
             return is_interfaces_output(path) ? std::string()
                                               : "no surface writer for '" + path + "' (use .stl, .obj, .vtu or .msh)";
         });
-    cmd->add_option("--png", args->png, "write a shaded picture of the BRep (PNG, 800x600): each TF in its palette "
-                                        "colour, TEs as dark lines, TVs as dots, drawn by meshbrep itself");
-    cmd->add_option("--view", args->view, "with --png: look from iso (default: +x+y+z), x, y, z, -x, -y or -z")
-        ->check(CLI::IsMember({"iso", "x", "y", "z", "-x", "-y", "-z"}));
+    add_png_options(cmd, args->png, args->view, "the BRep");
     cmd->add_option("--html", args->html, "write one self-contained HTML page (no network) with a WebGL viewer of the "
                                           "BRep: orbit, pan, zoom, toggles per region/shell/surface tag, click a face "
                                           "for its TF, tags, area and loops; the summary box and the shell checks");
@@ -133,9 +131,7 @@ void add_extract_command(CLI::App& app) {
         }
         if (!args->html.empty()) {
             const Stopwatch watch;
-            const std::size_t slash = args->input.find_last_of('/');
-            write_brep_html(args->html, result.brep,
-                            {.title = slash == std::string::npos ? args->input : args->input.substr(slash + 1), .notes = notes});
+            write_brep_html(args->html, result.brep, {.title = file_title(args->input), .notes = notes});
             result.timings.push_back({"html", watch.seconds()});
         }
         const Brep& b = result.brep;

@@ -17,6 +17,7 @@
 #include "cli/features.hpp"
 #include "cli/field_transfer.hpp"
 #include "cli/memory.hpp"
+#include "cli/pictures.hpp"
 #include "cli/sizing.hpp"
 #include "cli/usage.hpp"
 #include "meshbrep/errors.hpp"
@@ -28,6 +29,7 @@
 #include "util/number_text.hpp"
 #include "meshbrep/surface_remesh.hpp"
 #include "meshbrep/transfer.hpp"
+#include "meshbrep/view.hpp"
 #include "meshbrep/write.hpp"
 #include "util/stopwatch.hpp"
 #include "io/read/file_bytes.hpp"
@@ -157,6 +159,7 @@ void add_remesh_command(CLI::App& app) {
     struct Args {
         std::string input, output, poly, only, skip, tetgen, msh_version = "4.1", features_from, surface;
         std::string temperature;  // .inp: the node field written as the initial temperature
+        std::string png, view = "iso", report;  // pictures of the result
         SizingArgs sizing;
         std::vector<std::string> region_volumes;
         bool refine_surface = false, no_check = false, no_fields = false;
@@ -203,6 +206,12 @@ void add_remesh_command(CLI::App& app) {
     cmd->add_option("--tetgen", args->tetgen, "extra raw TetGen switches, e.g. O3T1e-10");
     cmd->add_option("--crease", args->extract.crease_deg, "crease angle in degrees (default 30)");
     cmd->add_option("--corner", args->extract.corner_deg, "corner angle in degrees (default 45)");
+    add_png_options(cmd, args->png, args->view, "the output's boundary (the BRep the tets were made on)");
+    cmd->add_option("--report", args->report,
+                    "write one self-contained HTML page (no network): the 3D view of the BRep as extract --html "
+                    "writes it, with the 50 tets of the smallest dihedral angle in red; histograms of the tets' "
+                    "smallest dihedral angle and radius-edge ratio before (a volume input's tets) and after; the "
+                    "regions' tets and volumes before and after; the checks and notes");
     cmd->add_option("--poly", args->poly, "also write the PLC handed to TetGen (.poly or .smesh)");
     cmd->add_option("--threads", args->extract.threads,
                     "threads for reading (ASCII MSH) and the BRep stages (default 0: every core); the result is the same for any count")
@@ -220,6 +229,8 @@ void add_remesh_command(CLI::App& app) {
         args->extract.input_name = args->input;
         const Args& a = *args;
         if (a.output.empty() && a.poly.empty()) throw CLI::ValidationError("remesh: give -o OUTPUT (or --poly F)");
+        if (a.output.empty() && !(a.png.empty() && a.report.empty()))
+            throw CLI::ValidationError(a.png.empty() ? "--report" : "--png", "needs -o OUTPUT");
         quiet_stdout();
         if (!a.output.empty() && !is_volume_output(a.output))
             throw CLI::ValidationError("-o", a.output + ": unknown output format (use .msh, .mesh, .vtu, .inp or .node/.ele/.face)");
@@ -453,6 +464,19 @@ void add_remesh_command(CLI::App& app) {
             std::string all;
             for (const auto& p : rep.problems) all += (all.empty() ? "" : "; ") + p;
             throw InvalidInput(a.output + ": remesh verification failed (nothing written): " + all);
+        }
+        // The pictures of the result, renamed with the mesh.
+        if (!a.png.empty()) {
+            write_png(staged.stage(a.png), render_brep(b, {.view = a.view}));
+            std::printf("png: %s\n", a.png.c_str());
+        }
+        if (!a.report.empty()) {
+            const HtmlReport report = remesh_html_report(in.is_volume() ? &std::get<VolumeMesh>(in.mesh) : nullptr, r);
+            std::vector<std::string> notes = ex.notes;
+            notes.insert(notes.end(), rep.notes.begin(), rep.notes.end());
+            for (const auto& n : write_notes) notes.push_back(a.output + ": " + n);
+            write_brep_html(staged.stage(a.report), b, {.title = file_title(a.output), .notes = notes, .report = &report});
+            std::printf("report: %s\n", a.report.c_str());
         }
         staged.commit();
     });
