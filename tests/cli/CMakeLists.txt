@@ -112,3 +112,8 @@ add_test(NAME view_png COMMAND ${MESHBREP_PYTHON} ${HERE}/view_png.py ${CLI} ${P
 # extract --html in headless Chromium (no network): loads clean, picks the TF a ray hits, palette hues.
 add_test(NAME view_html COMMAND ${MESHBREP_PYTHON} ${HERE}/view_html.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${DATA} ${OUT}/view_html)
 set_tests_properties(view_html PROPERTIES SKIP_RETURN_CODE 77)
+# remesh --png: a picture of the output's boundary, the same bytes for any thread count.
+add_test(NAME remesh_png COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_png.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${OUT}/remesh_png)
+# remesh --report in headless Chromium: histograms, regions and worst tets against numpy on OUT and IN.
+add_test(NAME remesh_report COMMAND ${MESHBREP_PYTHON} ${HERE}/remesh_report.py ${CLI} ${PROJECT_SOURCE_DIR}/examples ${DATA} ${OUT}/remesh_report)
+set_tests_properties(remesh_report PROPERTIES SKIP_RETURN_CODE 77)

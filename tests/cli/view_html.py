@@ -22,30 +22,19 @@ import colorsys
 import json
 import os
 import re
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
 from cli_checks import Checks, run_cli  # noqa: E402
+from headless import Browser, block, self_contained  # noqa: E402
 from png_read import read_png  # noqa: E402
 
 CLI, EXAMPLES, DATA, WORK = sys.argv[1:5]
 os.makedirs(WORK, exist_ok=True)
-chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-if not chromium:
-    print("no chromium: skipped")
-    sys.exit(77)
+browser = Browser(WORK)
 checks = Checks(verbose=True)
-FLAGS = ["--headless=new", "--disable-gpu", "--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
-         "--host-resolver-rules=MAP * ~NOTFOUND", "--window-size=1000,700", "--virtual-time-budget=5000",
-         "--hide-scrollbars", "--no-first-run", "--user-data-dir=" + os.path.join(WORK, "profile")]
-
-
-def browser(*args):
-    return subprocess.run([chromium, *FLAGS, *args], capture_output=True, text=True, timeout=120)
 
 
 def hue(c):
@@ -56,11 +45,6 @@ def hue(c):
 def hue_distance(a, b):
     d = abs(a - b)
     return min(d, 360 - d)
-
-
-def block(page, name):
-    m = re.search(f'<script type="[^"]+" id="meshbrep-{name}">(.*?)</script>', page, re.S)
-    return m.group(1)
 
 
 def first_hit(tris, origin, direction):
@@ -89,16 +73,10 @@ def check(name, mesh):
                        if r.returncode == 0 else f"{name}: extract --html", r.stderr.strip()):
         return
     page = open(html).read()
-    external = re.findall(r'https?://|<script[^>]* src=|<link[^>]*>', page)
-    checks.that(not external, f"{name}: self-contained (no address, no external script or style)", str(external[:3]))
+    self_contained(checks, name, page)
 
     url = "file://" + os.path.abspath(html) + "#selftest"
-    dom = browser("--dump-dom", url).stdout
-    body = re.search(r"<body([^>]*)>", dom)
-    attrs = dict(re.findall(r'([\w-]+)="([^"]*)"', body.group(1))) if body else {}
-    errors = re.search(r'<div id="errors">(.*?)</div>', dom, re.S)
-    checks.that(attrs.get("data-status") == "ok" and errors is not None and not errors.group(1).strip(),
-                f"{name}: the page loads without an error", f"{attrs} {errors.group(1)[:300] if errors else dom[:300]}")
+    dom, attrs = browser.load(checks, name, url)
     if attrs.get("data-status") != "ok":
         return
 
@@ -134,7 +112,7 @@ def check(name, mesh):
     if not checks.that(probe is not None, f"{name}: a pixel near the centre inside one TF"):
         return
     x, y, want = probe
-    dom = browser("--dump-dom", url + f"&probe={x},{y}").stdout
+    dom = browser.run("--dump-dom", url + f"&probe={x},{y}").stdout
     got = re.search(r'data-probe-face="(-?\d+)"', dom)
     got = int(got.group(1)) if got else -2
     checks.that(got == want, f"{name}: faceAt({x}, {y}) is the TF a ray hits there", f"page {got}, ray {want}")
@@ -147,7 +125,7 @@ def check(name, mesh):
                 shown[:300])
 
     shot = os.path.join(WORK, name + "_shot.png")
-    browser("--screenshot=" + shot, "file://" + os.path.abspath(html))
+    browser.run("--screenshot=" + shot, "file://" + os.path.abspath(html))
     if not checks.that(os.path.exists(shot), f"{name}: screenshot"):
         return
     sw, sh, rows = read_png(shot)

@@ -13,16 +13,12 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tools'))
 from cli_checks import Checks, run_cli  # noqa: E402
-from png_read import read_png  # noqa: E402
+from png_read import check_brep_picture, read_png  # noqa: E402
 
 CLI, EXAMPLES, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
 checks = Checks(verbose=True)
 blocks = os.path.join(EXAMPLES, "three_blocks.msh")
-
-
-def pixel(rows, x, y):
-    return tuple(rows[y][3 * x:3 * x + 3])
 
 
 one, two = os.path.join(WORK, "blocks_1.png"), os.path.join(WORK, "blocks_2.png")
@@ -31,19 +27,7 @@ r2, _ = run_cli(CLI, "extract", blocks, "--png", two, "--threads", 2)
 checks.that(r1.returncode == 0 and r2.returncode == 0, f"extract --png three_blocks.msh ({dt:.2f} s)",
             r1.stderr + r2.stderr)
 checks.that(open(one, "rb").read() == open(two, "rb").read(), "the same PNG bytes with 1 and 2 threads")
-w, h, rows = read_png(one)
-checks.that((w, h) == (800, 600), "800x600", f"{w}x{h}")
-corners = {pixel(rows, 0, 0), pixel(rows, w - 1, 0), pixel(rows, 0, h - 1), pixel(rows, w - 1, h - 1)}
-checks.that(corners == {(255, 255, 255)}, "white at the corners", str(corners))
-colours = {}
-for y in range(0, h, 2):
-    for x in range(0, w, 2):
-        c = pixel(rows, x, y)
-        colours[c] = colours.get(c, 0) + 1
-dark = sum(n for c, n in colours.items() if max(c) < 80)
-tinted = {c for c, n in colours.items() if n > 50 and max(c) - min(c) > 40}
-checks.that(dark > 200, "TE lines: dark pixels", str(dark))
-checks.that(len(tinted) >= 6, "at least 6 TF colours seen from iso", str(len(tinted)))
+check_brep_picture(checks, one)
 
 pictures = {}
 for view in ["iso", "x", "y", "z", "-x", "-y", "-z"]:

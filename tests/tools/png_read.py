@@ -41,3 +41,27 @@ def read_png(path):
         rows.append(bytes(line) if bpp == 3 else bytes(v for i, v in enumerate(line) if i % 4 != 3))
         prev = line
     return width, height, rows
+
+
+def pixel(rows, x, y):
+    """The (r, g, b) at column x, row y."""
+    return tuple(rows[y][3 * x:3 * x + 3])
+
+
+def check_brep_picture(checks, path, what=""):
+    """The checks a picture of a BRep by meshbrep's rasterizer passes: 800x600, white corners, dark
+    TE pixels, at least 6 TF colours (every other pixel counted); the (width, height, rows)."""
+    w, h, rows = read_png(path)
+    checks.that((w, h) == (800, 600), what + "800x600", f"{w}x{h}")
+    corners = {pixel(rows, 0, 0), pixel(rows, w - 1, 0), pixel(rows, 0, h - 1), pixel(rows, w - 1, h - 1)}
+    checks.that(corners == {(255, 255, 255)}, what + "white at the corners", str(corners))
+    colours = {}
+    for y in range(0, h, 2):
+        for x in range(0, w, 2):
+            c = pixel(rows, x, y)
+            colours[c] = colours.get(c, 0) + 1
+    dark = sum(n for c, n in colours.items() if max(c) < 80)
+    tinted = {c for c, n in colours.items() if n > 50 and max(c) - min(c) > 40}
+    checks.that(dark > 200, what + "TE lines: dark pixels", str(dark))
+    checks.that(len(tinted) >= 6, what + "at least 6 TF colours seen from iso", str(len(tinted)))
+    return w, h, rows
