@@ -9,7 +9,8 @@
 // With the meshbrep-report block (`remesh --report`): SVG histograms before and after, the region
 // table, the checks, and the worst tets in red over the BRep (a toggle; #noworst starts with it
 // off); window.meshbrep.report and .worstTets, and under #selftest both as JSON in
-// #selftest-report.
+// #selftest-report. A cut: everything above a slider's plane normal to x, y or z is discarded in
+// the fragment shader (the view and picking); setCut(axis, 0..1000), #cut=N in the address.
 #include "view/html_page.hpp"
 
 namespace meshbrep::view {
@@ -37,6 +38,8 @@ button{margin:4px 0}svg{background:#fff;border:1px solid #ccc}.bad{color:#b00}.s
 <h2>picked face</h2><div id="pick">click a face</div>
 <h2>show</h2>
 <div><label><input type="checkbox" id="interfaces"> interfaces only</label></div>
+<div><label>cut away <select id="cutaxis"><option>x</option><option>y</option><option>z</option></select> above
+<input type="range" id="cut" min="0" max="1000" value="1000"></label></div>
 <div id="regions"></div><div id="shellboxes"></div><div id="tags"></div>
 <h2>shells</h2><table id="shells"></table>
 <h2>notes</h2><div id="notes"></div>
@@ -106,6 +109,8 @@ const tags = [...new Set(D.faces.map(f => f.surface === null ? "none" : String(f
 el("tags").appendChild(text("div", "surface tags:"));
 for (const t of tags) { tagOn[t] = true; box(el("tags"), t, true, v => tagOn[t] = v); }
 let interfacesOnly = false;
+el("cut").addEventListener("input", e => { cut.at = +e.target.value; draw(); });
+el("cutaxis").addEventListener("change", e => { cut.axis = e.target.selectedIndex; draw(); });
 el("interfaces").addEventListener("change", e => { interfacesOnly = e.target.checked; draw(); });
 function faceShown(f) {
   if (interfacesOnly && !f.interface) return false;
@@ -132,12 +137,14 @@ function program(vs, fs) {
   return p;
 }
 const shaded = program(
-  "attribute vec3 p; attribute vec3 n; uniform mat4 m; uniform vec3 eye; varying float s;" +
-  "void main(){ gl_Position = m * vec4(p, 1.0); s = 0.35 + 0.65 * abs(dot(n, eye)); gl_PointSize = 7.0; }",
-  "precision mediump float; uniform vec3 c; uniform float lit; varying float s;" +
-  "void main(){ gl_FragColor = vec4(c * mix(1.0, s, lit), 1.0); }");
+  "attribute vec3 p; attribute vec3 n; uniform mat4 m; uniform vec3 eye; uniform vec4 cut; varying float s; varying float w;" +
+  "void main(){ gl_Position = m * vec4(p, 1.0); s = 0.35 + 0.65 * abs(dot(n, eye)); w = dot(cut.xyz, p) - cut.w;" +
+  " gl_PointSize = 7.0; }",
+  "precision mediump float; uniform vec3 c; uniform float lit; varying float s; varying float w;" +
+  "void main(){ if (w > 0.0) discard; gl_FragColor = vec4(c * mix(1.0, s, lit), 1.0); }");
 const U = {m: gl.getUniformLocation(shaded, "m"), eye: gl.getUniformLocation(shaded, "eye"),
-           c: gl.getUniformLocation(shaded, "c"), lit: gl.getUniformLocation(shaded, "lit")};
+           c: gl.getUniformLocation(shaded, "c"), lit: gl.getUniformLocation(shaded, "lit"),
+           cut: gl.getUniformLocation(shaded, "cut")};
 // Flat normals: each triangle's own.
 function flatNormals(tri) {
   const nrm = new Float32Array(tri.length);
@@ -160,6 +167,13 @@ for (const a of [tri, seg, tv]) for (let i = 0; i < a.length; i += 3) for (let k
 if (!isFinite(lo[0])) { lo = [0, 0, 0]; hi = [1, 1, 1]; }
 const centre = [0, 1, 2].map(k => (lo[k] + hi[k]) / 2);
 const radius = Math.max(Math.hypot(hi[0]-lo[0], hi[1]-lo[1], hi[2]-lo[2]) / 2, 1e-30);
+// The cut: everything above a plane normal to an axis is cut away (in the view and for picking);
+// the slider's 0..1000 span the box along it, 1% beyond each end (0: all cut, 1000: nothing).
+const cut = {axis: 0, at: 1000};
+function cutPlane() {
+  const k = cut.axis, span = hi[k] - lo[k] || 1, v = lo[k] - 0.01 * span + 1.02 * span * cut.at / 1000;
+  return [k === 0 ? 1 : 0, k === 1 ? 1 : 0, k === 2 ? 1 : 0, v];
+}
 const cam = {};
 function reset() { cam.yaw = Math.PI / 4; cam.pitch = Math.asin(1 / Math.sqrt(3)); cam.zoom = 1; cam.pan = [0, 0]; }
 reset();
@@ -186,6 +200,7 @@ function scene(pick) {
   gl.enable(gl.DEPTH_TEST); gl.depthFunc(gl.LEQUAL);
   gl.useProgram(shaded);
   gl.uniformMatrix4fv(U.m, false, m); gl.uniform3fv(U.eye, eye); gl.uniform1f(U.lit, pick ? 0 : 1);
+  gl.uniform4fv(U.cut, cutPlane());
   attrib(triBuf, 0); attrib(nrmBuf, 1);
   gl.enable(gl.POLYGON_OFFSET_FILL); gl.polygonOffset(1, 1);
   for (const f of D.faces) {
@@ -346,6 +361,10 @@ draw();
 api.faceAt = faceAt;
 api.draw = draw;
 api.reset = () => { reset(); draw(); };
+// The cut from a script: axis 0..2, at 0..1000 (the slider's scale).
+api.setCut = (axis, at) => { cut.axis = axis; cut.at = at; el("cutaxis").selectedIndex = axis; el("cut").value = at; draw(); };
+const cutArg = /cut=(\d+)/.exec(location.hash);
+if (cutArg) api.setCut(0, +cutArg[1]);
 const b = canvas.getBoundingClientRect();
 const cf = faceAt(b.width / 2, b.height / 2);
 document.body.setAttribute("data-centre-face", String(cf));
@@ -360,6 +379,10 @@ if (location.hash.includes("selftest")) {
   interfacesOnly = false;
   shellOn.fill(false);
   document.body.setAttribute("data-hidden-centre-face", String(faceAt(b.width / 2, b.height / 2)));
+  const at = cut.at;
+  cut.at = 0;  // everything cut away: nothing picked
+  document.body.setAttribute("data-cut-centre-face", String(faceAt(b.width / 2, b.height / 2)));
+  cut.at = at;
   shellOn.fill(true);
   if (R) {  // the report's numbers, for tests/cli/remesh_report.py
     const out = document.createElement("pre"); out.id = "selftest-report"; out.hidden = true;

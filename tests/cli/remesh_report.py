@@ -14,7 +14,9 @@ two_cubes surface (no tets before):
   of OUT's (tests/tools/tet_measures.py); each one drawn (the page's meshbrep-worst block) is a
   tet of OUT, found by its corners, with the angle the page gives;
 - the checks are those remesh printed ("check: ...: ok"); the "worst tets" toggle is there;
-- a screenshot with the worst tets shown has red pixels, and one without them (#noworst) none.
+- a screenshot with the worst tets shown has red pixels, and one without them (#noworst) none;
+- with everything cut away nothing is picked (#selftest), and cut at half along x (#cut=500) the
+  screenshot has fewer coloured pixels.
 Exit 77 (skipped) without chromium.
 
 Usage: remesh_report.py MESHBREP_CLI EXAMPLES_DIR TESTS_DATA_DIR WORK_DIR
@@ -138,16 +140,23 @@ def check(name, mesh, volume_input):
                 f"{report['checks']} vs {printed}")
     checks.that('id="worst"' in dom, f"{name}: the worst-tets toggle")
 
-    def red(shot):
+    checks.that(attrs.get("data-cut-centre-face") == "-1", f"{name}: everything cut away: nothing picked",
+                attrs.get("data-cut-centre-face"))
+
+    def count(shot, red):  # red pixels, or coloured ones (the TFs' palette hues, the histograms' bars)
         w, h, px = read_png(shot)
         return sum(1 for y in range(0, h, 2) for x in range(0, w, 2)
-                   if px[y][3 * x] > 150 and px[y][3 * x + 1] < 40 and px[y][3 * x + 2] < 40)
+                   if (px[y][3 * x] > 150 and px[y][3 * x + 1] < 40 and px[y][3 * x + 2] < 40 if red
+                       else max(px[y][3 * x:3 * x + 3]) - min(px[y][3 * x:3 * x + 3]) > 40))
     shots = {}
-    for tag, hash_ in (("worst", ""), ("noworst", "#noworst")):
+    for tag, hash_, red in (("worst", "", True), ("noworst", "#noworst", True), ("whole", "#noworst", False),
+                            ("cut", "#noworst&cut=500", False)):
         shot = os.path.join(WORK, f"{name}_{tag}.png")
         browser.run("--screenshot=" + shot, "file://" + os.path.abspath(html) + hash_)
-        shots[tag] = red(shot) if os.path.exists(shot) else -1
+        shots[tag] = count(shot, red) if os.path.exists(shot) else -1
     checks.that(shots["worst"] > 20 and shots["noworst"] == 0, f"{name}: red worst tets on screen, none when hidden",
+                str(shots))
+    checks.that(0 < shots["cut"] < 0.8 * shots["whole"], f"{name}: cut at half along x: less of the BRep shown",
                 str(shots))
 
 

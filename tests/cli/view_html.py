@@ -11,7 +11,7 @@ no network), for examples/three_blocks.msh and the cad-truth case two_cubes:
 - the screenshot's pixel there has that TF's palette hue (the shading only scales brightness), and
   the palette hues of at least 3 TFs are in the picture;
 - "interfaces only" shows exactly the TFs with a region on both sides, and with every shell hidden
-  nothing is picked (the page's #selftest);
+  nothing is picked, nor with everything cut away (the page's #selftest);
 - an HTML into a folder that does not exist: status 1, one line, nothing left.
 Exit 77 (skipped) without chromium.
 
@@ -149,6 +149,8 @@ def check(name, mesh):
                 f"{name}: 'interfaces only' shows the {interfaces} TFs between two regions", attrs.get("data-interfaces-shown"))
     checks.that(attrs.get("data-hidden-centre-face") == "-1", f"{name}: every shell hidden: nothing picked",
                 attrs.get("data-hidden-centre-face"))
+    checks.that(attrs.get("data-cut-centre-face") == "-1", f"{name}: everything cut away: nothing picked",
+                attrs.get("data-cut-centre-face"))
 
 
 check("three_blocks", os.path.join(EXAMPLES, "three_blocks.msh"))
