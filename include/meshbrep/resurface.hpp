@@ -59,7 +59,8 @@ void finish_distance(Resurfaced& re);
 // Throws InvalidInput when the rebuilt BRep is not the old one (naming what differs), or when a
 // region's volume changed by more than its bound (naming the region).
 // DEFER_DISTANCE: the distance and the volume bounds measured on a thread of their own (the caller
-// goes on, e.g. to TetGen, and calls finish_distance before it trusts the result).
+// goes on and calls finish_distance before it trusts the result). Not across a fork: a thread
+// alive when the process forks (TetGen's child) can leave the child hung on a lock it held.
 Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options,
                               bool defer_distance = false);
 

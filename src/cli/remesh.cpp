@@ -326,7 +326,9 @@ void add_remesh_command(CLI::App& app) {
         print_notes(ex.notes);
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
-        Resurfaced re;  // with --size: its distance check runs beside TetGen (finish_distance below)
+        // With --size. Its distance check runs in line: TetGen runs in a forked child, and a thread
+        // alive across the fork (holding an allocator lock) can leave the child hung.
+        Resurfaced re;
         std::vector<std::string> old_region_tags;  // the TRs' tags, for the volume lines after TetGen
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
@@ -343,7 +345,7 @@ void add_remesh_command(CLI::App& app) {
                 throw CLI::ValidationError(a.input + ": " + problem);
             try {
                 progress("remeshing the surface");
-                re = resurface(b, so, a.extract, sizing.keep_volumes, /*defer_distance=*/true);
+                re = resurface(b, so, a.extract, sizing.keep_volumes);
                 progress_done();
             } catch (const InvalidInput& e) {
                 throw InvalidInput(a.input + ": " + e.what());
@@ -410,7 +412,7 @@ void add_remesh_command(CLI::App& app) {
             progress(std::string("TetGen, improvement, verification") + (fields_from ? ", fields" : "") + ", writing");
             r = remesh(b, o);
             progress_done();
-            finish_distance(re);  // measured beside TetGen; throws before anything is committed
+            finish_distance(re);  // nothing deferred: a no-op, kept so a deferred measure stays safe
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
         } catch (const TetgenError& e) {
@@ -420,7 +422,7 @@ void add_remesh_command(CLI::App& app) {
         const RemeshReport& rep = r.report;
         const double t_write = rep.timings.seconds_with_mesh, cpu_write = rep.timings.cpu_with_mesh;
         if (surface == "remesh") {
-            std::printf("surface: distance to the old surface at most %.3g (TF %u; measured beside TetGen)\n",
+            std::printf("surface: distance to the old surface at most %.3g (TF %u)\n",
                         re.max_distance, re.max_distance_face.value);
             for (std::size_t r = 0; r < re.region_change.size(); ++r) {
                 const Resurfaced::RegionChange& c = re.region_change[r];
