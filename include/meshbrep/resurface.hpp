@@ -6,8 +6,6 @@
 // change must stay within what boundaries that close allow.
 #pragma once
 
-#include <future>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,8 +16,6 @@
 #include "meshbrep/surface_sizing.hpp"
 
 namespace meshbrep {
-
-struct DeferredDistance;
 
 struct Resurfaced {
     ExtractResult result;                       // the BRep on the new surface, verified
@@ -40,29 +36,11 @@ struct Resurfaced {
     VolumeKeeping volumes;           // what keep_region_volumes did (resurface; empty when off)
     std::size_t old_triangles = 0;   // the old surface's triangle count (resurface)
     std::vector<std::string> notes;  // TFs that kept their old triangles, and why (remesh_surface)
-    // With defer_distance: the measure still running (face_distance .. region_change are filled
-    // by finish_distance).
-    std::shared_ptr<DeferredDistance> deferred;
 };
-
-// The distance measure of a Resurfaced made with defer_distance, on its own thread.
-struct DeferredDistance {
-    Resurfaced result;       // face_distance .. region_change, once job is done
-    std::future<void> job;
-};
-
-// Waits for a deferred measure and moves its results into RE; throws what rebuild_on_surface would
-// (InvalidInput: a region's volume changed by more than its boundary's distance allows). Nothing
-// when RE has none.
-void finish_distance(Resurfaced& re);
 
 // Throws InvalidInput when the rebuilt BRep is not the old one (naming what differs), or when a
 // region's volume changed by more than its bound (naming the region).
-// DEFER_DISTANCE: the distance and the volume bounds measured on a thread of their own (the caller
-// goes on and calls finish_distance before it trusts the result). Not across a fork: a thread
-// alive when the process forks (TetGen's child) can leave the child hung on a lock it held.
-Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options,
-                              bool defer_distance = false);
+Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options);
 
 // `--size H|auto` (the CLI and the Python module): every TF of BREP remeshed to edge length SIZE
 // (0: auto, the median edge length) by remesh_surface, and the BRep rebuilt on it. Same errors.
@@ -71,7 +49,7 @@ Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& option
 // SIZING.size 0 is auto. Throws InvalidInput on sizing options out of range too.
 // KEEP_VOLUMES: the regions' volumes restored on the remeshed surface (keep_region_volumes).
 Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options,
-                     bool keep_volumes = true, bool defer_distance = false);
+                     bool keep_volumes = true);
 
 // remesh's options for the surface, checked as the CLI checks them: SIZE is "" (none), "auto" or a
 // length > 0 (returned; 0 for auto and none); SURFACE "" (the default: keep, or remesh with a size),

@@ -326,10 +326,6 @@ void add_remesh_command(CLI::App& app) {
         print_notes(ex.notes);
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
-        // With --size. Its distance check runs in line: TetGen runs in a forked child, and a thread
-        // alive across the fork (holding an allocator lock) can leave the child hung.
-        Resurfaced re;
-        std::vector<std::string> old_region_tags;  // the TRs' tags, for the volume lines after TetGen
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
             const Stopwatch surface_watch;
@@ -343,6 +339,7 @@ void add_remesh_command(CLI::App& app) {
             }
             if (const std::string problem = surface_sizing_problem(b, so); !problem.empty())
                 throw CLI::ValidationError(a.input + ": " + problem);
+            Resurfaced re;
             try {
                 progress("remeshing the surface");
                 re = resurface(b, so, a.extract, sizing.keep_volumes);
@@ -356,10 +353,11 @@ void add_remesh_command(CLI::App& app) {
             const std::string lengths =
                 hmin == re.sizes.face_size.end() || *hmin == *hmax ? "edge length " + fmt(hmin == re.sizes.face_size.end() ? so.size : *hmin)
                                                                    : "edge lengths " + fmt(*hmin) + " to " + fmt(*hmax);
-            for (RegionId r : b.region_ids()) old_region_tags.push_back(fmt(region_attribute(b, r)));
             ex.brep = std::move(re.result.brep);
-            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep) in %.3f s\n", lengths.c_str(),
-                        re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds());
+            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep) in %.3f s; distance to the old "
+                        "surface at most %.3g (TF %u)\n",
+                        lengths.c_str(), re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
+                        re.max_distance_face.value);
             if (!re.volumes.kept_volume.empty()) {
                 double worst = 0, moved = 0;
                 for (std::size_t r = 0; r < re.volumes.old_volume.size(); ++r)
@@ -368,6 +366,13 @@ void add_remesh_command(CLI::App& app) {
                 for (double d : re.volumes.face_offset) moved = std::max(moved, std::abs(d));
                 std::printf("surface: volumes kept (--keep-volumes): the chords changed a region's volume by up to %.3g%%; "
                             "curved TFs moved by at most %.3g along their normals\n", 100 * worst, moved);
+            }
+            for (RegionId r : b.region_ids()) {
+                const Resurfaced::RegionChange& c = re.region_change[r.value];
+                std::printf("surface: region %u (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r.value,
+                            fmt(region_attribute(b, r)).c_str(), c.old_volume, c.new_volume,
+                            c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
+                            c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
             }
             if (sizing.volumes && b.num_regions() > 0) std::printf("%s\n", add_region_volumes(b, so, o.plc).c_str());
         }
@@ -412,7 +417,6 @@ void add_remesh_command(CLI::App& app) {
             progress(std::string("TetGen, improvement, verification") + (fields_from ? ", fields" : "") + ", writing");
             r = remesh(b, o);
             progress_done();
-            finish_distance(re);  // nothing deferred: a no-op, kept so a deferred measure stays safe
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
         } catch (const TetgenError& e) {
@@ -421,17 +425,6 @@ void add_remesh_command(CLI::App& app) {
         }
         const RemeshReport& rep = r.report;
         const double t_write = rep.timings.seconds_with_mesh, cpu_write = rep.timings.cpu_with_mesh;
-        if (surface == "remesh") {
-            std::printf("surface: distance to the old surface at most %.3g (TF %u)\n",
-                        re.max_distance, re.max_distance_face.value);
-            for (std::size_t r = 0; r < re.region_change.size(); ++r) {
-                const Resurfaced::RegionChange& c = re.region_change[r];
-                std::printf("surface: region %zu (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r,
-                            r < old_region_tags.size() ? old_region_tags[r].c_str() : "?", c.old_volume, c.new_volume,
-                            c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
-                            c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
-            }
-        }
 
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",

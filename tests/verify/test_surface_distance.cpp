@@ -11,7 +11,6 @@
 #include <cmath>
 
 #include "meshbrep/extract.hpp"
-#include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "test_support.hpp"
 
@@ -77,29 +76,4 @@ TEST_CASE("face_distances: the same bits on 1 and 2 threads", "[verify][distance
         CHECK(one[f].new_to_old == two[f].new_to_old);
         CHECK(one[f].old_to_new == two[f].old_to_new);
     }
-}
-
-// resurface's distance measured on a thread of its own (as remesh runs it beside TetGen) gives
-// what the measure in line gives, and only once finish_distance has waited for it.
-TEST_CASE("resurface: the deferred distance check equals the one in line", "[verify][distance]") {
-    const auto cylinder = extract_surface(test::cylinder(24, 6, 1.0, 2.0));
-    REQUIRE(cylinder.verify.ok());
-    SurfaceSizingOptions sizing;
-    sizing.size = 0.4;
-    const Resurfaced now = resurface(cylinder.brep, sizing, {});
-    Resurfaced later = resurface(cylinder.brep, sizing, {}, true, /*defer_distance=*/true);
-    REQUIRE(later.deferred);
-    CHECK(later.face_distance.empty());
-    finish_distance(later);
-    CHECK_FALSE(later.deferred);
-    REQUIRE(later.face_distance.size() == now.face_distance.size());
-    for (std::size_t f = 0; f < now.face_distance.size(); ++f) {
-        CHECK(later.face_distance[f].new_to_old == now.face_distance[f].new_to_old);
-        CHECK(later.face_distance[f].old_to_new == now.face_distance[f].old_to_new);
-    }
-    CHECK(later.max_distance == now.max_distance);
-    CHECK(now.max_distance > 0);
-    REQUIRE(later.region_change.size() == now.region_change.size());
-    for (std::size_t r = 0; r < now.region_change.size(); ++r) CHECK(later.region_change[r].bound == now.region_change[r].bound);
-    finish_distance(later);  // a second call does nothing
 }
