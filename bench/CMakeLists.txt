@@ -27,3 +27,7 @@ endif()
 add_executable(meshbrep_bench_transfer transfer_bench.cpp)
 target_include_directories(meshbrep_bench_transfer PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(meshbrep_bench_transfer PRIVATE meshbrep meshbrep_build_flags)
+# Surface remeshing alone: meshbrep_bench_surface_remesh MESH H[,H...] [RUNS] (scripts/bench-loop).
+add_executable(meshbrep_bench_surface_remesh surface_remesh_bench.cpp)
+target_include_directories(meshbrep_bench_surface_remesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(meshbrep_bench_surface_remesh PRIVATE meshbrep meshbrep_build_flags)

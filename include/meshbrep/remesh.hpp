@@ -83,6 +83,11 @@ struct RemeshOptions {
     // write_remesh (the CLI does). It must change nothing; an exception it throws comes out of
     // remesh() after verification.
     std::function<void(const RemeshResult&)> with_mesh;
+    // When set, called on the calling thread right after TetGen's child process has started (no
+    // thread of remesh's is alive across that fork), to start work that runs while TetGen does and
+    // needs none of its results (the CLI measures the remeshed surface's distance). It must return
+    // at once; remesh forks no other process after it.
+    std::function<void()> beside_tetgen;
 };
 
 struct RegionReport {

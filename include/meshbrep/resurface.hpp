@@ -6,6 +6,10 @@
 // change must stay within what boundaries that close allow.
 #pragma once
 
+#include <exception>
+#include <functional>
+#include <memory>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -16,6 +20,8 @@
 #include "meshbrep/surface_sizing.hpp"
 
 namespace meshbrep {
+
+struct DeferredDistance;
 
 struct Resurfaced {
     ExtractResult result;                       // the BRep on the new surface, verified
@@ -36,11 +42,46 @@ struct Resurfaced {
     VolumeKeeping volumes;           // what keep_region_volumes did (resurface; empty when off)
     std::size_t old_triangles = 0;   // the old surface's triangle count (resurface)
     std::vector<std::string> notes;  // TFs that kept their old triangles, and why (remesh_surface)
+    // With defer_distance: the measure still running (face_distance .. region_change are filled
+    // by finish_distance).
+    std::shared_ptr<DeferredDistance> deferred;
+    double distance_seconds = 0;  // the distance measure's wall time (finish_distance; 0 in line)
+    bool distance_beside = false;  // it ran on a thread of its own (started before finish_distance)
 };
+
+// The distance measure of a Resurfaced made with defer_distance: its inputs (copies), and the
+// thread that measures them once started. No thread exists before start(), so a caller can fork
+// (TetGen's child) first and start it after: a thread alive across a fork can leave the child hung
+// on a lock it held (seen under ASan).
+struct DeferredDistance {
+    DeferredDistance() = default;
+    DeferredDistance(const DeferredDistance&) = delete;
+    DeferredDistance& operator=(const DeferredDistance&) = delete;
+    ~DeferredDistance();  // joins a started measure
+    void start();         // measure on a thread of its own, with one thread less than THREADS
+                          // (it runs beside other work); once, later calls do nothing
+    void run();           // measure on this thread (after start: waits for it)
+
+    std::function<void(Resurfaced&, unsigned threads)> measure;
+    unsigned threads = 0;  // ExtractOptions::threads (0: every core)
+    Resurfaced result;  // face_distance .. region_change, once measured
+    std::exception_ptr error;
+    double seconds = 0;  // the measure's wall time
+    std::thread thread;
+    bool done = false;
+};
+
+// Measures a deferred distance (waits for it when started) and moves its results into RE; throws
+// what rebuild_on_surface would (InvalidInput: a region's volume changed by more than its
+// boundary's distance allows). Nothing when RE has none.
+void finish_distance(Resurfaced& re);
 
 // Throws InvalidInput when the rebuilt BRep is not the old one (naming what differs), or when a
 // region's volume changed by more than its bound (naming the region).
-Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options);
+// DEFER_DISTANCE: the distance and the volume bounds left to out.deferred (the caller starts it,
+// e.g. once TetGen's child has started, and calls finish_distance before it trusts the result).
+Resurfaced rebuild_on_surface(const RemeshedSurface& surface, const Brep& old, const ExtractOptions& options,
+                              bool defer_distance = false);
 
 // `--size H|auto` (the CLI and the Python module): every TF of BREP remeshed to edge length SIZE
 // (0: auto, the median edge length) by remesh_surface, and the BRep rebuilt on it. Same errors.
@@ -49,7 +90,7 @@ Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& option
 // SIZING.size 0 is auto. Throws InvalidInput on sizing options out of range too.
 // KEEP_VOLUMES: the regions' volumes restored on the remeshed surface (keep_region_volumes).
 Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options,
-                     bool keep_volumes = true);
+                     bool keep_volumes = true, bool defer_distance = false);
 
 // remesh's options for the surface, checked as the CLI checks them: SIZE is "" (none), "auto" or a
 // length > 0 (returned; 0 for auto and none); SURFACE "" (the default: keep, or remesh with a size),

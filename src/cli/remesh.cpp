@@ -326,6 +326,8 @@ void add_remesh_command(CLI::App& app) {
         print_notes(ex.notes);
         if (!ex.verify.ok())
             throw InvalidInput(a.input + ": the BRep fails verification: " + ex.verify.problems.front());
+        Resurfaced re;  // with --size: its distance check runs beside TetGen (beside_tetgen, finish_distance)
+        std::vector<std::string> old_region_tags;  // the TRs' tags, for the volume lines after TetGen
         if (surface == "remesh") {
             // Every TF remeshed to the size on the same BRep; TetGen then keeps the new triangles.
             const Stopwatch surface_watch;
@@ -339,10 +341,9 @@ void add_remesh_command(CLI::App& app) {
             }
             if (const std::string problem = surface_sizing_problem(b, so); !problem.empty())
                 throw CLI::ValidationError(a.input + ": " + problem);
-            Resurfaced re;
             try {
                 progress("remeshing the surface");
-                re = resurface(b, so, a.extract, sizing.keep_volumes);
+                re = resurface(b, so, a.extract, sizing.keep_volumes, /*defer_distance=*/true);
                 progress_done();
             } catch (const InvalidInput& e) {
                 throw InvalidInput(a.input + ": " + e.what());
@@ -353,11 +354,10 @@ void add_remesh_command(CLI::App& app) {
             const std::string lengths =
                 hmin == re.sizes.face_size.end() || *hmin == *hmax ? "edge length " + fmt(hmin == re.sizes.face_size.end() ? so.size : *hmin)
                                                                    : "edge lengths " + fmt(*hmin) + " to " + fmt(*hmax);
+            for (RegionId r : b.region_ids()) old_region_tags.push_back(fmt(region_attribute(b, r)));
             ex.brep = std::move(re.result.brep);
-            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep) in %.3f s; distance to the old "
-                        "surface at most %.3g (TF %u)\n",
-                        lengths.c_str(), re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds(), re.max_distance,
-                        re.max_distance_face.value);
+            std::printf("surface: remeshed to %s (%zu -> %zu triangles, same BRep) in %.3f s\n", lengths.c_str(),
+                        re.old_triangles, b.mesh.num_triangles(), surface_watch.seconds());
             if (!re.volumes.kept_volume.empty()) {
                 double worst = 0, moved = 0;
                 for (std::size_t r = 0; r < re.volumes.old_volume.size(); ++r)
@@ -367,13 +367,6 @@ void add_remesh_command(CLI::App& app) {
                 std::printf("surface: volumes kept (--keep-volumes): the chords changed a region's volume by up to %.3g%%; "
                             "curved TFs moved by at most %.3g along their normals\n", 100 * worst, moved);
             }
-            for (RegionId r : b.region_ids()) {
-                const Resurfaced::RegionChange& c = re.region_change[r.value];
-                std::printf("surface: region %u (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r.value,
-                            fmt(region_attribute(b, r)).c_str(), c.old_volume, c.new_volume,
-                            c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
-                            c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
-            }
             if (sizing.volumes && b.num_regions() > 0) std::printf("%s\n", add_region_volumes(b, so, o.plc).c_str());
         }
         // A tag the input does not have is a mistake on the command line (status 2).
@@ -381,12 +374,30 @@ void add_remesh_command(CLI::App& app) {
             if (const std::string problem = region_tags_problem(b, o.plc); !problem.empty())
                 throw CLI::ValidationError(a.input + ": " + problem);
 
+        // The distance of the remeshed surface and the region volumes it bounds (measured by
+        // finish_distance: beside TetGen when it ran, or here).
+        auto print_distance = [&] {
+            if (surface != "remesh") return;
+            std::printf("surface: distance to the old surface at most %.3g (TF %u; measured in %.3f s%s)\n", re.max_distance,
+                        re.max_distance_face.value, re.distance_seconds, re.distance_beside ? " beside TetGen" : "");
+            for (std::size_t r = 0; r < re.region_change.size(); ++r) {
+                const Resurfaced::RegionChange& c = re.region_change[r];
+                std::printf("surface: region %zu (tag %s): volume %.10g -> %.10g (%+.3g%%, tolerance %.3g%%)\n", r,
+                            r < old_region_tags.size() ? old_region_tags[r].c_str() : "?", c.old_volume, c.new_volume,
+                            c.old_volume != 0 ? 100 * (c.new_volume / c.old_volume - 1) : 0.0,
+                            c.old_volume != 0 ? 100 * c.bound / std::abs(c.old_volume) : 0.0);
+            }
+        };
         RemeshResult r;
         TransferReport transfer_report;
         StagedOutputs staged;
         std::vector<std::string> write_notes;
         try {
             if (!a.poly.empty()) {
+                if (a.output.empty()) {  // no TetGen to measure beside: the distance first
+                    finish_distance(re);
+                    print_distance();
+                }
                 write_poly(a.output.empty() ? a.poly : staged.stage(a.poly), build_plc(b, o.plc));
                 std::printf("poly: %s\n", a.poly.c_str());
                 if (a.output.empty()) return;
@@ -414,9 +425,14 @@ void add_remesh_command(CLI::App& app) {
                 transfer_report = transfer_fields(*fields_from, with_fields.mesh, transfer);
                 write_notes = write_remesh(output, b, with_fields, w);
             };
+            // The distance check starts once TetGen's child has forked (never a thread across it).
+            o.beside_tetgen = [&re] {
+                if (re.deferred) re.deferred->start();
+            };
             progress(std::string("TetGen, improvement, verification") + (fields_from ? ", fields" : "") + ", writing");
             r = remesh(b, o);
             progress_done();
+            finish_distance(re);  // measured beside TetGen; throws before anything is committed
         } catch (const InvalidInput& e) {
             throw InvalidInput(a.input + ": " + e.what());
         } catch (const TetgenError& e) {
@@ -425,7 +441,7 @@ void add_remesh_command(CLI::App& app) {
         }
         const RemeshReport& rep = r.report;
         const double t_write = rep.timings.seconds_with_mesh, cpu_write = rep.timings.cpu_with_mesh;
-
+        print_distance();
         std::printf("plc: %zu facets, %zu regions\n", rep.plc_facets, rep.regions.size());
         std::printf("tetgen: -%s, %.3f s in TetGen (%.3f s with the child process and transfer)\n",
                     rep.switches.c_str(), rep.timings.seconds_tetgen, rep.timings.seconds_tetgen_total);

@@ -5,20 +5,61 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 #include <memory>
-#include <limits>
 #include <string>
+#include <thread>
 
 #include "meshbrep/errors.hpp"
 #include "meshbrep/plc.hpp"
 #include "meshbrep/shell_checks.hpp"
 #include "util/number_text.hpp"
+#include "util/parallel.hpp"
+#include "util/stopwatch.hpp"
 #include "util/vec3.hpp"
 
 namespace meshbrep {
 
-Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const ExtractOptions& options) {
+namespace {
+
+// How far the new surface is from the old one per TF, and each region's volume change against
+// what boundaries that close allow (into OUT's face_distance .. region_change); throws
+// InvalidInput naming the region whose volume moved by more.
+void measure_distance(Resurfaced& out, const Brep& old, const SurfaceMesh& new_mesh, const IdVector<MeshFaceId, FaceId>& new_face,
+                      const IdVector<RegionId, double>& new_volume, unsigned threads) {
+    out.face_distance = face_distances(old, new_mesh, new_face, threads);
+    for (FaceId f : old.face_ids()) {
+        if (out.face_distance[f.value].hausdorff() > out.max_distance || !out.max_distance_face.valid())
+            out.max_distance = out.face_distance[f.value].hausdorff(), out.max_distance_face = f;
+    }
+    // A boundary that moves by at most d sweeps at most d x its area, up to the growth of the area
+    // of the offset surfaces, (1 + d k)^2 for curvature k; a chord of length H on a curve of radius
+    // 1/k is d = H^2 k / 8 from it, so d k = 8 (d / H)^2: the factor 2 covers d up to H / 3, and
+    // the larger of the two areas is used. The rounding of the two volume sums (some 1e-15 of them)
+    // is far inside it.
+    std::vector<double> bound(new_volume.size(), 0.0);
+    for (FaceId f : old.face_ids()) {
+        const FaceDistance& d = out.face_distance[f.value];
+        const double swept = 2 * d.hausdorff() * std::max(d.old_area, d.new_area);
+        for (RegionId r : {old.face_regions[f].front, old.face_regions[f].back})
+            if (r.valid() && r.value < bound.size()) bound[r.value] += swept;
+    }
+    for (RegionId r : new_volume.ids()) {
+        const double was_volume = old.region_volume.size() > r.value ? old.region_volume[r] : 0.0;
+        out.region_volume_change.push_back(was_volume != 0 ? new_volume[r] / was_volume - 1 : 0.0);
+        const double tol = bound[r.value] + 1e-12 * std::abs(was_volume);
+        out.region_change.push_back({was_volume, new_volume[r], tol});
+        if (!(std::abs(new_volume[r] - was_volume) <= tol))
+            throw InvalidInput("TR " + std::to_string(r.value) + " (tag " + fmt(region_attribute(old, r)) +
+                               "): surface remeshing changed its volume from " + fmt(was_volume) + " to " +
+                               fmt(new_volume[r]) + ", more than its boundary's distance allows (" + fmt(tol) + ")");
+    }
+}
+
+}  // namespace
+
+Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const ExtractOptions& options, bool defer_distance) {
     SurfaceMesh mesh = s.mesh;
     SurfaceFeatures& f = mesh.features;
     f.source = "the BRep before surface remeshing";
@@ -63,33 +104,19 @@ Resurfaced rebuild_on_surface(const RemeshedSurface& s, const Brep& old, const E
     if (b.num_regions() != old.num_regions()) throw InvalidInput("surface remeshing changed the region count");
     b.region_tag = old.region_tag;
     b.region_volume.resize(b.num_regions());
-    out.face_distance = face_distances(old, s.mesh, s.triangle_face, options.threads);
-    for (FaceId f : old.face_ids()) {
-        if (out.face_distance[f.value].hausdorff() > out.max_distance || !out.max_distance_face.valid())
-            out.max_distance = out.face_distance[f.value].hausdorff(), out.max_distance_face = f;
-    }
-    // A boundary that moves by at most d sweeps at most d x its area, up to the growth of the area
-    // of the offset surfaces, (1 + d k)^2 for curvature k; a chord of length H on a curve of radius
-    // 1/k is d = H^2 k / 8 from it, so d k = 8 (d / H)^2: the factor 2 covers d up to H / 3, and
-    // the larger of the two areas is used. The rounding of the two volume sums (some 1e-15 of them)
-    // is far inside it.
-    std::vector<double> bound(b.num_regions(), 0.0);
-    for (FaceId f : old.face_ids()) {
-        const FaceDistance& d = out.face_distance[f.value];
-        const double swept = 2 * d.hausdorff() * std::max(d.old_area, d.new_area);
-        for (RegionId r : {old.face_regions[f].front, old.face_regions[f].back})
-            if (r.valid() && r.value < bound.size()) bound[r.value] += swept;
-    }
-    for (RegionId r : b.region_ids()) {
-        b.region_volume[r] = region_volume_from_shells(b, r);
-        const double was_volume = old.region_volume.size() > r.value ? old.region_volume[r] : 0.0;
-        out.region_volume_change.push_back(was_volume != 0 ? b.region_volume[r] / was_volume - 1 : 0.0);
-        const double tol = bound[r.value] + 1e-12 * std::abs(was_volume);
-        out.region_change.push_back({was_volume, b.region_volume[r], tol});
-        if (!(std::abs(b.region_volume[r] - was_volume) <= tol))
-            throw InvalidInput("TR " + std::to_string(r.value) + " (tag " + fmt(region_attribute(b, r)) +
-                               "): surface remeshing changed its volume from " + fmt(was_volume) + " to " +
-                               fmt(b.region_volume[r]) + ", more than its boundary's distance allows (" + fmt(tol) + ")");
+    for (RegionId r : b.region_ids()) b.region_volume[r] = region_volume_from_shells(b, r);
+    if (defer_distance) {
+        // The distance and the volume bounds later, on copies (the old BRep is usually gone by the
+        // time they are measured: DeferredDistance).
+        auto state = std::make_shared<DeferredDistance>();
+        state->threads = options.threads;
+        state->measure = [old_copy = old, mesh = s.mesh, face = s.triangle_face, volumes = b.region_volume](
+                             Resurfaced& into, unsigned threads) {
+            measure_distance(into, old_copy, mesh, face, volumes, threads);
+        };
+        out.deferred = std::move(state);
+    } else {
+        measure_distance(out, old, s.mesh, s.triangle_face, b.region_volume, options.threads);
     }
     return out;
 }
@@ -162,14 +189,15 @@ Resurfaced resurface(const Brep& brep, double size, const ExtractOptions& option
     return resurface(brep, sizing, options);
 }
 
-Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options, bool keep_volumes) {
+Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const ExtractOptions& options, bool keep_volumes,
+                     bool defer_distance) {
     if (!(sizing.size > 0)) sizing.size = median_edge_length(brep);
     if (const std::string problem = surface_sizing_problem(brep, sizing); !problem.empty()) throw InvalidInput(problem);
     SurfaceSizes sizes = surface_sizes(brep, sizing);
     RemeshedSurface rs = remesh_surface(brep, {.size = sizing.size, .sizes = sizes, .threads = options.threads});
     VolumeKeeping kept;
     if (keep_volumes) kept = keep_region_volumes(rs, brep, sizes);
-    Resurfaced out = rebuild_on_surface(rs, brep, options);
+    Resurfaced out = rebuild_on_surface(rs, brep, options, defer_distance);
     out.volumes = std::move(kept);
     out.sizes = std::move(sizes);
     const double h = sizing.size;
@@ -177,6 +205,55 @@ Resurfaced resurface(const Brep& brep, SurfaceSizingOptions sizing, const Extrac
     out.old_triangles = brep.mesh.num_triangles();
     out.notes = rs.notes;
     return out;
+}
+
+DeferredDistance::~DeferredDistance() {
+    if (thread.joinable()) thread.join();
+}
+
+void DeferredDistance::start() {
+    if (done || thread.joinable()) return;
+    // Beside other work (TetGen's child): one core less. The result does not depend on it.
+    const unsigned all = detail::thread_count(threads);
+    thread = std::thread([this, all] {
+        const Stopwatch watch;
+        try {
+            measure(result, all > 1 ? all - 1 : 1);
+        } catch (...) {
+            error = std::current_exception();
+        }
+        seconds = watch.seconds();
+    });
+}
+
+void DeferredDistance::run() {
+    if (thread.joinable()) {
+        thread.join();
+    } else if (!done) {
+        const Stopwatch watch;
+        try {
+            measure(result, threads);
+        } catch (...) {
+            error = std::current_exception();
+        }
+        seconds = watch.seconds();
+    }
+    done = true;
+}
+
+void finish_distance(Resurfaced& re) {
+    if (!re.deferred) return;
+    const std::shared_ptr<DeferredDistance> state = std::move(re.deferred);
+    re.distance_beside = state->thread.joinable();
+    state->run();
+    re.distance_seconds = state->seconds;
+    if (state->error) std::rethrow_exception(state->error);
+    Resurfaced& r = state->result;
+    re.face_distance = std::move(r.face_distance);
+    re.max_distance = r.max_distance;
+    re.max_distance_face = r.max_distance_face;
+    re.region_volume_change = std::move(r.region_volume_change);
+    re.region_change = std::move(r.region_change);
 }
 
 double surface_size(const std::string& size) {

@@ -567,6 +567,7 @@ RemeshResult remesh(const Brep& brep, const RemeshOptions& options) {
                 plc, rep.switches,
                 [&](int pid) {
                     if (options.check) crossings.start(pid);
+                    if (options.beside_tetgen) options.beside_tetgen();
                 },
                 [&](const detail::TetgenCounts& n) {
                     // Too many tets: refused before they are copied (TetGen's child is stopped).

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "meshbrep/extract.hpp"
+#include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "test_support.hpp"
 
@@ -75,5 +76,39 @@ TEST_CASE("face_distances: the same bits on 1 and 2 threads", "[verify][distance
     for (std::size_t f = 0; f < one.size(); ++f) {
         CHECK(one[f].new_to_old == two[f].new_to_old);
         CHECK(one[f].old_to_new == two[f].old_to_new);
+    }
+}
+
+// resurface's distance deferred (as remesh runs it beside TetGen): no thread before start() (the
+// CLI forks TetGen's child first), and what the measure in line gives, whether it was started on
+// its own thread or measured by finish_distance itself.
+TEST_CASE("resurface: the deferred distance check equals the one in line", "[verify][distance]") {
+    const auto cylinder = extract_surface(test::cylinder(24, 6, 1.0, 2.0));
+    REQUIRE(cylinder.verify.ok());
+    SurfaceSizingOptions sizing;
+    sizing.size = 0.4;
+    const Resurfaced now = resurface(cylinder.brep, sizing, {});
+    CHECK(now.max_distance > 0);
+    for (const bool started : {true, false}) {
+        Resurfaced later = resurface(cylinder.brep, sizing, {}, true, /*defer_distance=*/true);
+        REQUIRE(later.deferred);
+        CHECK_FALSE(later.deferred->thread.joinable());
+        CHECK(later.face_distance.empty());
+        if (started) {
+            later.deferred->start();
+            CHECK(later.deferred->thread.joinable());
+        }
+        finish_distance(later);
+        CHECK_FALSE(later.deferred);
+        REQUIRE(later.face_distance.size() == now.face_distance.size());
+        for (std::size_t f = 0; f < now.face_distance.size(); ++f) {
+            CHECK(later.face_distance[f].new_to_old == now.face_distance[f].new_to_old);
+            CHECK(later.face_distance[f].old_to_new == now.face_distance[f].old_to_new);
+        }
+        CHECK(later.max_distance == now.max_distance);
+        REQUIRE(later.region_change.size() == now.region_change.size());
+        for (std::size_t r = 0; r < now.region_change.size(); ++r)
+            CHECK(later.region_change[r].bound == now.region_change[r].bound);
+        finish_distance(later);  // a second call does nothing
     }
 }
