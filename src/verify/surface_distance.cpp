@@ -57,6 +57,46 @@ double longest_edge(const P3& a, const P3& b, const P3& c) {
     return std::sqrt(CGAL::to_double(std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)})));
 }
 
+// An upper bound of d(., {TA, TB}) on the triangle (P0, P1, P2) when TA and TB share an edge (u, v):
+// a plane through that edge (along the mean of their normals) cuts the triangle into two convex
+// parts, and on the part on TA's side d(., B) <= d(., TA), convex, at most its value at the part's
+// corners (the triangle's corners on that side and where its sides cross the plane); the same on
+// TB's side. Where the piece straddles the edge between two triangles of B that together cover it,
+// this is about the true distance, while one triangle alone bounds it only by the piece's size.
+// Infinity when they share no edge (any plane would do; this one is tight only there).
+double split_bound(const P3& p0, const P3& p1, const P3& p2, const T3& ta, const T3& tb) {
+    int shared[2], in_a[2], n = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (ta[i] == tb[j] && n < 2) shared[n] = j, in_a[n] = i, ++n;
+    if (n != 2) return INFINITY;
+    const P3 &u = tb[shared[0]], &v = tb[shared[1]];
+    const P3& wa = ta[3 - in_a[0] - in_a[1]];
+    K::Vector_3 na = CGAL::normal(ta[0], ta[1], ta[2]), nb = CGAL::normal(tb[0], tb[1], tb[2]);
+    const double la = std::sqrt(na.squared_length()), lb = std::sqrt(nb.squared_length());
+    if (!(la > 0) || !(lb > 0)) return INFINITY;
+    na = na / la;
+    nb = nb / lb;
+    if (na * nb < 0) nb = -nb;
+    const K::Vector_3 m = CGAL::cross_product(v - u, na + nb);
+    const double side_a = (wa - u) * m;
+    if (!(side_a != 0)) return INFINITY;
+    const P3* p[3] = {&p0, &p1, &p2};
+    double side[3], worst = 0;
+    for (int i = 0; i < 3; ++i) {
+        side[i] = ((*p[i] - u) * m) * (side_a > 0 ? 1 : -1);
+        if (side[i] >= 0) worst = std::max(worst, dist(*p[i], ta));
+        if (side[i] <= 0) worst = std::max(worst, dist(*p[i], tb));
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        if (!(side[i] * side[j] < 0)) continue;
+        const P3 x = *p[i] + (*p[j] - *p[i]) * (side[i] / (side[i] - side[j]));
+        worst = std::max({worst, dist(x, ta), dist(x, tb)});
+    }
+    return worst;
+}
+
 // A point with its distance to B and the nearest point and triangle of B.
 struct Corner {
     P3 p;
@@ -154,10 +194,13 @@ double one_side(const Triangles& A, const Triangles& B, double eps, unsigned thr
                     double rho = 0;
                     for (int j = 0; j < 3; ++j) rho = std::max(rho, std::sqrt(CGAL::to_double(CGAL::squared_distance(s.k[j].p, cen.p))));
                     double upper = cen.d + rho;
-                    for (const auto* near : {&s.k[0].near, &s.k[1].near, &s.k[2].near, &cen.near}) {
-                        const T3& tri = *near->second;
-                        upper = std::min(upper, std::max({dist(s.k[0].p, tri), dist(s.k[1].p, tri), dist(s.k[2].p, tri)}));
-                    }
+                    const T3* cand[4] = {&*s.k[0].near.second, &*s.k[1].near.second, &*s.k[2].near.second, &*cen.near.second};
+                    for (const T3* tri : cand)
+                        upper = std::min(upper, std::max({dist(s.k[0].p, *tri), dist(s.k[1].p, *tri), dist(s.k[2].p, *tri)}));
+                    // A piece across the edge between two candidates: each part by its own.
+                    for (int a = 0; a < 4 && upper > kSlack * lower + eps; ++a)
+                        for (int b = a + 1; b < 4 && upper > kSlack * lower + eps; ++b)
+                            if (cand[a] != cand[b]) upper = std::min(upper, split_bound(s.k[0].p, s.k[1].p, s.k[2].p, *cand[a], *cand[b]));
                     if (upper <= kSlack * lower + eps) continue;
                     if (upper <= floor) {  // too close to matter: counts as it is
                         left = std::max(left, upper);
