@@ -1,11 +1,14 @@
 // The page `extract --html` writes, everything inline (no network): a WebGL canvas (orbit: drag,
 // pan: shift- or right-drag, zoom: wheel, reset), each TF drawn as one range of triangles in its
 // palette colour with the PNG's Lambert shading, TEs as lines, TVs as points; check boxes per
-// region, shell and surface tag and "interfaces only"; a click picks the TF under the cursor from
-// an offscreen framebuffer where every TF is drawn in the colour id + 1 (exact); the summary box
+// region, shell and surface tag and "interfaces only"; above 300k triangles (#decimate=N: above N)
+// the TFs are drawn from a vertex clustering of about 250k (N) triangles, each TF's own, the TEs
+// and TVs in full; a click picks the TF under the cursor by a ray cast on the CPU against the
+// exact triangles of the shown TFs (the nearest hit not cut away: exact); the summary box
 // and the per-shell table (paper §9 checks), the notes. window.meshbrep: ready, status, faceAt(x,
 // y) (the TF at a canvas pixel, -1 for none), visibleFaces(), draw(), reset(). Errors go into
-// body[data-status] and #errors; #selftest in the address runs the toggles once for the tests.
+// body[data-status] and #errors, which is "ok" once the first picture is drawn; #selftest in the
+// address runs the toggles once for the tests. The data blocks leave the DOM once decoded.
 // With the meshbrep-report block (`remesh --report`): SVG histograms before and after, the region
 // table, the checks, and the worst tets in red over the BRep (a toggle; #noworst starts with it
 // off); window.meshbrep.report and .worstTets, and under #selftest both as JSON in
@@ -58,15 +61,24 @@ function fail(msg) {
 }
 window.addEventListener("error", e => fail(String(e.message)));
 try {
-const D = JSON.parse(document.getElementById("meshbrep-data").textContent);
-function floats(id) {
-  const s = atob(document.getElementById(id).textContent.trim());
-  const bytes = new Uint8Array(s.length);
-  for (let i = 0; i < s.length; ++i) bytes[i] = s.charCodeAt(i);
-  return new Float32Array(bytes.buffer);
-}
-const tri = floats("meshbrep-triangles"), seg = floats("meshbrep-segments"), tv = floats("meshbrep-vertices");
 const el = id => document.getElementById(id);
+const D = JSON.parse(el("meshbrep-data").textContent);
+// A base64 block's bytes; the block leaves the document (tens of MB of text in the DOM would slow
+// down whatever reads it back, --dump-dom for one).
+function bytes(id) {
+  const e = el(id);
+  if (!e) return new Uint8Array(0);
+  const s = e.textContent.trim();
+  e.remove();
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(s);
+  const b = atob(s), a = new Uint8Array(b.length);
+  for (let i = 0; i < b.length; ++i) a[i] = b.charCodeAt(i);
+  return a;
+}
+const floats = id => new Float32Array(bytes(id).buffer), uints = id => new Uint32Array(bytes(id).buffer);
+// The TFs' triangles: positions (3 floats an MV) and 3 indices a triangle, TF after TF.
+const P = floats("meshbrep-positions"), I = uints("meshbrep-indices");
+const seg = floats("meshbrep-segments"), tv = floats("meshbrep-vertices");
 function text(tag, s) { const e = document.createElement(tag); e.textContent = s; return e; }
 el("title").textContent = D.title;
 const R = el("meshbrep-report") ? JSON.parse(el("meshbrep-report").textContent) : null;
@@ -157,14 +169,45 @@ function flatNormals(tri) {
   return nrm;
 }
 function buffer(a) { const b = gl.createBuffer(); gl.bindBuffer(gl.ARRAY_BUFFER, b); gl.bufferData(gl.ARRAY_BUFFER, a, gl.STATIC_DRAW); return b; }
+// Camera: orthographic, fitted to the bounding box; orbit by yaw about z and pitch.
+let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+for (const a of [P, seg, tv]) for (let i = 0; i < a.length; i += 3) for (let k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], a[i+k]); hi[k] = Math.max(hi[k], a[i+k]); }
+if (!isFinite(lo[0])) { lo = [0, 0, 0]; hi = [1, 1, 1]; }
+// The display mesh, each TF's triangles as one range (shown[f.id]): all of them, or above
+// kDecimateAbove triangles (#decimate=N: above N) a vertex clustering on a grid of cubes of edge
+// sqrt(2 area / kDisplay), about kDisplay (N) triangles: each MV moves to the first MV of its cube,
+// a triangle whose corners merge is dropped, the others stay in their TF.
+const kDecimateAbove = 300000, kDisplay = 250000, decArg = /decimate=(\d+)/.exec(location.hash);
+const target = decArg ? Math.max(1, +decArg[1]) : kDisplay;
+const decimated = I.length / 3 > (decArg ? target : kDecimateAbove);
+const shown = [];
+let J = I;
+if (decimated) {
+  const h = Math.sqrt(2 * D.faces.reduce((a, f) => a + f.area, 0) / target) || 1;
+  const nx = Math.floor((hi[0] - lo[0]) / h) + 1, ny = Math.floor((hi[1] - lo[1]) / h) + 1;
+  const first = new Map(), to = new Uint32Array(P.length / 3);
+  for (let v = 0; v < to.length; ++v) {
+    const key = Math.floor((P[3*v] - lo[0]) / h) + nx * (Math.floor((P[3*v+1] - lo[1]) / h) + ny * Math.floor((P[3*v+2] - lo[2]) / h));
+    const w = first.get(key);
+    if (w === undefined) { first.set(key, v); to[v] = v; } else to[v] = w;
+  }
+  J = new Uint32Array(I.length);
+  let m = 0;
+  for (const f of D.faces) {
+    const at = m / 3;
+    for (let t = 3 * f.first, end = 3 * (f.first + f.count); t < end; t += 3) {
+      const a = to[I[t]], b = to[I[t+1]], c = to[I[t+2]];
+      if (a !== b && b !== c && a !== c) { J[m++] = a; J[m++] = b; J[m++] = c; }
+    }
+    shown.push({first: at, count: m / 3 - at});
+  }
+  J = J.subarray(0, m);
+} else for (const f of D.faces) shown.push({first: f.first, count: f.count});
+const tri = new Float32Array(3 * J.length);
+for (let i = 0; i < J.length; ++i) { const v = 3 * J[i]; tri[3*i] = P[v]; tri[3*i+1] = P[v+1]; tri[3*i+2] = P[v+2]; }
 const triBuf = buffer(tri), nrmBuf = buffer(flatNormals(tri)), segBuf = buffer(seg), tvBuf = buffer(tv);
 const worstBuf = buffer(worst), worstNrmBuf = buffer(flatNormals(worst));
 const zero = buffer(new Float32Array(Math.max(seg.length, tv.length, 3)));
-
-// Camera: orthographic, fitted to the bounding box; orbit by yaw about z and pitch.
-let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-for (const a of [tri, seg, tv]) for (let i = 0; i < a.length; i += 3) for (let k = 0; k < 3; ++k) { lo[k] = Math.min(lo[k], a[i+k]); hi[k] = Math.max(hi[k], a[i+k]); }
-if (!isFinite(lo[0])) { lo = [0, 0, 0]; hi = [1, 1, 1]; }
 const centre = [0, 1, 2].map(k => (lo[k] + hi[k]) / 2);
 const radius = Math.max(Math.hypot(hi[0]-lo[0], hi[1]-lo[1], hi[2]-lo[2]) / 2, 1e-30);
 // The cut: everything above a plane normal to an axis is cut away (in the view and for picking);
@@ -183,35 +226,37 @@ function basis() {
   const u = [r[1]*(-eye[2]) - r[2]*(-eye[1]), r[2]*(-eye[0]) - r[0]*(-eye[2]), r[0]*(-eye[1]) - r[1]*(-eye[0])];
   return {eye, r, u};
 }
-function matrix() {
+// The basis and the scales from it to clip coordinates: x = sx r.(p - centre) + pan[0], ...
+function view() {
   const {eye, r, u} = basis();
   const w = canvas.width, h = canvas.height, k = cam.zoom / radius / 1.1;
-  const sx = k * Math.min(w, h) / w, sy = k * Math.min(w, h) / h, sz = -1 / (radius * 1.05);
+  return {eye, r, u, sx: k * Math.min(w, h) / w, sy: k * Math.min(w, h) / h, sz: -1 / (radius * 1.05)};
+}
+function matrix() {
+  const {eye, r, u, sx, sy, sz} = view();
   const row = (a, s, t) => [a[0]*s, a[1]*s, a[2]*s, -(a[0]*centre[0] + a[1]*centre[1] + a[2]*centre[2]) * s + t];
   const X = row(r, sx, cam.pan[0]), Y = row(u, sy, cam.pan[1]), Z = row(eye, sz, 0);
   return {eye, m: new Float32Array([X[0], Y[0], Z[0], 0, X[1], Y[1], Z[1], 0, X[2], Y[2], Z[2], 0, X[3], Y[3], Z[3], 1])};
 }
 function attrib(b, loc) { gl.bindBuffer(gl.ARRAY_BUFFER, b); gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0); gl.enableVertexAttribArray(loc); }
-function scene(pick) {
+function scene() {
   const {eye, m} = matrix();
   gl.viewport(0, 0, canvas.width, canvas.height);
-  gl.clearColor(pick ? 0 : 1, pick ? 0 : 1, pick ? 0 : 1, 1);
+  gl.clearColor(1, 1, 1, 1);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
   gl.enable(gl.DEPTH_TEST); gl.depthFunc(gl.LEQUAL);
   gl.useProgram(shaded);
-  gl.uniformMatrix4fv(U.m, false, m); gl.uniform3fv(U.eye, eye); gl.uniform1f(U.lit, pick ? 0 : 1);
+  gl.uniformMatrix4fv(U.m, false, m); gl.uniform3fv(U.eye, eye); gl.uniform1f(U.lit, 1);
   gl.uniform4fv(U.cut, cutPlane());
   attrib(triBuf, 0); attrib(nrmBuf, 1);
   gl.enable(gl.POLYGON_OFFSET_FILL); gl.polygonOffset(1, 1);
   for (const f of D.faces) {
-    if (!f.count || !faceShown(f)) continue;
-    const id = f.id + 1;
-    if (pick) gl.uniform3f(U.c, (id & 255) / 255, ((id >> 8) & 255) / 255, ((id >> 16) & 255) / 255);
-    else gl.uniform3f(U.c, f.colour[0] / 255, f.colour[1] / 255, f.colour[2] / 255);
-    gl.drawArrays(gl.TRIANGLES, f.first * 3, f.count * 3);
+    const g = shown[f.id];
+    if (!g.count || !faceShown(f)) continue;
+    gl.uniform3f(U.c, f.colour[0] / 255, f.colour[1] / 255, f.colour[2] / 255);
+    gl.drawArrays(gl.TRIANGLES, g.first * 3, g.count * 3);
   }
   gl.disable(gl.POLYGON_OFFSET_FILL);
-  if (pick) return;
   attrib(zero, 1); gl.uniform1f(U.lit, 0); gl.uniform3f(U.c, 0.12, 0.12, 0.12);
   attrib(segBuf, 0);
   const shownFace = D.faces.map(faceShown);
@@ -225,36 +270,40 @@ function scene(pick) {
     gl.enable(gl.DEPTH_TEST);
   }
 }
-// The id framebuffer (an RGBA8 texture: exact ids up to 2^24 - 1), the canvas's size.
-const fb = gl.createFramebuffer(), idTex = gl.createTexture(), depth = gl.createRenderbuffer();
-let fbSize = [0, 0];
-function pickBuffer() {
-  gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-  if (fbSize[0] !== canvas.width || fbSize[1] !== canvas.height) {
-    gl.bindTexture(gl.TEXTURE_2D, idTex);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, canvas.width, canvas.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, idTex, 0);
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT16, canvas.width, canvas.height);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    fbSize = [canvas.width, canvas.height];
-  }
-}
-// The TF at canvas pixel (x, y) in CSS pixels from the top left: -1 for none.
+// The TF at canvas pixel (x, y) in CSS pixels from the top left, -1 for none: the ray through the
+// pixel's centre along the view against the exact triangles of every shown TF (never the display
+// mesh; Moller-Trumbore in doubles), the nearest hit inside the depth range drawn and not cut away.
+// O(triangles shown), some 20 ms a million.
 function faceAt(x, y) {
-  const q = window.devicePixelRatio || 1;
-  const px = Math.floor(x * q), py = canvas.height - 1 - Math.floor(y * q);
-  if (px < 0 || py < 0 || px >= canvas.width || py >= canvas.height) return -1;
-  pickBuffer();
-  scene(true);
-  const c = new Uint8Array(4);
-  gl.readPixels(px, py, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, c);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  return (c[0] | (c[1] << 8) | (c[2] << 16)) - 1;
+  fit();
+  const q = window.devicePixelRatio || 1, w = canvas.width, h = canvas.height;
+  const px = Math.floor(x * q), py = h - 1 - Math.floor(y * q);
+  if (px < 0 || py < 0 || px >= w || py >= h) return -1;
+  const {eye, r, u, sx, sy} = view();
+  const a = ((px + 0.5) / w * 2 - 1 - cam.pan[0]) / sx, b = ((py + 0.5) / h * 2 - 1 - cam.pan[1]) / sy;
+  const ox = centre[0] + a * r[0] + b * u[0], oy = centre[1] + a * r[1] + b * u[1], oz = centre[2] + a * r[2] + b * u[2];
+  const [dx, dy, dz] = eye, [cx, cy, cz, cw] = cutPlane(), far = radius * 1.05;
+  let best = -1, near = -Infinity;  // the hit's distance toward the eye from the plane through centre
+  for (const f of D.faces) {
+    if (!f.count || !faceShown(f)) continue;
+    for (let t = 3 * f.first, end = 3 * (f.first + f.count); t < end; t += 3) {
+      const i = 3 * I[t], j = 3 * I[t+1], k = 3 * I[t+2], ax = P[i], ay = P[i+1], az = P[i+2];
+      const e1x = P[j] - ax, e1y = P[j+1] - ay, e1z = P[j+2] - az, e2x = P[k] - ax, e2y = P[k+1] - ay, e2z = P[k+2] - az;
+      const qx = dy * e2z - dz * e2y, qy = dz * e2x - dx * e2z, qz = dx * e2y - dy * e2x;
+      const det = e1x * qx + e1y * qy + e1z * qz;
+      if (det === 0) continue;
+      const sx_ = ox - ax, sy_ = oy - ay, sz_ = oz - az, uu = (sx_ * qx + sy_ * qy + sz_ * qz) / det;
+      if (!(uu >= 0 && uu <= 1)) continue;
+      const rx = sy_ * e1z - sz_ * e1y, ry = sz_ * e1x - sx_ * e1z, rz = sx_ * e1y - sy_ * e1x;
+      const vv = (dx * rx + dy * ry + dz * rz) / det;
+      if (!(vv >= 0 && uu + vv <= 1)) continue;
+      const s = (e2x * rx + e2y * ry + e2z * rz) / det;
+      if (!(s > near && s <= far && s >= -far)) continue;
+      if (cx * (ox + s * dx) + cy * (oy + s * dy) + cz * (oz + s * dz) - cw > 0) continue;
+      near = s; best = f.id;
+    }
+  }
+  return best;
 }
 function fit() {
   const q = window.devicePixelRatio || 1;
@@ -357,7 +406,7 @@ window.addEventListener("mousemove", e => {
 });
 canvas.addEventListener("wheel", e => { e.preventDefault(); cam.zoom *= Math.exp(-e.deltaY * 0.001); draw(); }, {passive: false});
 window.addEventListener("resize", draw);
-draw();
+fit();
 api.faceAt = faceAt;
 api.draw = draw;
 api.reset = () => { reset(); draw(); };
@@ -369,6 +418,8 @@ const b = canvas.getBoundingClientRect();
 const cf = faceAt(b.width / 2, b.height / 2);
 document.body.setAttribute("data-centre-face", String(cf));
 document.body.setAttribute("data-canvas", b.width + "x" + b.height);
+document.body.setAttribute("data-triangles", String(I.length / 3));
+document.body.setAttribute("data-display-triangles", String(tri.length / 9));
 // With #selftest in the address, the toggles are exercised once at load, the results left in the
 // body's attributes for tests/cli/view_html.py: TFs shown with "interfaces only", the TF at the
 // centre with every shell hidden (-1: nothing drawn); with #selftest&probe=X,Y the TF at that pixel,
@@ -395,8 +446,15 @@ if (location.hash.includes("selftest")) {
     document.body.setAttribute("data-probe-face", String(f));
     show(f);
   }
+  const probes = /probes=([\d,]+)/.exec(location.hash);  // probes=X,Y,X,Y,...: data-probe-faces
+  if (probes) {
+    const v = probes[1].split(",").map(Number), got = [];
+    for (let i = 0; i + 1 < v.length; i += 2) got.push(faceAt(v[i] + 0.5, v[i + 1] + 0.5));
+    document.body.setAttribute("data-probe-faces", got.join(","));
+  }
 }
 draw();
+gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));  // waits for the picture
 api.ready = true;
 if (api.status !== "error") { api.status = "ok"; document.body.setAttribute("data-status", "ok"); }
 } catch (e) { fail(String(e && e.stack || e)); }

@@ -1,11 +1,14 @@
 // `extract --html`: one self-contained HTML file (no network): the BRep's data as one JSON block
 // (per TF: its palette colour, tags, area, loop count, shells; per TS its checks; the summary and
-// notes) and the geometry as base64 Float32 arrays grouped by TF and TE (each TF's triangles and
-// each TE's segments contiguous, so the viewer draws and picks one range per entity), then the
-// viewer page of html_page.cpp. O(#MF + #ME); written through io::TextOut (PATH.part, renamed).
+// notes) and the geometry in base64: the TFs' triangles indexed (the Float32 positions of the MVs
+// they use, numbered in order of first use, and 3 Uint32 indices a triangle, TF after TF: 18 bytes
+// a triangle, 24 in base64, on a closed surface), each TE's segments and the TVs as Float32 (each
+// entity one contiguous range the viewer draws and picks), then the viewer page of html_page.cpp.
+// O(#MF + #ME); written through io::TextOut (PATH.part, renamed).
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <string_view>
 
 #include "io/write/base64.hpp"
@@ -24,9 +27,12 @@ nlohmann::json tag_or_outside(const Brep& b, RegionId r) {
     return t == kNoTag ? nlohmann::json("TR " + std::to_string(r.value)) : nlohmann::json(t);
 }
 
-std::string base64_floats(const std::vector<float>& v) {
+// The little-endian bytes of v (float or std::uint32_t) in base64.
+template <class T>
+std::string base64_of(const std::vector<T>& v) {
+    static_assert(sizeof(T) == 4);
     std::string s;
-    io::append_base64(s, reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(float));
+    io::append_base64(s, reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(T));
     return s;
 }
 
@@ -106,21 +112,26 @@ void write_brep_html(const std::string& path, const Brep& b, const HtmlOptions& 
             if (fs.empty() || fs.back() != b.loop_face[l].value) fs.push_back(b.loop_face[l].value);
         }
 
-    std::vector<float> triangles, segments, corners;
+    // Each MV a TF triangle uses once in `positions`, numbered in order of first use.
+    std::vector<float> positions, segments, corners;
+    std::vector<std::uint32_t> indices, number(pts.size(), UINT32_MAX);
     json faces = json::array(), edges = json::array(), shells = json::array(), regions = json::array();
     for (FaceId f : b.face_ids()) {
-        const std::size_t first = triangles.size() / 9;
+        const std::size_t first = indices.size() / 3;
         double area = 0;
         for (MeshFaceId t : b.face_mesh_faces[f]) {
             const auto& tri = b.mesh.triangles[t];
-            for (MeshVertexId v : tri) push(triangles, pts[v]);
+            for (MeshVertexId v : tri) {
+                if (number[v.value] == UINT32_MAX) number[v.value] = std::uint32_t(positions.size() / 3), push(positions, pts[v]);
+                indices.push_back(number[v.value]);
+            }
             area += 0.5 * norm(cross(sub(pts[tri[1]], pts[tri[0]]), sub(pts[tri[2]], pts[tri[0]])));
         }
         const Rgb c = face_colour(f);
         const Tag st = b.face_surface_tag[f];
         faces.push_back({{"id", f.value},
                          {"first", first},
-                         {"count", triangles.size() / 9 - first},
+                         {"count", indices.size() / 3 - first},
                          {"colour", {c[0], c[1], c[2]}},
                          {"front", tag_or_outside(b, b.face_regions[f].front)},
                          {"back", tag_or_outside(b, b.face_regions[f].back)},
@@ -168,14 +179,18 @@ void write_brep_html(const std::string& path, const Brep& b, const HtmlOptions& 
     const std::size_t at = page.find(view::kDataMark);
     out << page.substr(0, at);
     out << "<script type=\"application/json\" id=\"meshbrep-data\">" << script_json(data) << "</script>\n";
-    out << "<script type=\"application/octet-stream\" id=\"meshbrep-triangles\">" << base64_floats(triangles) << "</script>\n";
-    out << "<script type=\"application/octet-stream\" id=\"meshbrep-segments\">" << base64_floats(segments) << "</script>\n";
-    out << "<script type=\"application/octet-stream\" id=\"meshbrep-vertices\">" << base64_floats(corners) << "</script>\n";
+    auto block = [&out](const char* id, const std::string& base64) {
+        out << "<script type=\"application/octet-stream\" id=\"meshbrep-" << id << "\">" << base64 << "</script>\n";
+    };
+    block("positions", base64_of(positions));
+    block("indices", base64_of(indices));
+    block("segments", base64_of(segments));
+    block("vertices", base64_of(corners));
     if (options.report) {
         std::vector<float> worst;
         const json report = report_json(*options.report, worst);
         out << "<script type=\"application/json\" id=\"meshbrep-report\">" << script_json(report) << "</script>\n";
-        out << "<script type=\"application/octet-stream\" id=\"meshbrep-worst\">" << base64_floats(worst) << "</script>\n";
+        block("worst", base64_of(worst));
     }
     out << page.substr(at + view::kDataMark.size());
     out.save();

@@ -6,8 +6,13 @@ no network), for examples/three_blocks.msh and the cad-truth case two_cubes:
 - at a pixel near the canvas centre well inside one TF (rays 1.5 pixels around it all hit it),
   the TF the page picks (faceAt, exact through the id framebuffer) is the one a ray cast here
   along the initial view (from +x+y+z, the box's centre in the middle) hits first, on the
-  triangles decoded from the page's own base64 arrays, and the picked-face box shows its id,
-  the tags in front and behind, its loop count and area;
+  triangles decoded from the page's own base64 blocks (Float32 positions, Uint32 indices, every
+  position used), and the picked-face box shows its id, the tags in front and behind, its loop
+  count and area; the same bytes with --threads 1 and 2;
+- drawn decimated (#decimate=150: a vertex clustering of about 150 triangles), the page still
+  picks exactly: at every pixel of a 20-pixel grid where the rays 1.5 pixels around it agree, the
+  TF (or -1) faceAt gives is the one a ray hits on the exact triangles, though the drawn TFs'
+  borders have moved by a good many pixels;
 - the screenshot's pixel there has that TF's palette hue (the shading only scales brightness), and
   the palette hues of at least 3 TFs are in the picture;
 - "interfaces only" shows exactly the TFs with a region on both sides, and with every shell hidden
@@ -68,11 +73,14 @@ def first_hit(tris, origin, direction):
 
 def check(name, mesh):
     html = os.path.join(WORK, name + ".html")
-    r, dt = run_cli(CLI, "extract", mesh, "--html", html)
+    r, dt = run_cli(CLI, "extract", mesh, "--html", html, "--threads", 1)
     if not checks.that(r.returncode == 0, f"{name}: extract --html ({dt:.2f} s, {os.path.getsize(html)} bytes)"
                        if r.returncode == 0 else f"{name}: extract --html", r.stderr.strip()):
         return
     page = open(html).read()
+    r2, _ = run_cli(CLI, "extract", mesh, "--html", html + ".2.html", "--threads", 2)
+    checks.that(r2.returncode == 0 and open(html + ".2.html").read() == page,
+                f"{name}: the same HTML bytes with --threads 1 and 2")
     self_contained(checks, name, page)
 
     url = "file://" + os.path.abspath(html) + "#selftest"
@@ -81,7 +89,14 @@ def check(name, mesh):
         return
 
     data = json.loads(block(page, "data"))
-    tri = np.frombuffer(base64.b64decode(block(page, "triangles")), dtype="<f4").astype(float).reshape(-1, 3, 3)
+    pos = np.frombuffer(base64.b64decode(block(page, "positions")), dtype="<f4").astype(float).reshape(-1, 3)
+    idx = np.frombuffer(base64.b64decode(block(page, "indices")), dtype="<u4").reshape(-1, 3)
+    checks.that(len(idx) and np.array_equal(np.unique(idx), np.arange(len(pos))),
+                f"{name}: {len(idx)} triangles indexed into {len(pos)} positions, each used",
+                f"{np.unique(idx)[:5]} of {len(pos)}")
+    tri = pos[idx]
+    checks.that(attrs.get("data-triangles") == str(len(tri)) and attrs.get("data-display-triangles") == str(len(tri)),
+                f"{name}: all {len(tri)} triangles drawn (not decimated)", str(attrs))
     owner = np.zeros(len(tri), dtype=int)
     for f in data["faces"]:
         owner[f["first"]:f["first"] + f["count"]] = f["id"]
@@ -98,6 +113,24 @@ def check(name, mesh):
         o = centre + right * (x - w / 2) * px - up * (y - h / 2) * px + eye * 4 * radius
         k = first_hit(tri, o, -eye)
         return int(owner[k]) if k >= 0 else -1
+
+    def uniform(x, y):  # the TF (or -1) every ray within 1.5 pixels of pixel (x, y)'s centre sees, or None
+        hits = {ray(x + 0.5 + ox, y + 0.5 + oy) for ox in (-1.5, 0, 1.5) for oy in (-1.5, 0, 1.5)}
+        return hits.pop() if len(hits) == 1 else None
+
+    # Decimated display, exact picking: a grid of pixels, each well inside one TF (or the background).
+    grid = [(x, y, uniform(x, y)) for y in range(10, h, 20) for x in range(10, w, 20)]
+    grid = [g for g in grid if g[2] is not None]
+    dec = browser.run("--dump-dom", url + "&decimate=150&probes=" + ",".join(f"{x},{y}" for x, y, _ in grid)).stdout
+    shown = re.search(r'data-display-triangles="(\d+)"', dec)
+    checks.that(shown is not None and 0 < int(shown.group(1)) < min(300, len(tri)),
+                f"{name}: #decimate=150 draws {shown.group(1) if shown else '?'} of {len(tri)} triangles")
+    got = re.search(r'data-probe-faces="([-\d,]*)"', dec)
+    got = [int(v) for v in got.group(1).split(",")] if got else []
+    wrong = [(x, y, g, f) for (x, y, f), g in zip(grid, got) if g != f]
+    checks.that(len(got) == len(grid) and not wrong and sum(f >= 0 for _, _, f in grid) > 50,
+                f"{name}: decimated, faceAt at {len(grid)} grid pixels is the TF a ray hits on the exact triangles",
+                f"{len(got)} answers, wrong (x, y, page, ray): {wrong[:8]}")
 
     # A pixel near the centre inside one TF: every ray within 1.5 pixels of its centre hits it.
     probe = None
