@@ -1,12 +1,17 @@
 // Field-transfer benchmark (not a ctest test; scripts/bench-transfer runs it):
-//   meshbrep_bench_transfer OLD NEW [RUNS] [THREADS]
-// OLD gets a node field T linear in space and a cell field sig = 100 x centroid x; prints one line
-// per measurement with the median of RUNS: building the per-region BVHs, locating NEW's nodes in
-// them, the whole transfer_fields in average and in conservative mode.
+//   meshbrep_bench_transfer OLD NEW [RUNS] [THREADS] [MODES]
+// OLD gets what a solver carries: a node field u (3 components, a displacement linear in space)
+// and two cell fields, p (a scalar) and s (a 6-component stress tensor), smooth and not integral.
+// Prints one line with the median of RUNS of each stage: building the per-region BVHs (and the
+// face adjacency the walks use), locating NEW's nodes in them, sampling NEW's cells (the 5-point
+// rule), the whole transfer_fields in average and, with MODES both (default) or conservative, in
+// conservative mode (MODES average: that one only).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "meshbrep/read.hpp"
@@ -28,6 +33,7 @@ VolumeMesh read_volume(const char* path) {
 }
 
 double median(std::vector<double> v) {
+    if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
 }
@@ -36,24 +42,30 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: meshbrep_bench_transfer OLD NEW [RUNS] [THREADS]\n");
+        std::fprintf(stderr, "usage: meshbrep_bench_transfer OLD NEW [RUNS] [THREADS] [average|conservative|both]\n");
         return 2;
     }
     const int runs = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
     const unsigned threads = argc > 4 ? unsigned(std::atoi(argv[4])) : 0;
+    const char* modes = argc > 5 ? argv[5] : "both";
+    const bool run_average = std::strcmp(modes, "conservative") != 0, run_conservative = std::strcmp(modes, "average") != 0;
     VolumeMesh old_mesh = read_volume(argv[1]);
     const VolumeMesh new_mesh = read_volume(argv[2]);
-    MeshField T, sig;
-    for (const Point& p : old_mesh.points) T.values.push_back(300 + 50 * p[0] - 20 * p[1] + 5 * p[2]);
+    MeshField u{3, {}}, p{1, {}}, s{6, {}};
+    for (const Point& x : old_mesh.points)
+        u.values.insert(u.values.end(), {1e-3 * x[0] - 2e-3 * x[1], 3e-3 * x[2], 1e-3 * (x[0] + x[1] + x[2])});
     for (CellId c : old_mesh.cell_ids()) {
-        double x = 0;
-        for (MeshVertexId v : old_mesh.cell_nodes[c]) x += old_mesh.points[v][0];
-        sig.values.push_back(100 * x / double(old_mesh.cell_nodes[c].size()));
+        Point x{0, 0, 0};
+        for (MeshVertexId v : old_mesh.cell_nodes[c])
+            for (int k = 0; k < 3; ++k) x[k] += old_mesh.points[v][k] / double(old_mesh.cell_nodes[c].size());
+        p.values.push_back(1e5 * (1 + x[0] * x[1]));
+        s.values.insert(s.values.end(), {100 * x[0], -50 * x[1], 20 * x[2] * x[2], x[0] * x[1], x[1] * x[2], x[2] * x[0]});
     }
-    old_mesh.node_fields["T"] = T;
-    old_mesh.cell_fields["sig"] = sig;
+    old_mesh.node_fields["u"] = u;
+    old_mesh.cell_fields["p"] = p;
+    old_mesh.cell_fields["s"] = s;
 
-    std::vector<double> build, locate, average, conservative;
+    std::vector<double> build, locate, sample, average, conservative;
     for (int r = 0; r < runs; ++r) {
         Stopwatch watch;
         detail::Locators loc;
@@ -61,7 +73,11 @@ int main(int argc, char** argv) {
         build.push_back(watch.lap());
         const auto sites = detail::locate_nodes(loc, new_mesh, threads);
         locate.push_back(watch.lap());
-        for (auto [mode, out] : {std::pair{CellTransfer::average, &average}, std::pair{CellTransfer::conservative, &conservative}}) {
+        const auto samples = detail::sample_cells(loc, new_mesh, CellTransfer::average, threads);
+        sample.push_back(watch.lap());
+        for (auto [mode, out, on] : {std::tuple{CellTransfer::average, &average, run_average},
+                                     std::tuple{CellTransfer::conservative, &conservative, run_conservative}}) {
+            if (!on) continue;
             VolumeMesh target = new_mesh;
             TransferOptions o;
             o.cell_mode = mode;
@@ -73,7 +89,7 @@ int main(int argc, char** argv) {
     }
     std::printf("old_cells %zu new_cells %zu new_nodes %zu threads %u runs %d\n", old_mesh.num_cells(),
                 new_mesh.num_cells(), new_mesh.points.size(), threads, runs);
-    std::printf("build %.4f locate %.4f average %.4f conservative %.4f\n", median(build), median(locate),
-                median(average), median(conservative));
+    std::printf("build %.4f locate %.4f sample %.4f average %.4f conservative %.4f\n", median(build), median(locate),
+                median(sample), median(average), median(conservative));
     return 0;
 }
