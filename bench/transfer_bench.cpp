@@ -68,8 +68,7 @@ int main(int argc, char** argv) {
     std::vector<double> build, locate, sample, average, conservative;
     for (int r = 0; r < runs; ++r) {
         Stopwatch watch;
-        detail::Locators loc;
-        for (auto& [tag, tets] : detail::tets_by_region(old_mesh)) loc.emplace(tag, detail::TetLocator(old_mesh, std::move(tets)));
+        const detail::Locators loc = detail::build_locators(old_mesh, threads);
         build.push_back(watch.lap());
         const auto sites = detail::locate_nodes(loc, new_mesh, threads);
         locate.push_back(watch.lap());

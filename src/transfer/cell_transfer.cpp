@@ -1,9 +1,11 @@
 // Cell fields: where each new cell takes its values in the old cells of its region (a 5-point rule,
 // or the exact overlap volumes with the old tets its box touches), computed once for every field;
-// then each field averaged, and in conservative mode corrected per region. New cells split over
+// then each field averaged, and in conservative mode corrected per region. New cells in Morton
+// order, each point found by a walk from the last one's old tet (else the tree); cells split over
 // the threads, their samples joined in chunk order.
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "transfer/transfer_stages.hpp"
 #include "util/parallel.hpp"
@@ -62,13 +64,16 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         CellSamples& out = part[chunk].samples;
         out.offsets.clear();
         std::array<std::array<MeshVertexId, 4>, 6> split;
+        std::map<Tag, std::uint32_t> last;  // per region, the last tet a point was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t ci = order[pos];
             const CellId c(static_cast<std::uint32_t>(ci));
             const TetLocator& loc = old_tets.at(new_mesh.cell_tag[c]);
             const RegionTets& old = loc.tets();
             const std::size_t first = out.cell.size();
-            const Located hold = loc.locate(centroids[ci]);
+            std::uint32_t& hint = last.try_emplace(new_mesh.cell_tag[c], UINT32_MAX).first->second;
+            const Located hold = loc.locate(centroids[ci], hint);
+            if (hold.distance == 0) hint = hold.tet;
             all.centroid_cell[ci] = hold.tet == UINT32_MAX ? CellId() : old.cell[hold.tet];
             const int pieces = cell_tets(new_mesh, c, split);
             if (mode == CellTransfer::conservative) {
@@ -96,8 +101,9 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                 const auto x = tet_points(new_mesh, split[i]);
                 const double share = total > 0 ? tet_volume(x) / total : 1.0 / pieces;
                 for (const RulePoint& q : kRule) {
-                    const Located l = loc.locate(at(x, q.bary));
+                    const Located l = loc.locate(at(x, q.bary), hint);
                     if (l.tet == UINT32_MAX) continue;
+                    if (l.distance == 0) hint = l.tet;
                     out.cell.push_back(old.cell[l.tet]);
                     out.weight.push_back(share * q.weight);
                 }

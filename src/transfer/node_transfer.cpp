@@ -1,9 +1,11 @@
 // Node fields: every new node located once in an old tet of its own regions, then each field
 // interpolated there (P1, exact for a field linear in space, extrapolated just outside).
-// O(#nodes log #old tets), nodes split over the threads.
+// The nodes in Morton order, each found by a walk from the tet of the last one in the region, else
+// the tree; nodes split over the threads.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "transfer/transfer_stages.hpp"
 #include "util/parallel.hpp"
@@ -28,6 +30,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     const std::vector<std::uint32_t> order = spatial_order({new_mesh.points.begin(), new_mesh.points.end()});
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
+        std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t v = order[pos];
             mine.assign(tags.begin() + std::ptrdiff_t(start[v]), tags.begin() + std::ptrdiff_t(start[v + 1]));
@@ -39,7 +42,9 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
             for (Tag t : mine) {
                 const auto it = old_tets.find(t);
                 if (it == old_tets.end()) continue;  // checked by the caller
-                const Located at = it->second.locate(new_mesh.points[MeshVertexId(std::uint32_t(v))]);
+                const auto hint = last.try_emplace(t, UINT32_MAX).first;
+                const Located at = it->second.locate(new_mesh.points[MeshVertexId(std::uint32_t(v))], hint->second);
+                if (at.distance == 0) hint->second = at.tet;
                 if (at.tet != UINT32_MAX && at.distance < best.at.distance) best = {t, at};
                 if (best.at.distance == 0) break;
             }

@@ -59,6 +59,69 @@ std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
     return out;
 }
 
+std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
+    // Every tet of the mesh, as tets_by_region splits the cells, with its region and its index there.
+    struct Tet {
+        std::array<MeshVertexId, 4> v;
+        Tag region;
+        std::uint32_t index;
+    };
+    std::vector<Tet> all;
+    all.reserve(mesh.num_cells());
+    std::map<Tag, FaceLinks> out;
+    std::array<std::array<MeshVertexId, 4>, 6> split;
+    for (CellId c : mesh.cell_ids()) {
+        FaceLinks& links = out[mesh.cell_tag[c]];
+        for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) {
+            all.push_back({split[i], mesh.cell_tag[c], std::uint32_t(links.size())});
+            links.push_back({UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
+        }
+    }
+    // The tets around each node (CSR). Each face is matched at its smallest node, among the faces
+    // of the tets there that have it as their smallest: two with the same other nodes, one region.
+    const std::size_t nodes = mesh.points.size();
+    std::vector<std::uint32_t> start(nodes + 1, 0), around(4 * all.size());
+    for (const Tet& t : all)
+        for (MeshVertexId v : t.v) ++start[v.value + 1];
+    for (std::size_t i = 0; i < nodes; ++i) start[i + 1] += start[i];
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t t = 0; t < all.size(); ++t)
+            for (MeshVertexId v : all[t].v) around[fill[v.value]++] = std::uint32_t(t);
+    }
+    struct Face {
+        std::uint32_t b, c, tet;
+        int corner;  // the tet's corner opposite the face
+    };
+    std::vector<Face> faces;
+    for (std::uint32_t a = 0; a < nodes; ++a) {
+        faces.clear();
+        for (std::uint32_t k = start[a]; k < start[a + 1]; ++k) {
+            const Tet& t = all[around[k]];
+            for (int i = 0; i < 4; ++i) {
+                std::array<std::uint32_t, 3> f{t.v[(i + 1) % 4].value, t.v[(i + 2) % 4].value, t.v[(i + 3) % 4].value};
+                std::sort(f.begin(), f.end());
+                if (f[0] == a && f[1] != a) faces.push_back({f[1], f[2], around[k], i});
+            }
+        }
+        std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) {
+            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
+        });
+        for (std::size_t i = 0; i < faces.size();) {
+            std::size_t j = i + 1;
+            while (j < faces.size() && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
+            const Tet &x = all[faces[i].tet], &y = all[faces[i + 1 < j ? i + 1 : i].tet];
+            if (j == i + 2 && faces[i].tet != faces[i + 1].tet && x.region == y.region) {
+                FaceLinks& links = out[x.region];
+                links[x.index][faces[i].corner] = y.index;
+                links[y.index][faces[i + 1].corner] = x.index;
+            }
+            i = j;
+        }
+    }
+    return out;
+}
+
 std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) {
     Box b{};
     if (!points.empty()) b = {points[0], points[0]};
@@ -155,6 +218,36 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::mov
     }
     tets_ = std::move(sorted);
     tet_box_ = std::move(boxes);
+    order_ = std::move(order);
+}
+
+void TetLocator::link(const FaceLinks& links) {
+    const std::size_t n = order_.size();
+    if (links.size() != n) return;  // not this region's: no walks
+    std::vector<std::uint32_t> position(n);
+    for (std::size_t i = 0; i < n; ++i) position[order_[i]] = std::uint32_t(i);
+    next_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 4; ++k) {
+            const std::uint32_t t = links[order_[i]][k];
+            next_[i][k] = t == UINT32_MAX ? UINT32_MAX : position[t];
+        }
+}
+
+Located TetLocator::locate(const Point& p, std::uint32_t start) const {
+    if (next_.empty() || start >= next_.size()) return locate(p);
+    std::uint32_t t = start;
+    for (int step = 0; step <= kWalkSteps; ++step) {
+        std::array<double, 4> bary;
+        if (!barycentric(corners_[t], p, bary)) break;
+        int worst = 0;
+        for (int i = 1; i < 4; ++i)
+            if (bary[i] < bary[worst]) worst = i;
+        if (bary[worst] > kDeep) return {t, bary, 0};
+        if (bary[worst] >= 0 || next_[t][worst] == UINT32_MAX) break;  // near a face, or leaving the region
+        t = next_[t][worst];
+    }
+    return locate(p);
 }
 
 // Distance from P to tet T (0 inside), with P's barycentric coordinates in it.
@@ -179,14 +272,14 @@ Located TetLocator::locate(const Point& p) const {
     if (nodes_.empty()) return best;
     // Tets whose box holds P: the one P lies deepest in (largest smallest coordinate).
     double deepest = -std::numeric_limits<double>::infinity();
-    std::vector<std::uint32_t> stack{0};
-    while (!stack.empty()) {
-        const Node& n = nodes_[stack.back()];
-        stack.pop_back();
+    std::uint32_t stack[kMaxDepth + 1] = {0};
+    int top = 1;
+    while (top) {
+        const Node& n = nodes_[stack[--top]];
         if (box_distance2(n.box, p) > 0) continue;
         if (n.count == 0) {
-            stack.push_back(n.left);
-            stack.push_back(n.right);
+            stack[top++] = n.left;
+            stack[top++] = n.right;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
@@ -195,20 +288,19 @@ Located TetLocator::locate(const Point& p) const {
             const double depth = *std::min_element(bary.begin(), bary.end());
             if (depth > deepest) deepest = depth, best = {t, bary, 0};
         }
-        if (deepest > 1e-6) return best;  // well inside: no other tet of a valid mesh holds it
+        if (deepest > kDeep) return best;  // well inside: no other tet of a valid mesh holds it
     }
     if (deepest >= -1e-12) return best;
     // Outside every tet: the nearest, nearer boxes first.
     best.distance = std::numeric_limits<double>::infinity();
-    stack.assign(1, 0);
-    while (!stack.empty()) {
-        const Node& n = nodes_[stack.back()];
-        stack.pop_back();
+    top = 1, stack[0] = 0;
+    while (top) {
+        const Node& n = nodes_[stack[--top]];
         if (box_distance2(n.box, p) >= best.distance * best.distance) continue;
         if (n.count == 0) {
             const double dl = box_distance2(nodes_[n.left].box, p), dr = box_distance2(nodes_[n.right].box, p);
-            stack.push_back(dl < dr ? n.right : n.left);  // the nearer one on top
-            stack.push_back(dl < dr ? n.left : n.right);
+            stack[top++] = dl < dr ? n.right : n.left;  // the nearer one on top
+            stack[top++] = dl < dr ? n.left : n.right;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {

@@ -1,5 +1,7 @@
 // Point location in the old mesh for the field transfer: its cells split into tets, one bounding
-// volume hierarchy (BVH) per region tag. Built in O(n log n); queries O(log n) in practice and
+// volume hierarchy (BVH) per region tag, and the tets' face neighbours within the region. Built in
+// O(n log n); a query is O(log n) in practice, or a walk through the neighbours from a tet near
+// the point (a few steps for the next point of a spatially coherent sequence). Queries are
 // read-only, so any number of threads may run them at once.
 #pragma once
 
@@ -23,6 +25,13 @@ int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertex
 
 // The cells of each region tag as tets (cell_tets).
 std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh);
+
+// Per tet, the tet across the face opposite each corner; UINT32_MAX: none (a boundary face, one
+// shared with another region's tet, or not matched: a hex's split face against a neighbour's other
+// diagonal). By region tag, indexed like tets_by_region's tets. O(#tets), sharing no state with
+// tets_by_region (the two can run at once).
+using FaceLinks = std::vector<std::array<std::uint32_t, 4>>;
+std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh);
 
 // The corners of tet T of MESH.
 inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<MeshVertexId, 4>& t) {
@@ -52,9 +61,19 @@ struct Located {
 class TetLocator {
 public:
     TetLocator(const VolumeMesh& mesh, RegionTets tets);  // keeps the corners, not MESH
+    // Takes the face neighbours of the tets (face_links' of this region, in RegionTets' order).
+    void link(const FaceLinks& links);
 
     // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
     Located locate(const Point& p) const;
+    // The same result, walking from tet START (a locator index; UINT32_MAX: none) towards P across
+    // the face of the most negative barycentric coordinate; it stops in a tet P lies deep inside
+    // (all coordinates > kDeep: no other tet of a valid mesh holds P, so the tree would give the
+    // same one) and otherwise (P near a face, outside the region, a flat tet, no links, more than
+    // kWalkSteps steps) asks the tree.
+    Located locate(const Point& p, std::uint32_t start) const;
+    static constexpr double kDeep = 1e-6;
+    static constexpr int kWalkSteps = 32;
     // Calls VISIT(tet index) for every tet whose bounding box overlaps BOX.
     template <class Visit>
     void for_overlapping(const Box& box, Visit&& visit) const;
@@ -64,6 +83,7 @@ public:
     const std::array<Point, 4>& corners(std::uint32_t tet) const { return corners_[tet]; }
 
 private:
+    static constexpr int kMaxDepth = 64;  // median splits: log2(#tets / leaf size) + 1 levels
     struct Node {
         Box box;
         std::uint32_t first = 0, count = 0;  // leaf: tets [first, first + count); inner: count 0
@@ -75,6 +95,8 @@ private:
     std::vector<Box> tet_box_;
     std::vector<std::array<Point, 4>> corners_;
     std::vector<Node> nodes_;
+    std::vector<std::uint32_t> order_;                 // per locator index, its index in RegionTets
+    std::vector<std::array<std::uint32_t, 4>> next_;  // link(): face neighbours, locator indices
 };
 
 inline bool overlaps(const Box& a, const Box& b) {
@@ -86,14 +108,14 @@ inline bool overlaps(const Box& a, const Box& b) {
 template <class Visit>
 void TetLocator::for_overlapping(const Box& box, Visit&& visit) const {
     if (nodes_.empty()) return;
-    std::vector<std::uint32_t> stack{0};
-    while (!stack.empty()) {
-        const Node& n = nodes_[stack.back()];
-        stack.pop_back();
+    std::uint32_t stack[kMaxDepth + 1] = {0};  // depth-first: at most one pending sibling per level
+    int top = 1;
+    while (top) {
+        const Node& n = nodes_[stack[--top]];
         if (!overlaps(n.box, box)) continue;
         if (n.count == 0) {
-            stack.push_back(n.left);
-            stack.push_back(n.right);
+            stack[top++] = n.left;
+            stack[top++] = n.right;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t)

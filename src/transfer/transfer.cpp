@@ -8,9 +8,24 @@
 #include "meshbrep/errors.hpp"
 #include "transfer/transfer_stages.hpp"
 #include "util/number_text.hpp"
+#include "util/parallel.hpp"
 #include "util/stopwatch.hpp"
 
 namespace meshbrep {
+
+detail::Locators detail::build_locators(const VolumeMesh& mesh, unsigned threads) {
+    Locators out;
+    std::map<Tag, FaceLinks> links;
+    run_both(
+        thread_count(threads),
+        [&] {
+            for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets)));
+        },
+        [&] { links = face_links(mesh); });
+    for (auto& [tag, locator] : out) locator.link(links[tag]);
+    return out;
+}
+
 namespace {
 
 bool is_integer_field(const MeshField& f) {
@@ -56,8 +71,7 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
         if (chosen(name)) check_size(name, "cell", f, old_mesh.num_cells()), cells = true;
     if (!nodes && !cells) return report;
 
-    detail::Locators old_tets;
-    for (auto& [tag, tets] : detail::tets_by_region(old_mesh)) old_tets.emplace(tag, detail::TetLocator(old_mesh, std::move(tets)));
+    const detail::Locators old_tets = detail::build_locators(old_mesh, options.threads);
     for (CellId c : new_mesh.cell_ids())
         if (!old_tets.count(new_mesh.cell_tag[c]))
             throw InvalidInput("the new mesh has region tag " + std::to_string(new_mesh.cell_tag[c]) +

@@ -13,6 +13,9 @@ namespace meshbrep::detail {
 
 using Locators = std::map<Tag, TetLocator>;
 
+// A locator per region of MESH, linked (face_links, found on a second thread beside the trees).
+Locators build_locators(const VolumeMesh& mesh, unsigned threads);
+
 // A new node's place in the old mesh: a tet of one of its regions (region tag, index in it).
 struct NodeSite {
     Tag region = kNoTag;
