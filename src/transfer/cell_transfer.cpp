@@ -63,6 +63,8 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         part[chunk].begin = begin, part[chunk].end = end;
         CellSamples& out = part[chunk].samples;
         out.offsets.clear();
+        out.offsets.reserve(end - begin);
+        out.cell.reserve(5 * (end - begin)), out.weight.reserve(5 * (end - begin));  // a tet's 5 points
         std::array<std::array<MeshVertexId, 4>, 6> split;
         std::map<Tag, std::uint32_t> last;  // per region, the last tet a point was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
@@ -126,28 +128,30 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     return all;
 }
 
-MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer) {
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads) {
     const int k = old.components;
     const std::size_t n = samples.centroid_cell.size();
     MeshField out{k, std::vector<double>(n * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
-    for (std::size_t c = 0; c < n; ++c) {
-        if (integer) {
-            const CellId h = samples.centroid_cell[c];
-            if (h.valid())
-                for (int j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
-            continue;
-        }
-        for (int j = 0; j < k; ++j) {
-            double sum = 0, weight = 0;
-            for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
-                const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
-                if (std::isnan(v)) continue;
-                sum += samples.weight[i] * v;
-                weight += samples.weight[i];
+    for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) {
+            if (integer) {
+                const CellId h = samples.centroid_cell[c];
+                if (h.valid())
+                    for (int j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
+                continue;
             }
-            if (weight > 0) out.values[c * k + j] = sum / weight;
+            for (int j = 0; j < k; ++j) {
+                double sum = 0, weight = 0;
+                for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
+                    const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
+                    if (std::isnan(v)) continue;
+                    sum += samples.weight[i] * v;
+                    weight += samples.weight[i];
+                }
+                if (weight > 0) out.values[c * k + j] = sum / weight;
+            }
         }
-    }
+    });
     return out;
 }
 

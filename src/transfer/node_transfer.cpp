@@ -55,24 +55,26 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 }
 
 MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
-                            bool integer) {
+                            bool integer, unsigned threads) {
     const int k = old.components;
     MeshField out{k, std::vector<double>(sites.size() * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
-    for (std::size_t v = 0; v < sites.size(); ++v) {
-        const NodeSite& s = sites[v];
-        if (s.at.tet == UINT32_MAX) continue;
-        const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
-        if (integer) {
-            const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
-            for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];
-            continue;
+    for_chunks(threads, sites.size(), 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            const NodeSite& s = sites[v];
+            if (s.at.tet == UINT32_MAX) continue;
+            const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
+            if (integer) {
+                const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
+                for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];
+                continue;
+            }
+            for (int c = 0; c < k; ++c) {
+                double sum = 0;
+                for (int i = 0; i < 4; ++i) sum += s.at.bary[i] * old.values[std::size_t(corners[i].value) * k + c];
+                out.values[v * k + c] = sum;  // NaN when a corner has none
+            }
         }
-        for (int c = 0; c < k; ++c) {
-            double sum = 0;
-            for (int i = 0; i < 4; ++i) sum += s.at.bary[i] * old.values[std::size_t(corners[i].value) * k + c];
-            out.values[v * k + c] = sum;  // NaN when a corner has none
-        }
-    }
+    });
     return out;
 }
 

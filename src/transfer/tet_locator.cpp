@@ -1,5 +1,6 @@
 // The old mesh's cells as tets per region, and the BVH that finds the tet holding a point (or the
-// nearest one). Median splits on the longest axis, leaves of at most 4 tets; explicit stacks.
+// nearest one). The tets in Morton order, split at octree cells' halves, leaves of at most 4 tets;
+// explicit stacks.
 #include "transfer/tet_locator.hpp"
 
 #include <algorithm>
@@ -77,44 +78,43 @@ std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
             links.push_back({UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
         }
     }
-    // The tets around each node (CSR). Each face is matched at its smallest node, among the faces
-    // of the tets there that have it as their smallest: two with the same other nodes, one region.
-    const std::size_t nodes = mesh.points.size();
-    std::vector<std::uint32_t> start(nodes + 1, 0), around(4 * all.size());
-    for (const Tet& t : all)
-        for (MeshVertexId v : t.v) ++start[v.value + 1];
-    for (std::size_t i = 0; i < nodes; ++i) start[i + 1] += start[i];
-    {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t t = 0; t < all.size(); ++t)
-            for (MeshVertexId v : all[t].v) around[fill[v.value]++] = std::uint32_t(t);
-    }
+    // Each tet face under its smallest node (CSR by that node, a counting sort), then matched
+    // among the faces there: two with the same other nodes, of one region.
     struct Face {
         std::uint32_t b, c, tet;
         int corner;  // the tet's corner opposite the face
     };
-    std::vector<Face> faces;
-    for (std::uint32_t a = 0; a < nodes; ++a) {
-        faces.clear();
-        for (std::uint32_t k = start[a]; k < start[a + 1]; ++k) {
-            const Tet& t = all[around[k]];
-            for (int i = 0; i < 4; ++i) {
-                std::array<std::uint32_t, 3> f{t.v[(i + 1) % 4].value, t.v[(i + 2) % 4].value, t.v[(i + 3) % 4].value};
-                std::sort(f.begin(), f.end());
-                if (f[0] == a && f[1] != a) faces.push_back({f[1], f[2], around[k], i});
-            }
+    const std::size_t nodes = mesh.points.size();
+    std::vector<std::uint32_t> start(nodes + 2, 0);
+    auto face_of = [&](const Tet& t, int i) {
+        std::array<std::uint32_t, 3> f{t.v[(i + 1) % 4].value, t.v[(i + 2) % 4].value, t.v[(i + 3) % 4].value};
+        if (f[0] > f[1]) std::swap(f[0], f[1]);
+        if (f[1] > f[2]) std::swap(f[1], f[2]);
+        if (f[0] > f[1]) std::swap(f[0], f[1]);
+        return f;
+    };
+    for (const Tet& t : all)
+        for (int i = 0; i < 4; ++i) ++start[face_of(t, i)[0] + 2];
+    for (std::size_t i = 0; i < nodes; ++i) start[i + 2] += start[i + 1];
+    std::vector<Face> faces(4 * all.size());
+    for (std::size_t t = 0; t < all.size(); ++t)
+        for (int i = 0; i < 4; ++i) {
+            const auto f = face_of(all[t], i);
+            faces[start[f[0] + 1]++] = {f[1], f[2], std::uint32_t(t), i};
         }
-        std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) {
+    for (std::size_t a = 0; a < nodes; ++a) {
+        const auto begin = faces.begin() + start[a], end = faces.begin() + start[a + 1];
+        std::sort(begin, end, [](const Face& x, const Face& y) {
             return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
         });
-        for (std::size_t i = 0; i < faces.size();) {
-            std::size_t j = i + 1;
-            while (j < faces.size() && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
-            const Tet &x = all[faces[i].tet], &y = all[faces[i + 1 < j ? i + 1 : i].tet];
-            if (j == i + 2 && faces[i].tet != faces[i + 1].tet && x.region == y.region) {
+        for (auto i = begin; i != end;) {
+            auto j = i + 1;
+            while (j != end && j->b == i->b && j->c == i->c) ++j;
+            if (j == i + 2 && i->tet != (i + 1)->tet && i->b != a && all[i->tet].region == all[(i + 1)->tet].region) {
+                const Tet &x = all[i->tet], &y = all[(i + 1)->tet];
                 FaceLinks& links = out[x.region];
-                links[x.index][faces[i].corner] = y.index;
-                links[y.index][faces[i + 1].corner] = x.index;
+                links[x.index][i->corner] = y.index;
+                links[y.index][(i + 1)->corner] = x.index;
             }
             i = j;
         }
@@ -122,12 +122,12 @@ std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
     return out;
 }
 
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) {
+std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points) {
     Box b{};
     if (!points.empty()) b = {points[0], points[0]};
     for (const Point& p : points)
         for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+    std::vector<std::uint64_t> keys(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         std::array<std::uint32_t, 3> q{};
         for (int k = 0; k < 3; ++k) {
@@ -135,13 +135,21 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) {
             const double t = extent > 0 ? (points[i][k] - b.lo[k]) / extent : 0;
             q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);
         }
-        keyed[i] = {morton_code(q[0], q[1], q[2]), std::uint32_t(i)};
+        keys[i] = morton_code(q[0], q[1], q[2]);
     }
+    return keys;
+}
+
+std::vector<std::uint32_t> key_order(const std::vector<std::uint64_t>& keys) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) keyed[i] = {keys[i], std::uint32_t(i)};
     std::sort(keyed.begin(), keyed.end());
-    std::vector<std::uint32_t> out(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) out[i] = keyed[i].second;
+    std::vector<std::uint32_t> out(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) out[i] = keyed[i].second;
     return out;
 }
+
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) { return key_order(morton_keys(points)); }
 
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary) {
     const Point b = sub(x[1], x[0]), c = sub(x[2], x[0]), d = sub(x[3], x[0]), q = sub(p, x[0]);
@@ -160,19 +168,36 @@ double tet_volume(const std::array<Point, 4>& x) {
 
 TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::move(tets)) {
     const std::size_t n = tets_.tets.size();
-    tet_box_.resize(n);
+    if (n == 0) return;
     std::vector<Point> centre(n);
     for (std::size_t i = 0; i < n; ++i) {
         const auto x = tet_points(mesh, tets_.tets[i]);
-        Box b{x[0], x[0]};
+        Point lo = x[0], hi = x[0];
         for (const Point& p : x)
-            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-        tet_box_[i] = b;
-        centre[i] = mul(add(b.lo, b.hi), 0.5);
+            for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+        centre[i] = mul(add(lo, hi), 0.5);
     }
-    std::vector<std::uint32_t> order(n);  // the tets' leaf order, built with the tree
-    for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
-    if (n == 0) return;
+    // The tets in Morton order of their box centres (ties by index), with their corners and boxes
+    // beside them: a query reads contiguous memory.
+    std::vector<std::uint64_t> keys = morton_keys(centre);
+    order_ = key_order(keys);
+    RegionTets sorted;
+    sorted.tets.resize(n), sorted.cell.resize(n);
+    tet_box_.resize(n), corners_.resize(n);
+    std::vector<std::uint64_t> sorted_keys(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        sorted.tets[i] = tets_.tets[order_[i]];
+        sorted.cell[i] = tets_.cell[order_[i]];
+        corners_[i] = tet_points(mesh, sorted.tets[i]);
+        Box& b = tet_box_[i];
+        b = {corners_[i][0], corners_[i][0]};
+        for (const Point& p : corners_[i])
+            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+        sorted_keys[i] = keys[order_[i]];
+    }
+    tets_ = std::move(sorted);
+    // A node splits its range where the highest bit its first and last codes differ in changes
+    // (an octree cell's halves), or in the middle when they are equal; nodes in depth-first order.
     nodes_.reserve(2 * (n / kLeafSize + 1));
     nodes_.push_back({});
     struct Todo {
@@ -182,43 +207,40 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::mov
     while (!todo.empty()) {
         const Todo t = todo.back();
         todo.pop_back();
-        Box b = tet_box_[order[t.first]];
-        for (std::uint32_t i = t.first; i < t.first + t.count; ++i)
-            for (int k = 0; k < 3; ++k)
-                b.lo[k] = std::min(b.lo[k], tet_box_[order[i]].lo[k]), b.hi[k] = std::max(b.hi[k], tet_box_[order[i]].hi[k]);
-        nodes_[t.node].box = b;
         if (t.count <= kLeafSize) {
             nodes_[t.node].first = t.first;
             nodes_[t.node].count = t.count;
             continue;
         }
-        int axis = 0;
-        for (int k = 1; k < 3; ++k)
-            if (b.hi[k] - b.lo[k] > b.hi[axis] - b.lo[axis]) axis = k;
-        const std::uint32_t half = t.count / 2;
-        std::nth_element(order.begin() + t.first, order.begin() + t.first + half, order.begin() + t.first + t.count,
-                         [&](std::uint32_t a, std::uint32_t c) { return centre[a][axis] < centre[c][axis]; });
+        const std::uint64_t a = sorted_keys[t.first], z = sorted_keys[t.first + t.count - 1];
+        std::uint32_t half = t.count / 2;
+        if (a != z) {
+            const std::uint64_t bit = std::uint64_t(1) << (63 - __builtin_clzll(a ^ z));
+            const auto begin = sorted_keys.begin() + t.first, end = begin + t.count;
+            half = std::uint32_t(std::partition_point(begin, end, [&](std::uint64_t k) { return !(k & bit); }) - begin);
+        }
         const std::uint32_t left = std::uint32_t(nodes_.size());
         nodes_.push_back({});
         nodes_.push_back({});
         nodes_[t.node].left = left;
         nodes_[t.node].right = left + 1;
-        todo.push_back({left, t.first, half});
         todo.push_back({left + 1, t.first + half, t.count - half});
+        todo.push_back({left, t.first, half});
     }
-    // The tets in leaf order with their corners beside them: a query reads contiguous memory.
-    RegionTets sorted;
-    std::vector<Box> boxes(n);
-    corners_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        sorted.tets.push_back(tets_.tets[order[i]]);
-        sorted.cell.push_back(tets_.cell[order[i]]);
-        boxes[i] = tet_box_[order[i]];
-        corners_[i] = tet_points(mesh, sorted.tets[i]);
+    // Boxes bottom-up: children come after their parent.
+    auto grow = [](Box& b, const Box& c) {
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c.lo[k]), b.hi[k] = std::max(b.hi[k], c.hi[k]);
+    };
+    for (std::size_t i = nodes_.size(); i-- > 0;) {
+        Node& node = nodes_[i];
+        if (node.count) {
+            node.box = tet_box_[node.first];
+            for (std::uint32_t t = node.first + 1; t < node.first + node.count; ++t) grow(node.box, tet_box_[t]);
+        } else {
+            node.box = nodes_[node.left].box;
+            grow(node.box, nodes_[node.right].box);
+        }
     }
-    tets_ = std::move(sorted);
-    tet_box_ = std::move(boxes);
-    order_ = std::move(order);
 }
 
 void TetLocator::link(const FaceLinks& links) {

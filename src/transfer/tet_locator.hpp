@@ -41,6 +41,10 @@ inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<
 // The indices of POINTS along a Morton curve of their bounding box (ties by index): queries in
 // this order walk the same paths of a tree one after another.
 std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points);
+// The Morton codes of POINTS on a 1024^3 grid over their bounding box, and their indices sorted by
+// them (ties by index).
+std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points);
+std::vector<std::uint32_t> key_order(const std::vector<std::uint64_t>& keys);
 
 // Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
@@ -83,7 +87,7 @@ public:
     const std::array<Point, 4>& corners(std::uint32_t tet) const { return corners_[tet]; }
 
 private:
-    static constexpr int kMaxDepth = 64;  // median splits: log2(#tets / leaf size) + 1 levels
+    static constexpr int kMaxDepth = 96;  // 30 octree levels, then halves of equal codes: < 64
     struct Node {
         Box box;
         std::uint32_t first = 0, count = 0;  // leaf: tets [first, first + count); inner: count 0

@@ -71,14 +71,15 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
         if (chosen(name)) check_size(name, "cell", f, old_mesh.num_cells()), cells = true;
     if (!nodes && !cells) return report;
 
-    const detail::Locators old_tets = detail::build_locators(old_mesh, options.threads);
+    const unsigned threads = detail::thread_count(options.threads);
+    const detail::Locators old_tets = detail::build_locators(old_mesh, threads);
     for (CellId c : new_mesh.cell_ids())
         if (!old_tets.count(new_mesh.cell_tag[c]))
             throw InvalidInput("the new mesh has region tag " + std::to_string(new_mesh.cell_tag[c]) +
                                " (cell " + std::to_string(c.value) + "), which the old mesh does not have");
 
     if (nodes) {
-        const std::vector<detail::NodeSite> sites = detail::locate_nodes(old_tets, new_mesh, options.threads);
+        const std::vector<detail::NodeSite> sites = detail::locate_nodes(old_tets, new_mesh, threads);
         const double limit = options.max_outside * diagonal(old_mesh);
         std::string far;
         std::size_t far_count = 0;
@@ -94,19 +95,19 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
         for (const auto& [name, f] : old_mesh.node_fields) {
             if (!chosen(name)) continue;
             const bool integer = is_integer_field(f);
-            MeshField now = detail::interpolate_nodes(old_tets, sites, f, integer);
-            detail::report_field(name, false, integer, old_mesh, f, new_mesh, now, report.rows);
+            MeshField now = detail::interpolate_nodes(old_tets, sites, f, integer, threads);
+            detail::report_field(name, false, integer, old_mesh, f, new_mesh, now, threads, report.rows);
             new_mesh.node_fields[name] = std::move(now);
         }
     }
     if (cells) {
-        const detail::CellSamples samples = detail::sample_cells(old_tets, new_mesh, options.cell_mode, options.threads);
+        const detail::CellSamples samples = detail::sample_cells(old_tets, new_mesh, options.cell_mode, threads);
         for (const auto& [name, f] : old_mesh.cell_fields) {
             if (!chosen(name)) continue;
             const bool integer = is_integer_field(f);
-            MeshField now = detail::average_cells(samples, f, integer);
+            MeshField now = detail::average_cells(samples, f, integer, threads);
             if (!integer && options.cell_mode == CellTransfer::conservative) detail::correct_integrals(old_mesh, f, new_mesh, now);
-            detail::report_field(name, true, integer, old_mesh, f, new_mesh, now, report.rows);
+            detail::report_field(name, true, integer, old_mesh, f, new_mesh, now, threads, report.rows);
             new_mesh.cell_fields[name] = std::move(now);
         }
     }

@@ -29,7 +29,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 // OLD (a node field of the old mesh) at the new nodes: barycentric, or the nearest corner's value
 // for an integer field.
 MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
-                            bool integer);
+                            bool integer, unsigned threads);
 
 // Where each new cell takes its values, as weights over old cells (summing to 1 per new cell), and
 // the old cell holding its vertex centroid (the integer rule).
@@ -46,7 +46,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
 
 // OLD (a cell field of the old mesh) on the new cells: the weighted mean of the non-NaN values
 // (NaN when there is none), or the centroid cell's value for an integer field.
-MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer);
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads);
 
 // Per region and component, one constant added to the non-NaN values of NEW so that its integral
 // over the region is OLD's there.
@@ -57,6 +57,6 @@ std::vector<double> cell_volumes(const VolumeMesh& mesh);
 
 // The report rows of one field (every component and region of either mesh).
 void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh, const MeshField& old,
-                  const VolumeMesh& new_mesh, const MeshField& now, std::vector<FieldRegionReport>& rows);
+                  const VolumeMesh& new_mesh, const MeshField& now, unsigned threads, std::vector<FieldRegionReport>& rows);
 
 }  // namespace meshbrep::detail
