@@ -8,6 +8,7 @@
 #include <map>
 
 #include "transfer/transfer_stages.hpp"
+#include "util/huge_pages.hpp"
 #include "util/parallel.hpp"
 #include "util/vec3.hpp"
 
@@ -64,7 +65,8 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         CellSamples& out = part[chunk].samples;
         out.offsets.clear();
         out.offsets.reserve(end - begin);
-        out.cell.reserve(5 * (end - begin)), out.weight.reserve(5 * (end - begin));  // a tet's 5 points
+        io::reserve_whole_huge(out.cell, 5 * (end - begin));  // a tet's 5 points
+        io::reserve_whole_huge(out.weight, 5 * (end - begin));
         std::array<std::array<MeshVertexId, 4>, 6> split;
         std::map<Tag, std::uint32_t> last;  // per region, the last tet a point was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
@@ -113,8 +115,12 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             out.offsets.push_back(out.cell.size());
         }
     });
-    all.first.resize(n);
-    all.last.resize(n);
+    io::resize_whole_huge(all.first, n);
+    io::resize_whole_huge(all.last, n);
+    std::size_t total = 0;
+    for (const Part& p : part) total += p.samples.cell.size();
+    io::reserve_whole_huge(all.cell, total);
+    io::reserve_whole_huge(all.weight, total);
     for (const Part& p : part) {
         const std::size_t base = all.cell.size();
         for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {

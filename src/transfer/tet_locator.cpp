@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "meshbrep/spatial_order.hpp"
+#include "util/huge_pages.hpp"
 #include "util/point_triangle.hpp"
 #include "util/vec3.hpp"
 
@@ -68,7 +69,7 @@ std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
         std::uint32_t index;
     };
     std::vector<Tet> all;
-    all.reserve(mesh.num_cells());
+    io::reserve_whole_huge(all, mesh.num_cells());
     std::map<Tag, FaceLinks> out;
     std::array<std::array<MeshVertexId, 4>, 6> split;
     for (CellId c : mesh.cell_ids()) {
@@ -96,7 +97,8 @@ std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
     for (const Tet& t : all)
         for (int i = 0; i < 4; ++i) ++start[face_of(t, i)[0] + 2];
     for (std::size_t i = 0; i < nodes; ++i) start[i + 2] += start[i + 1];
-    std::vector<Face> faces(4 * all.size());
+    std::vector<Face> faces;
+    io::resize_whole_huge(faces, 4 * all.size());
     for (std::size_t t = 0; t < all.size(); ++t)
         for (int i = 0; i < 4; ++i) {
             const auto f = face_of(all[t], i);
@@ -127,7 +129,8 @@ std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points) {
     if (!points.empty()) b = {points[0], points[0]};
     for (const Point& p : points)
         for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-    std::vector<std::uint64_t> keys(points.size());
+    std::vector<std::uint64_t> keys;
+    io::resize_whole_huge(keys, points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         std::array<std::uint32_t, 3> q{};
         for (int k = 0; k < 3; ++k) {
@@ -141,10 +144,12 @@ std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points) {
 }
 
 std::vector<std::uint32_t> key_order(const std::vector<std::uint64_t>& keys) {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(keys.size());
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    io::resize_whole_huge(keyed, keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i) keyed[i] = {keys[i], std::uint32_t(i)};
     std::sort(keyed.begin(), keyed.end());
-    std::vector<std::uint32_t> out(keys.size());
+    std::vector<std::uint32_t> out;
+    io::resize_whole_huge(out, keys.size());
     for (std::size_t i = 0; i < keys.size(); ++i) out[i] = keyed[i].second;
     return out;
 }
@@ -169,7 +174,8 @@ double tet_volume(const std::array<Point, 4>& x) {
 TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::move(tets)) {
     const std::size_t n = tets_.tets.size();
     if (n == 0) return;
-    std::vector<Point> centre(n);
+    std::vector<Point> centre;
+    io::resize_whole_huge(centre, n);
     for (std::size_t i = 0; i < n; ++i) {
         const auto x = tet_points(mesh, tets_.tets[i]);
         Point lo = x[0], hi = x[0];
@@ -182,9 +188,10 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::mov
     std::vector<std::uint64_t> keys = morton_keys(centre);
     order_ = key_order(keys);
     RegionTets sorted;
-    sorted.tets.resize(n), sorted.cell.resize(n);
-    tet_box_.resize(n), corners_.resize(n);
-    std::vector<std::uint64_t> sorted_keys(n);
+    io::resize_whole_huge(sorted.tets, n), io::resize_whole_huge(sorted.cell, n);
+    io::resize_whole_huge(tet_box_, n), io::resize_whole_huge(corners_, n);
+    std::vector<std::uint64_t> sorted_keys;
+    io::resize_whole_huge(sorted_keys, n);
     for (std::size_t i = 0; i < n; ++i) {
         sorted.tets[i] = tets_.tets[order_[i]];
         sorted.cell[i] = tets_.cell[order_[i]];
@@ -246,9 +253,10 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::mov
 void TetLocator::link(const FaceLinks& links) {
     const std::size_t n = order_.size();
     if (links.size() != n) return;  // not this region's: no walks
-    std::vector<std::uint32_t> position(n);
+    std::vector<std::uint32_t> position;
+    io::resize_whole_huge(position, n);
     for (std::size_t i = 0; i < n; ++i) position[order_[i]] = std::uint32_t(i);
-    next_.resize(n);
+    io::resize_whole_huge(next_, n);
     for (std::size_t i = 0; i < n; ++i)
         for (int k = 0; k < 4; ++k) {
             const std::uint32_t t = links[order_[i]][k];
