@@ -1,11 +1,14 @@
 // Cell fields: where each new cell takes its values in the old cells of its region (a 5-point rule,
 // or the exact overlap volumes with the old tets its box touches), computed once for every field;
-// then each field averaged, and in conservative mode corrected per region. New cells split over
+// then each field averaged, and in conservative mode corrected per region. New cells in Morton
+// order, each point found by a walk from the last one's old tet (else the tree); cells split over
 // the threads, their samples joined in chunk order.
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "transfer/transfer_stages.hpp"
+#include "util/huge_pages.hpp"
 #include "util/parallel.hpp"
 #include "util/vec3.hpp"
 
@@ -61,14 +64,20 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         part[chunk].begin = begin, part[chunk].end = end;
         CellSamples& out = part[chunk].samples;
         out.offsets.clear();
+        out.offsets.reserve(end - begin);
+        io::reserve_whole_huge(out.cell, 5 * (end - begin));  // a tet's 5 points
+        io::reserve_whole_huge(out.weight, 5 * (end - begin));
         std::array<std::array<MeshVertexId, 4>, 6> split;
+        std::map<Tag, std::uint32_t> last;  // per region, the last tet a point was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t ci = order[pos];
             const CellId c(static_cast<std::uint32_t>(ci));
             const TetLocator& loc = old_tets.at(new_mesh.cell_tag[c]);
             const RegionTets& old = loc.tets();
             const std::size_t first = out.cell.size();
-            const Located hold = loc.locate(centroids[ci]);
+            std::uint32_t& hint = last.try_emplace(new_mesh.cell_tag[c], UINT32_MAX).first->second;
+            const Located hold = loc.locate(centroids[ci], hint);
+            if (hold.distance == 0) hint = hold.tet;
             all.centroid_cell[ci] = hold.tet == UINT32_MAX ? CellId() : old.cell[hold.tet];
             const int pieces = cell_tets(new_mesh, c, split);
             if (mode == CellTransfer::conservative) {
@@ -96,8 +105,9 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                 const auto x = tet_points(new_mesh, split[i]);
                 const double share = total > 0 ? tet_volume(x) / total : 1.0 / pieces;
                 for (const RulePoint& q : kRule) {
-                    const Located l = loc.locate(at(x, q.bary));
+                    const Located l = loc.locate(at(x, q.bary), hint);
                     if (l.tet == UINT32_MAX) continue;
+                    if (l.distance == 0) hint = l.tet;
                     out.cell.push_back(old.cell[l.tet]);
                     out.weight.push_back(share * q.weight);
                 }
@@ -105,8 +115,12 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             out.offsets.push_back(out.cell.size());
         }
     });
-    all.first.resize(n);
-    all.last.resize(n);
+    io::resize_whole_huge(all.first, n);
+    io::resize_whole_huge(all.last, n);
+    std::size_t total = 0;
+    for (const Part& p : part) total += p.samples.cell.size();
+    io::reserve_whole_huge(all.cell, total);
+    io::reserve_whole_huge(all.weight, total);
     for (const Part& p : part) {
         const std::size_t base = all.cell.size();
         for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {
@@ -120,28 +134,30 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     return all;
 }
 
-MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer) {
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads) {
     const int k = old.components;
     const std::size_t n = samples.centroid_cell.size();
     MeshField out{k, std::vector<double>(n * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
-    for (std::size_t c = 0; c < n; ++c) {
-        if (integer) {
-            const CellId h = samples.centroid_cell[c];
-            if (h.valid())
-                for (int j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
-            continue;
-        }
-        for (int j = 0; j < k; ++j) {
-            double sum = 0, weight = 0;
-            for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
-                const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
-                if (std::isnan(v)) continue;
-                sum += samples.weight[i] * v;
-                weight += samples.weight[i];
+    for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) {
+            if (integer) {
+                const CellId h = samples.centroid_cell[c];
+                if (h.valid())
+                    for (int j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
+                continue;
             }
-            if (weight > 0) out.values[c * k + j] = sum / weight;
+            for (int j = 0; j < k; ++j) {
+                double sum = 0, weight = 0;
+                for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
+                    const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
+                    if (std::isnan(v)) continue;
+                    sum += samples.weight[i] * v;
+                    weight += samples.weight[i];
+                }
+                if (weight > 0) out.values[c * k + j] = sum / weight;
+            }
         }
-    }
+    });
     return out;
 }
 

@@ -1,9 +1,11 @@
 // Node fields: every new node located once in an old tet of its own regions, then each field
 // interpolated there (P1, exact for a field linear in space, extrapolated just outside).
-// O(#nodes log #old tets), nodes split over the threads.
+// The nodes in Morton order, each found by a walk from the tet of the last one in the region, else
+// the tree; nodes split over the threads.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "transfer/transfer_stages.hpp"
 #include "util/parallel.hpp"
@@ -28,6 +30,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     const std::vector<std::uint32_t> order = spatial_order({new_mesh.points.begin(), new_mesh.points.end()});
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
+        std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t v = order[pos];
             mine.assign(tags.begin() + std::ptrdiff_t(start[v]), tags.begin() + std::ptrdiff_t(start[v + 1]));
@@ -39,7 +42,9 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
             for (Tag t : mine) {
                 const auto it = old_tets.find(t);
                 if (it == old_tets.end()) continue;  // checked by the caller
-                const Located at = it->second.locate(new_mesh.points[MeshVertexId(std::uint32_t(v))]);
+                const auto hint = last.try_emplace(t, UINT32_MAX).first;
+                const Located at = it->second.locate(new_mesh.points[MeshVertexId(std::uint32_t(v))], hint->second);
+                if (at.distance == 0) hint->second = at.tet;
                 if (at.tet != UINT32_MAX && at.distance < best.at.distance) best = {t, at};
                 if (best.at.distance == 0) break;
             }
@@ -50,24 +55,26 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 }
 
 MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
-                            bool integer) {
+                            bool integer, unsigned threads) {
     const int k = old.components;
     MeshField out{k, std::vector<double>(sites.size() * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
-    for (std::size_t v = 0; v < sites.size(); ++v) {
-        const NodeSite& s = sites[v];
-        if (s.at.tet == UINT32_MAX) continue;
-        const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
-        if (integer) {
-            const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
-            for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];
-            continue;
+    for_chunks(threads, sites.size(), 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            const NodeSite& s = sites[v];
+            if (s.at.tet == UINT32_MAX) continue;
+            const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
+            if (integer) {
+                const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
+                for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];
+                continue;
+            }
+            for (int c = 0; c < k; ++c) {
+                double sum = 0;
+                for (int i = 0; i < 4; ++i) sum += s.at.bary[i] * old.values[std::size_t(corners[i].value) * k + c];
+                out.values[v * k + c] = sum;  // NaN when a corner has none
+            }
         }
-        for (int c = 0; c < k; ++c) {
-            double sum = 0;
-            for (int i = 0; i < 4; ++i) sum += s.at.bary[i] * old.values[std::size_t(corners[i].value) * k + c];
-            out.values[v * k + c] = sum;  // NaN when a corner has none
-        }
-    }
+    });
     return out;
 }
 
