@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "meshbrep/read.hpp"
 #include "meshbrep/transfer.hpp"
 #include "transfer/transfer_stages.hpp"
@@ -30,12 +31,6 @@ VolumeMesh read_volume(const char* path) {
         std::exit(2);
     }
     return std::get<VolumeMesh>(std::move(in.mesh));
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
 }
 
 }  // namespace
@@ -88,7 +83,7 @@ int main(int argc, char** argv) {
     }
     std::printf("old_cells %zu new_cells %zu new_nodes %zu threads %u runs %d\n", old_mesh.num_cells(),
                 new_mesh.num_cells(), new_mesh.points.size(), threads, runs);
-    std::printf("build %.4f locate %.4f sample %.4f average %.4f conservative %.4f\n", median(build), median(locate),
-                median(sample), median(average), median(conservative));
+    std::printf("build %.4f locate %.4f sample %.4f average %.4f conservative %.4f\n", bench::median(build), bench::median(locate),
+                bench::median(sample), bench::median(average), bench::median(conservative));
     return 0;
 }
