@@ -69,6 +69,9 @@ struct DeferredDistance {
     double seconds = 0;  // the measure's wall time
     std::thread thread;
     bool done = false;
+
+private:
+    void measure_timed(unsigned with_threads);  // measure into result, error and seconds
 };
 
 // Measures a deferred distance (waits for it when started) and moves its results into RE; throws

@@ -215,30 +215,23 @@ void DeferredDistance::start() {
     if (done || thread.joinable()) return;
     // Beside other work (TetGen's child): one core less. The result does not depend on it.
     const unsigned all = detail::thread_count(threads);
-    thread = std::thread([this, all] {
-        const Stopwatch watch;
-        try {
-            measure(result, all > 1 ? all - 1 : 1);
-        } catch (...) {
-            error = std::current_exception();
-        }
-        seconds = watch.seconds();
-    });
+    thread = std::thread([this, all] { measure_timed(all > 1 ? all - 1 : 1); });
 }
 
 void DeferredDistance::run() {
-    if (thread.joinable()) {
-        thread.join();
-    } else if (!done) {
-        const Stopwatch watch;
-        try {
-            measure(result, threads);
-        } catch (...) {
-            error = std::current_exception();
-        }
-        seconds = watch.seconds();
-    }
+    if (thread.joinable()) thread.join();
+    else if (!done) measure_timed(threads);
     done = true;
+}
+
+void DeferredDistance::measure_timed(unsigned with_threads) {
+    const Stopwatch watch;
+    try {
+        measure(result, with_threads);
+    } catch (...) {
+        error = std::current_exception();
+    }
+    seconds = watch.seconds();
 }
 
 void finish_distance(Resurfaced& re) {

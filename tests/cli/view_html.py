@@ -4,7 +4,7 @@ no network), for examples/three_blocks.msh and the cad-truth case two_cubes:
 - the file is self-contained: no http(s) address, no external script or style sheet;
 - the page loads without an error (body data-status="ok", #errors empty, read with --dump-dom);
 - at a pixel near the canvas centre well inside one TF (rays 1.5 pixels around it all hit it),
-  the TF the page picks (faceAt, exact through the id framebuffer) is the one a ray cast here
+  the TF the page picks (faceAt, a ray cast in the page on the exact triangles) is the one a ray cast here
   along the initial view (from +x+y+z, the box's centre in the middle) hits first, on the
   triangles decoded from the page's own base64 blocks (Float32 positions, Uint32 indices, every
   position used), and the picked-face box shows its id, the tags in front and behind, its loop
