@@ -4,8 +4,8 @@
 // and two cell fields, p (a scalar) and s (a 6-component stress tensor), smooth and not integral.
 // Prints one line with the median of RUNS of each stage: building the per-region BVHs (and the
 // face adjacency the walks use), locating NEW's nodes in them, sampling NEW's cells (the 5-point
-// rule), the whole transfer_fields in average and, with MODES both (default) or conservative, in
-// conservative mode (MODES average: that one only).
+// rule), carrying the three fields there, their report, the whole transfer_fields in average and,
+// with MODES both (default) or conservative, in conservative mode (MODES average: that one only).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     old_mesh.cell_fields["p"] = p;
     old_mesh.cell_fields["s"] = s;
 
-    std::vector<double> build, locate, sample, average, conservative;
+    std::vector<double> build, locate, sample, carry, report, average, conservative;
     for (int r = 0; r < runs; ++r) {
         Stopwatch watch;
         const detail::Locators loc = detail::build_locators(old_mesh, threads);
@@ -69,6 +69,15 @@ int main(int argc, char** argv) {
         locate.push_back(watch.lap());
         const auto samples = detail::sample_cells(loc, new_mesh, CellTransfer::average, threads);
         sample.push_back(watch.lap());
+        const MeshField nu = detail::interpolate_nodes(loc, sites, u, false, threads);
+        const MeshField np = detail::average_cells(samples, p, false, threads), ns = detail::average_cells(samples, s, false, threads);
+        carry.push_back(watch.lap());
+        std::vector<FieldRegionReport> rows;
+        const std::vector<double> vo = detail::tet_volumes(old_mesh), vn = detail::tet_volumes(new_mesh);
+        detail::report_field("u", false, false, old_mesh, vo, u, new_mesh, vn, nu, threads, rows);
+        detail::report_field("p", true, false, old_mesh, vo, p, new_mesh, vn, np, threads, rows);
+        detail::report_field("s", true, false, old_mesh, vo, s, new_mesh, vn, ns, threads, rows);
+        report.push_back(watch.lap());
         for (auto [mode, out, on] : {std::tuple{CellTransfer::average, &average, run_average},
                                      std::tuple{CellTransfer::conservative, &conservative, run_conservative}}) {
             if (!on) continue;
@@ -83,7 +92,9 @@ int main(int argc, char** argv) {
     }
     std::printf("old_cells %zu new_cells %zu new_nodes %zu threads %u runs %d\n", old_mesh.num_cells(),
                 new_mesh.num_cells(), new_mesh.points.size(), threads, runs);
-    std::printf("build %.4f locate %.4f sample %.4f average %.4f conservative %.4f\n", bench::median(build), bench::median(locate),
-                bench::median(sample), bench::median(average), bench::median(conservative));
+    auto median_or_0 = [](const std::vector<double>& v) { return v.empty() ? 0.0 : bench::median(v); };  // a mode not run: 0
+    std::printf("build %.4f locate %.4f sample %.4f carry %.4f report %.4f average %.4f conservative %.4f\n",
+                bench::median(build), bench::median(locate), bench::median(sample), bench::median(carry), bench::median(report),
+                median_or_0(average), median_or_0(conservative));
     return 0;
 }

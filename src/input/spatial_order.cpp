@@ -9,6 +9,7 @@
 #include <string>
 
 #include "util/huge_pages.hpp"
+#include "util/radix_order.hpp"
 #include "meshbrep/errors.hpp"
 #include "meshbrep/surface_from_soup.hpp"
 
@@ -25,42 +26,6 @@ std::uint64_t spread3(std::uint32_t v) {
     x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
     x = (x | x << 2) & 0x1249249249249249ULL;
     return x;
-}
-
-constexpr int kDigitBits = 10;  // radix digits: 1024 counters (4 KB) each, in L1 with their write streams
-constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
-
-// The order of the N KEYS (code << 32 | index, in index order) by code, stably, so by (code,
-// index): an LSD radix sort on the DIGITS 10-bit digits of the codes, whose counts COUNT (one
-// table per digit) were taken with the keys; a digit every key shares is skipped. TMP is scratch
-// of the same size. The last pass writes the indices alone, straight into the order.
-std::vector<PolygonId> radix_order(std::uint64_t* keys, std::uint64_t* tmp, std::size_t n, int digits,
-                                   std::vector<std::uint32_t>& count) {
-    std::vector<int> moving;  // the digits that move something (not every key in one bucket)
-    for (int d = 0; d < digits; ++d) {
-        const std::uint32_t* c = count.data() + d * kBuckets;
-        if (std::find(c, c + kBuckets, static_cast<std::uint32_t>(n)) == c + kBuckets) moving.push_back(d);
-    }
-    std::vector<PolygonId> order(n);
-    for (const int d : moving) {
-        std::uint32_t* c = count.data() + d * kBuckets;
-        std::uint32_t sum = 0;
-        for (std::size_t b = 0; b < kBuckets; ++b) {
-            const std::uint32_t x = c[b];
-            c[b] = sum;
-            sum += x;
-        }
-        const int shift = 32 + d * kDigitBits;
-        if (d == moving.back()) {
-            for (std::size_t i = 0; i < n; ++i)
-                order[c[(keys[i] >> shift) & (kBuckets - 1)]++] = PolygonId(static_cast<std::uint32_t>(keys[i]));
-            return order;
-        }
-        for (std::size_t i = 0; i < n; ++i) tmp[c[(keys[i] >> shift) & (kBuckets - 1)]++] = keys[i];
-        std::swap(keys, tmp);
-    }
-    for (std::size_t i = 0; i < n; ++i) order[i] = PolygonId(static_cast<std::uint32_t>(keys[i]));  // one code
-    return order;
 }
 
 }  // namespace
@@ -118,8 +83,8 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
     double side = 0;
     for (int a = 0; a < 3; ++a) side = std::max(side, hi[a] - lo[a]);
     const double scale = side > 0 && std::isfinite(side) ? grid / side : 0.0;
-    const int digits = (3 * bits + kDigitBits - 1) / kDigitBits;
-    std::vector<std::uint32_t> count(std::size_t(digits) * kBuckets, 0);
+    const int digits = (3 * bits + detail::kRadixDigitBits - 1) / detail::kRadixDigitBits;
+    std::vector<std::uint32_t> count(std::size_t(digits) * detail::kRadixBuckets, 0);
     // code << 32 | index: 8 bytes a key (the code has at most 30 bits), filled before it is read.
     // On the heap, not mapped afresh: the later stages' tables reuse its pages (mapped keys would
     // return them to the kernel when freed, and the shells and regions stage would fault in fresh
@@ -134,10 +99,10 @@ std::vector<PolygonId> morton_polygon_order(const PolygonSoup& soup) {
         }
         const std::uint64_t code = morton_code(q[0], q[1], q[2]);
         keys[p] = code << 32 | p;
-        for (int d = 0; d < digits; ++d) ++count[d * kBuckets + ((code >> (d * kDigitBits)) & (kBuckets - 1))];
+        detail::count_digits(code, digits, count.data());
     }
     const auto tmp = io::uninitialized_huge<std::uint64_t>(digits > 1 ? n : 0);
-    return radix_order(keys.get(), tmp.get(), n, digits, count);
+    return detail::radix_order<PolygonId>(keys.get(), tmp.get(), n, digits, count);
 }
 
 bool has_stl_layout(const PolygonSoup& soup) {

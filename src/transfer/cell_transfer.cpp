@@ -1,8 +1,10 @@
-// Cell fields: where each new cell takes its values in the old cells of its region (a 5-point rule,
+// Cell fields: where each new cell takes its values in the old tets of its region (a 5-point rule,
 // or the exact overlap volumes with the old tets its box touches), computed once for every field;
 // then each field averaged, and in conservative mode corrected per region. New cells in Morton
-// order, each point found by a walk from the last one's old tet (else the tree); cells split over
-// the threads, their samples joined in chunk order.
+// order: each centroid found by a walk from the last centroid's old tet, the cell's other points by
+// walks from its centroid's (else the tree); cells split over the threads. The 5-point rule's
+// samples go straight to their place (5 a tet); the overlaps are gathered per thread and joined in
+// chunk order.
 #include <cmath>
 #include <limits>
 #include <map>
@@ -33,137 +35,234 @@ Point at(const std::array<Point, 4>& x, const std::array<double, 4>& bary) {
     return p;
 }
 
+// An old region's locator and the position of its first tet among all regions' (Locators' order).
+struct Region {
+    const TetLocator* locator = nullptr;
+    std::uint32_t offset = 0;
+};
+
+// Per thread: the region of the last cell looked up, and per region the old tet the last centroid
+// was found in (a walk's start).
+class RegionCursor {
+public:
+    explicit RegionCursor(const std::map<Tag, Region>& regions) : regions_(regions) {}
+    const Region& region(Tag tag) {
+        if (!current_ || tag != tag_) tag_ = tag, current_ = &regions_.at(tag), hint_ = &hints_.try_emplace(tag, UINT32_MAX).first->second;
+        return *current_;
+    }
+    std::uint32_t& hint() { return *hint_; }
+
+private:
+    const std::map<Tag, Region>& regions_;
+    std::map<Tag, std::uint32_t> hints_;
+    const Region* current_ = nullptr;
+    std::uint32_t* hint_ = nullptr;
+    Tag tag_ = kNoTag;
+};
+
+// The 5-point rule on the PIECES tets SPLIT of a cell of MESH in region R, each point found by a
+// walk from old tet START; EMIT(global old tet, weight) for each point found. HOLD: where the
+// cell's centroid lies, which is a tet's first rule point.
+template <class Emit>
+void rule_samples(const Region& r, const VolumeMesh& mesh, const std::array<std::array<MeshVertexId, 4>, 6>& split,
+                  int pieces, const Located& hold, std::uint32_t start, Emit&& emit) {
+    const TetLocator& loc = *r.locator;
+    if (pieces == 1) {
+        const auto x = tet_points(mesh, split[0]);
+        if (hold.tet != UINT32_MAX) emit(r.offset + hold.tet, kRule[0].weight);
+        for (std::size_t q = 1; q < kRule.size(); ++q)
+            if (const Located l = loc.locate(at(x, kRule[q].bary), start); l.tet != UINT32_MAX)
+                emit(r.offset + l.tet, kRule[q].weight);
+        return;
+    }
+    double total = 0;
+    for (int i = 0; i < pieces; ++i) total += tet_volume(tet_points(mesh, split[i]));
+    for (int i = 0; i < pieces; ++i) {
+        const auto x = tet_points(mesh, split[i]);
+        const double share = total > 0 ? tet_volume(x) / total : 1.0 / pieces;
+        for (const RulePoint& q : kRule)
+            if (const Located l = loc.locate(at(x, q.bary), start); l.tet != UINT32_MAX) emit(r.offset + l.tet, share * q.weight);
+    }
+}
+
 }  // namespace
 
-std::vector<double> cell_volumes(const VolumeMesh& mesh) {
-    std::vector<double> out(mesh.num_cells(), 0);
+std::vector<double> tet_volumes(const VolumeMesh& mesh) {
+    std::size_t total = 0;
+    for (CellId c : mesh.cell_ids()) total += std::size_t(tet_count(mesh.cell_type[c]));
+    std::vector<double> out;
+    io::reserve_whole_huge(out, total);
     std::array<std::array<MeshVertexId, 4>, 6> split;
     for (CellId c : mesh.cell_ids())
-        for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) out[c.value] += tet_volume(tet_points(mesh, split[i]));
+        for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) out.push_back(tet_volume(tet_points(mesh, split[i])));
     return out;
 }
 
 CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads) {
     const std::size_t n = new_mesh.num_cells();
     const unsigned chunks = thread_count(threads);
-    std::vector<Point> centroids(n, Point{0, 0, 0});
-    for (CellId c : new_mesh.cell_ids()) {
-        for (MeshVertexId v : new_mesh.cell_nodes[c]) centroids[c.value] = add(centroids[c.value], new_mesh.points[v]);
-        centroids[c.value] = mul(centroids[c.value], 1.0 / double(new_mesh.cell_nodes[c].size()));
+    CellSamples all;
+    std::map<Tag, Region> regions;
+    std::size_t old_count = 0;
+    for (const auto& [tag, locator] : old_tets) old_count += locator.tets().cell.size();
+    if (old_count >= UINT32_MAX) throw std::length_error("sample_cells: more than 2^32 - 1 old tets");
+    io::reserve_whole_huge(all.tet_cell, old_count);
+    for (const auto& [tag, locator] : old_tets) {
+        regions[tag] = {&locator, std::uint32_t(all.tet_cell.size())};
+        all.tet_cell.insert(all.tet_cell.end(), locator.tets().cell.begin(), locator.tets().cell.end());
     }
-    // Cells visited in a spatial order, so that neighbours' queries share the tree's cached paths.
-    const std::vector<std::uint32_t> order = spatial_order(centroids);
+    std::vector<Point> centroids;
+    io::resize_whole_huge(centroids, n);
+    for (CellId c : new_mesh.cell_ids()) {
+        Point sum{0, 0, 0};
+        for (MeshVertexId v : new_mesh.cell_nodes[c]) sum = add(sum, new_mesh.points[v]);
+        centroids[c.value] = mul(sum, 1.0 / double(new_mesh.cell_nodes[c].size()));
+    }
+    // Cells visited in a spatial order, so that neighbours' walks start near each other.
+    all.order = spatial_order(centroids);
+    io::resize_whole_huge(all.first, n), io::resize_whole_huge(all.last, n);
+    io::resize_whole_huge(all.centroid_cell, n);
+    // VISIT(chunk, cell, region, hold, start, split, pieces) for each new cell in Morton order, the
+    // cells chunked over the threads (BEGIN(chunk, first position, end position) first in each):
+    // HOLD is where its centroid lies (found by a walk from the last one's), START the old tet the
+    // walks to its other points start from, SPLIT its PIECES tets.
+    auto each_cell = [&](auto&& begin_chunk, auto&& visit) {
+        for_chunks(chunks, n, 256, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            begin_chunk(chunk, begin, end);
+            RegionCursor cursor(regions);
+            std::array<std::array<MeshVertexId, 4>, 6> split;
+            for (std::size_t pos = begin; pos < end; ++pos) {
+                const std::uint32_t c = all.order[pos];
+                const Region& r = cursor.region(new_mesh.cell_tag[CellId(c)]);
+                std::uint32_t& hint = cursor.hint();
+                const Located hold = r.locator->locate(centroids[c], hint);
+                if (hold.distance == 0) hint = hold.tet;
+                all.centroid_cell[c] = hold.tet == UINT32_MAX ? CellId() : r.locator->tets().cell[hold.tet];
+                const int pieces = cell_tets(new_mesh, CellId(c), split);
+                visit(chunk, c, r, hold, hold.tet != UINT32_MAX ? hold.tet : hint, split, pieces);
+            }
+        });
+    };
+
+    if (mode == CellTransfer::average) {
+        // At most 5 samples a tet, at places fixed beforehand: positions in the Morton order.
+        std::size_t room = 0;
+        for (std::uint32_t c : all.order) all.first[c] = room, room += 5 * std::size_t(tet_count(new_mesh.cell_type[CellId(c)]));
+        io::resize_whole_huge(all.tet, room), io::resize_whole_huge(all.weight, room);
+        each_cell([](unsigned, std::size_t, std::size_t) {},
+                  [&](unsigned, std::uint32_t c, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
+                      std::size_t w = all.first[c];
+                      rule_samples(r, new_mesh, split, pieces, hold, start, [&](std::uint32_t t, double weight) {
+                          all.tet[w] = t, all.weight[w] = weight, ++w;
+                      });
+                      all.last[c] = w;
+                  });
+        return all;
+    }
+
     struct Part {
         std::size_t begin = 0, end = 0;  // positions in ORDER
-        CellSamples samples;             // offsets: per position, the end of its samples
+        std::vector<std::size_t> ends;   // per position, the end of its samples
+        std::vector<std::uint32_t> tet;
+        std::vector<double> weight;
     };
     std::vector<Part> part(chunks);
-    CellSamples all;
-    all.centroid_cell.resize(n);
-    for_chunks(chunks, n, 256, [&](unsigned chunk, std::size_t begin, std::size_t end) {
-        part[chunk].begin = begin, part[chunk].end = end;
-        CellSamples& out = part[chunk].samples;
-        out.offsets.clear();
-        out.offsets.reserve(end - begin);
-        io::reserve_whole_huge(out.cell, 5 * (end - begin));  // a tet's 5 points
-        io::reserve_whole_huge(out.weight, 5 * (end - begin));
-        std::array<std::array<MeshVertexId, 4>, 6> split;
-        std::map<Tag, std::uint32_t> last;  // per region, the last tet a point was found in: a walk's start
-        for (std::size_t pos = begin; pos < end; ++pos) {
-            const std::size_t ci = order[pos];
-            const CellId c(static_cast<std::uint32_t>(ci));
-            const TetLocator& loc = old_tets.at(new_mesh.cell_tag[c]);
-            const RegionTets& old = loc.tets();
-            const std::size_t first = out.cell.size();
-            std::uint32_t& hint = last.try_emplace(new_mesh.cell_tag[c], UINT32_MAX).first->second;
-            const Located hold = loc.locate(centroids[ci], hint);
-            if (hold.distance == 0) hint = hold.tet;
-            all.centroid_cell[ci] = hold.tet == UINT32_MAX ? CellId() : old.cell[hold.tet];
-            const int pieces = cell_tets(new_mesh, c, split);
-            if (mode == CellTransfer::conservative) {
-                double covered = 0;
-                for (int i = 0; i < pieces; ++i) {
-                    const auto x = tet_points(new_mesh, split[i]);
-                    Box box{x[0], x[0]};
-                    for (const Point& p : x)
-                        for (int k = 0; k < 3; ++k) box.lo[k] = std::min(box.lo[k], p[k]), box.hi[k] = std::max(box.hi[k], p[k]);
-                    loc.for_overlapping(box, [&](std::uint32_t t) {
-                        const double v = tet_overlap_volume(x, loc.corners(t));
-                        if (v > 0) out.cell.push_back(old.cell[t]), out.weight.push_back(v), covered += v;
-                    });
-                }
-                if (covered > 0) {
-                    for (std::size_t i = first; i < out.cell.size(); ++i) out.weight[i] /= covered;
-                    out.offsets.push_back(out.cell.size());
-                    continue;
-                }
-                out.cell.resize(first), out.weight.resize(first);  // outside the old cells: the rule
-            }
-            double total = 0;
-            for (int i = 0; i < pieces; ++i) total += tet_volume(tet_points(new_mesh, split[i]));
+    each_cell(
+        [&](unsigned chunk, std::size_t begin, std::size_t end) {
+            Part& out = part[chunk];
+            out.begin = begin, out.end = end;
+            out.ends.reserve(end - begin);
+            io::reserve_whole_huge(out.tet, 5 * (end - begin));
+            io::reserve_whole_huge(out.weight, 5 * (end - begin));
+        },
+        [&](unsigned chunk, std::uint32_t, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
+            Part& out = part[chunk];
+            const std::size_t first = out.tet.size();
+            double covered = 0;
             for (int i = 0; i < pieces; ++i) {
                 const auto x = tet_points(new_mesh, split[i]);
-                const double share = total > 0 ? tet_volume(x) / total : 1.0 / pieces;
-                for (const RulePoint& q : kRule) {
-                    const Located l = loc.locate(at(x, q.bary), hint);
-                    if (l.tet == UINT32_MAX) continue;
-                    if (l.distance == 0) hint = l.tet;
-                    out.cell.push_back(old.cell[l.tet]);
-                    out.weight.push_back(share * q.weight);
-                }
+                r.locator->for_overlapping(tet_box(x), [&](std::uint32_t t) {
+                    const double v = tet_overlap_volume(x, r.locator->corners(t));
+                    if (v > 0) out.tet.push_back(r.offset + t), out.weight.push_back(v), covered += v;
+                });
             }
-            out.offsets.push_back(out.cell.size());
-        }
-    });
-    io::resize_whole_huge(all.first, n);
-    io::resize_whole_huge(all.last, n);
+            if (covered > 0) {
+                for (std::size_t i = first; i < out.tet.size(); ++i) out.weight[i] /= covered;
+            } else {  // outside the old cells: the rule
+                out.tet.resize(first), out.weight.resize(first);
+                rule_samples(r, new_mesh, split, pieces, hold, start,
+                             [&](std::uint32_t t, double weight) { out.tet.push_back(t), out.weight.push_back(weight); });
+            }
+            out.ends.push_back(out.tet.size());
+        });
     std::size_t total = 0;
-    for (const Part& p : part) total += p.samples.cell.size();
-    io::reserve_whole_huge(all.cell, total);
+    for (const Part& p : part) total += p.tet.size();
+    io::reserve_whole_huge(all.tet, total);
     io::reserve_whole_huge(all.weight, total);
     for (const Part& p : part) {
-        const std::size_t base = all.cell.size();
+        const std::size_t base = all.tet.size();
         for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {
-            const std::size_t stop = p.samples.offsets[pos - p.begin];
-            all.first[order[pos]] = base + start, all.last[order[pos]] = base + stop;
+            const std::size_t stop = p.ends[pos - p.begin];
+            all.first[all.order[pos]] = base + start, all.last[all.order[pos]] = base + stop;
             start = stop;
         }
-        all.cell.insert(all.cell.end(), p.samples.cell.begin(), p.samples.cell.end());
-        all.weight.insert(all.weight.end(), p.samples.weight.begin(), p.samples.weight.end());
+        all.tet.insert(all.tet.end(), p.tet.begin(), p.tet.end());
+        all.weight.insert(all.weight.end(), p.weight.begin(), p.weight.end());
     }
     return all;
 }
 
 MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads) {
-    const int k = old.components;
+    const std::size_t k = std::size_t(old.components);
     const std::size_t n = samples.centroid_cell.size();
-    MeshField out{k, std::vector<double>(n * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
+    MeshField out{old.components, io::big_vector(n * k, std::numeric_limits<double>::quiet_NaN())};
+    if (integer) {
+        for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+            for (std::size_t c = begin; c < end; ++c)
+                if (const CellId h = samples.centroid_cell[c]; h.valid())
+                    for (std::size_t j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
+        });
+        return out;
+    }
+    // The field per old tet in the locators' order, where the walks went: the samples read it
+    // near each other instead of all over the old cells' order.
+    std::vector<double> by_tet;
+    io::resize_whole_huge(by_tet, samples.tet_cell.size() * k);
+    for_chunks(threads, samples.tet_cell.size(), 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t)
+            for (std::size_t j = 0; j < k; ++j) by_tet[t * k + j] = old.values[std::size_t(samples.tet_cell[t].value) * k + j];
+    });
+    // Cells in the order they were sampled; every component in one pass over a cell's samples.
     for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
-        for (std::size_t c = begin; c < end; ++c) {
-            if (integer) {
-                const CellId h = samples.centroid_cell[c];
-                if (h.valid())
-                    for (int j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
-                continue;
+        std::vector<double> sum(k), weight(k);
+        for (std::size_t pos = begin; pos < end; ++pos) {
+            const std::size_t c = samples.order[pos];
+            std::fill(sum.begin(), sum.end(), 0.0), std::fill(weight.begin(), weight.end(), 0.0);
+            for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
+                const double* v = by_tet.data() + std::size_t(samples.tet[i]) * k;
+                const double w = samples.weight[i];
+                for (std::size_t j = 0; j < k; ++j)
+                    if (!std::isnan(v[j])) sum[j] += w * v[j], weight[j] += w;
             }
-            for (int j = 0; j < k; ++j) {
-                double sum = 0, weight = 0;
-                for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
-                    const double v = old.values[std::size_t(samples.cell[i].value) * k + j];
-                    if (std::isnan(v)) continue;
-                    sum += samples.weight[i] * v;
-                    weight += samples.weight[i];
-                }
-                if (weight > 0) out.values[c * k + j] = sum / weight;
-            }
+            for (std::size_t j = 0; j < k; ++j)
+                if (weight[j] > 0) out.values[c * k + j] = sum[j] / weight[j];
         }
     });
     return out;
 }
 
-void correct_integrals(const VolumeMesh& old_mesh, const MeshField& old, const VolumeMesh& new_mesh, MeshField& now) {
+void correct_integrals(const VolumeMesh& old_mesh, const std::vector<double>& old_volume, const MeshField& old,
+                       const VolumeMesh& new_mesh, const std::vector<double>& new_volume, MeshField& now) {
     const int k = old.components;
-    const std::vector<double> old_volume = cell_volumes(old_mesh), new_volume = cell_volumes(new_mesh);
+    // The volume of each cell: the sum of its tets' (VOLUME, cell after cell).
+    auto cell_volume = [](const VolumeMesh& mesh, const std::vector<double>& volume) {
+        std::vector<double> out(mesh.num_cells(), 0);
+        std::size_t t = 0;
+        for (CellId c : mesh.cell_ids())
+            for (int i = 0, n = tet_count(mesh.cell_type[c]); i < n; ++i) out[c.value] += volume[t++];
+        return out;
+    };
+    const std::vector<double> old_cell = cell_volume(old_mesh, old_volume), new_cell = cell_volume(new_mesh, new_volume);
     for (int j = 0; j < k; ++j) {
         struct Sums {
             double old_integral = 0, new_integral = 0, new_volume = 0;
@@ -171,12 +270,12 @@ void correct_integrals(const VolumeMesh& old_mesh, const MeshField& old, const V
         std::map<Tag, Sums> by_tag;
         for (CellId c : old_mesh.cell_ids())
             if (const double v = old.values[std::size_t(c.value) * k + j]; !std::isnan(v))
-                by_tag[old_mesh.cell_tag[c]].old_integral += old_volume[c.value] * v;
+                by_tag[old_mesh.cell_tag[c]].old_integral += old_cell[c.value] * v;
         for (CellId c : new_mesh.cell_ids())
             if (const double v = now.values[std::size_t(c.value) * k + j]; !std::isnan(v)) {
                 Sums& s = by_tag[new_mesh.cell_tag[c]];
-                s.new_integral += new_volume[c.value] * v;
-                s.new_volume += new_volume[c.value];
+                s.new_integral += new_cell[c.value] * v;
+                s.new_volume += new_cell[c.value];
             }
         for (CellId c : new_mesh.cell_ids()) {
             double& v = now.values[std::size_t(c.value) * k + j];

@@ -22,13 +22,15 @@ struct Figures {
     }
 };
 
-// Figures of every component of FIELD on MESH, by region tag: one pass over the cells.
-std::map<Tag, std::vector<Figures>> figures(const VolumeMesh& mesh, const MeshField& field, bool cell) {
+// Figures of every component of FIELD on MESH (tet volumes VOLUME), by region tag: one pass over
+// the cells.
+std::map<Tag, std::vector<Figures>> figures(const VolumeMesh& mesh, const std::vector<double>& volume, const MeshField& field,
+                                            bool cell) {
     std::map<Tag, std::vector<Figures>> out;
     const int k = field.components;
     auto value = [&](std::uint32_t i, int j) { return field.values[std::size_t(i) * k + j]; };
     std::array<std::array<MeshVertexId, 4>, 6> split;
-    std::array<double, 6> volume;
+    std::size_t first = 0;  // the cell's first tet in VOLUME
     Tag last = kNoTag;
     std::vector<Figures>* f = nullptr;
     std::map<Tag, std::vector<bool>> seen;
@@ -39,17 +41,20 @@ std::map<Tag, std::vector<Figures>> figures(const VolumeMesh& mesh, const MeshFi
             f = &out.try_emplace(last, std::size_t(k)).first->second;
             if (!cell) s = &seen[last], s->resize(mesh.points.size());
         }
-        const int n = cell_tets(mesh, c, split);
-        for (int i = 0; i < n; ++i) volume[i] = tet_volume(tet_points(mesh, split[i]));
+        const double* vol = volume.data() + first;
         if (cell) {
+            const int n = tet_count(mesh.cell_type[c]);
+            first += std::size_t(n);
             for (int j = 0; j < k; ++j) {
                 const double v = value(c.value, j);
                 (*f)[j].see(v);
                 if (std::isnan(v)) continue;
-                for (int i = 0; i < n; ++i) (*f)[j].integral += volume[i] * v;
+                for (int i = 0; i < n; ++i) (*f)[j].integral += vol[i] * v;
             }
             continue;
         }
+        const int n = cell_tets(mesh, c, split);
+        first += std::size_t(n);
         for (MeshVertexId v : mesh.cell_nodes[c])
             if (!(*s)[v.value]) {
                 (*s)[v.value] = true;
@@ -59,7 +64,7 @@ std::map<Tag, std::vector<Figures>> figures(const VolumeMesh& mesh, const MeshFi
             for (int i = 0; i < n; ++i) {
                 double mean = 0;
                 for (MeshVertexId v : split[i]) mean += value(v.value, j) / 4;
-                if (!std::isnan(mean)) (*f)[j].integral += volume[i] * mean;
+                if (!std::isnan(mean)) (*f)[j].integral += vol[i] * mean;
             }
     }
     return out;
@@ -67,11 +72,14 @@ std::map<Tag, std::vector<Figures>> figures(const VolumeMesh& mesh, const MeshFi
 
 }  // namespace
 
-void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh, const MeshField& old,
-                  const VolumeMesh& new_mesh, const MeshField& now, unsigned threads, std::vector<FieldRegionReport>& rows) {
+void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh,
+                  const std::vector<double>& old_volume, const MeshField& old, const VolumeMesh& new_mesh,
+                  const std::vector<double>& new_volume, const MeshField& now, unsigned threads,
+                  std::vector<FieldRegionReport>& rows) {
     std::map<Tag, std::vector<Figures>> before, after;
     run_both(
-        threads, [&] { before = figures(old_mesh, old, cell); }, [&] { after = figures(new_mesh, now, cell); });
+        threads, [&] { before = figures(old_mesh, old_volume, old, cell); },
+        [&] { after = figures(new_mesh, new_volume, now, cell); });
     std::set<Tag> tags;
     for (const auto& [t, f] : before) tags.insert(t);
     for (const auto& [t, f] : after) tags.insert(t);

@@ -8,21 +8,29 @@
 #include <map>
 
 #include "transfer/transfer_stages.hpp"
+#include "util/huge_pages.hpp"
 #include "util/parallel.hpp"
 
 namespace meshbrep::detail {
 
 std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads) {
-    // The region tags of the cells around each node, as CSR, sorted, no repeats.
+    // The region tags of the cells around each node: the one tag of a node inside a region (most of
+    // them), and (node, tag) pairs, sorted, for the nodes of several.
     const std::size_t n = new_mesh.points.size();
-    std::vector<std::size_t> start(n + 1, 0);
+    std::vector<Tag> only(n, kNoTag);
+    std::vector<std::uint8_t> tags(n, 0);  // how many: 0, 1 or 2 (two or more)
+    for (CellId c : new_mesh.cell_ids()) {
+        const Tag t = new_mesh.cell_tag[c];
+        for (MeshVertexId v : new_mesh.cell_nodes[c])
+            if (tags[v.value] == 0) tags[v.value] = 1, only[v.value] = t;
+            else if (tags[v.value] == 1 && only[v.value] != t) tags[v.value] = 2;
+    }
+    std::vector<std::pair<std::uint32_t, Tag>> several;
     for (CellId c : new_mesh.cell_ids())
-        for (MeshVertexId v : new_mesh.cell_nodes[c]) ++start[v.value + 1];
-    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-    std::vector<Tag> tags(start[n]);
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (CellId c : new_mesh.cell_ids())
-        for (MeshVertexId v : new_mesh.cell_nodes[c]) tags[fill[v.value]++] = new_mesh.cell_tag[c];
+        for (MeshVertexId v : new_mesh.cell_nodes[c])
+            if (tags[v.value] == 2) several.emplace_back(v.value, new_mesh.cell_tag[c]);
+    std::sort(several.begin(), several.end());
+    several.erase(std::unique(several.begin(), several.end()), several.end());
     std::vector<Tag> every;
     for (const auto& [tag, locator] : old_tets) every.push_back(tag);
 
@@ -33,10 +41,16 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
         std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t v = order[pos];
-            mine.assign(tags.begin() + std::ptrdiff_t(start[v]), tags.begin() + std::ptrdiff_t(start[v + 1]));
-            std::sort(mine.begin(), mine.end());
-            mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
-            if (mine.empty()) mine = every;
+            if (tags[v] == 0) {
+                mine = every;
+            } else if (tags[v] == 1) {
+                mine.assign(1, only[v]);
+            } else {
+                mine.clear();
+                for (auto i = std::lower_bound(several.begin(), several.end(), std::pair{std::uint32_t(v), kNoTag});
+                     i != several.end() && i->first == v; ++i)
+                    mine.push_back(i->second);
+            }
             NodeSite best;
             best.at.distance = std::numeric_limits<double>::infinity();
             for (Tag t : mine) {
@@ -57,7 +71,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
                             bool integer, unsigned threads) {
     const int k = old.components;
-    MeshField out{k, std::vector<double>(sites.size() * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
+    MeshField out{k, io::big_vector(sites.size() * std::size_t(k), std::numeric_limits<double>::quiet_NaN())};
     for_chunks(threads, sites.size(), 4096, [&](unsigned, std::size_t begin, std::size_t end) {
         for (std::size_t v = begin; v < end; ++v) {
             const NodeSite& s = sites[v];

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "meshbrep/spatial_order.hpp"
 #include "util/huge_pages.hpp"
 #include "util/point_triangle.hpp"
+#include "util/radix_order.hpp"
+#include "util/small_sort.hpp"
 #include "util/vec3.hpp"
 
 namespace meshbrep::detail {
@@ -49,10 +52,20 @@ int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertex
 }
 
 std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
+    std::map<Tag, std::size_t> count;
+    for (CellId c : mesh.cell_ids()) count[mesh.cell_tag[c]] += std::size_t(tet_count(mesh.cell_type[c]));
     std::map<Tag, RegionTets> out;
+    for (const auto& [tag, n] : count) {
+        RegionTets& r = out[tag];
+        io::reserve_whole_huge(r.tets, n);
+        io::reserve_whole_huge(r.cell, n);
+    }
     std::array<std::array<MeshVertexId, 4>, 6> split;
+    RegionTets* last = nullptr;
+    Tag last_tag = kNoTag;
     for (CellId c : mesh.cell_ids()) {
-        RegionTets& r = out[mesh.cell_tag[c]];
+        if (!last || mesh.cell_tag[c] != last_tag) last_tag = mesh.cell_tag[c], last = &out[last_tag];
+        RegionTets& r = *last;
         for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) {
             r.tets.push_back(split[i]);
             r.cell.push_back(c);
@@ -61,100 +74,101 @@ std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
     return out;
 }
 
-std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh) {
-    // Every tet of the mesh, as tets_by_region splits the cells, with its region and its index there.
-    struct Tet {
-        std::array<MeshVertexId, 4> v;
-        Tag region;
-        std::uint32_t index;
-    };
-    std::vector<Tet> all;
-    io::reserve_whole_huge(all, mesh.num_cells());
-    std::map<Tag, FaceLinks> out;
-    std::array<std::array<MeshVertexId, 4>, 6> split;
-    for (CellId c : mesh.cell_ids()) {
-        FaceLinks& links = out[mesh.cell_tag[c]];
-        for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) {
-            all.push_back({split[i], mesh.cell_tag[c], std::uint32_t(links.size())});
-            links.push_back({UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, std::vector<std::uint32_t>* sorted_codes) {
+    const std::size_t n = points.size();
+    Box b{};
+    if (n) b = {points[0], points[0]};
+    for (const Point& p : points)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+    auto code_of = [&](const Point& p) {
+        std::array<std::uint32_t, 3> q{};
+        for (int k = 0; k < 3; ++k) {
+            const double extent = b.hi[k] - b.lo[k];
+            const double t = extent > 0 ? (p[k] - b.lo[k]) / extent : 0;
+            q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);  // NaN: 0
         }
+        return morton_code(q[0], q[1], q[2]);
+    };
+    constexpr int kDigits = 3;  // 30-bit codes
+    std::vector<std::uint32_t> count(kDigits * kRadixBuckets, 0);
+    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t code = code_of(points[i]);
+        keys[i] = code << 32 | i;
+        count_digits(code, kDigits, count.data());
     }
-    // Each tet face under its smallest node (CSR by that node, a counting sort), then matched
-    // among the faces there: two with the same other nodes, of one region.
+    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count);
+    if (sorted_codes) {  // computed again in order: cheaper than a gather from the keys
+        io::resize_whole_huge(*sorted_codes, n);
+        for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = std::uint32_t(code_of(points[order[i]]));
+    }
+    return order;
+}
+
+std::vector<FaceLinks> face_links(const VolumeMesh& mesh, const std::vector<const RegionTets*>& regions) {
+    if (regions.size() > 65536) throw std::length_error("face_links: more than 65536 regions");
+    std::vector<FaceLinks> out(regions.size());
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+        io::resize_whole_huge(out[r], regions[r]->tets.size());
+        std::fill(out[r].begin(), out[r].end(), std::array<std::uint32_t, 4>{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
+        total += regions[r]->tets.size();
+    }
+    // Each node's rank along a Morton curve; a face goes under its node of least rank, with its
+    // other two nodes by id (so the two sides of a face agree on all three), its tet and corner.
+    const std::size_t nodes = mesh.points.size();
+    const std::vector<std::uint32_t> node_at = spatial_order({mesh.points.begin(), mesh.points.end()});
+    std::vector<std::uint32_t> rank;
+    io::resize_whole_huge(rank, nodes);
+    for (std::size_t i = 0; i < nodes; ++i) rank[node_at[i]] = std::uint32_t(i);
     struct Face {
         std::uint32_t b, c, tet;
-        int corner;  // the tet's corner opposite the face
+        std::uint16_t region;
+        std::uint8_t corner;  // the tet's corner opposite the face
     };
-    const std::size_t nodes = mesh.points.size();
+    struct Key {
+        std::uint32_t a, b, c;  // a: the rank of the bucket's node
+    };
+    auto key_of = [&](const std::array<MeshVertexId, 4>& t, int i) {
+        std::uint32_t x = t[(i + 1) % 4].value, y = t[(i + 2) % 4].value, z = t[(i + 3) % 4].value;
+        if (rank[y] < rank[x]) std::swap(x, y);
+        if (rank[z] < rank[x]) std::swap(x, z);
+        return Key{rank[x], std::min(y, z), std::max(y, z)};
+    };
     std::vector<std::uint32_t> start(nodes + 2, 0);
-    auto face_of = [&](const Tet& t, int i) {
-        std::array<std::uint32_t, 3> f{t.v[(i + 1) % 4].value, t.v[(i + 2) % 4].value, t.v[(i + 3) % 4].value};
-        if (f[0] > f[1]) std::swap(f[0], f[1]);
-        if (f[1] > f[2]) std::swap(f[1], f[2]);
-        if (f[0] > f[1]) std::swap(f[0], f[1]);
-        return f;
-    };
-    for (const Tet& t : all)
-        for (int i = 0; i < 4; ++i) ++start[face_of(t, i)[0] + 2];
+    for (const RegionTets* r : regions)
+        for (const auto& t : r->tets)
+            for (int i = 0; i < 4; ++i) ++start[key_of(t, i).a + 2];
     for (std::size_t i = 0; i < nodes; ++i) start[i + 2] += start[i + 1];
     std::vector<Face> faces;
-    io::resize_whole_huge(faces, 4 * all.size());
-    for (std::size_t t = 0; t < all.size(); ++t)
-        for (int i = 0; i < 4; ++i) {
-            const auto f = face_of(all[t], i);
-            faces[start[f[0] + 1]++] = {f[1], f[2], std::uint32_t(t), i};
-        }
+    io::resize_whole_huge(faces, 4 * total);
+    for (std::size_t r = 0; r < regions.size(); ++r)
+        for (std::size_t t = 0; t < regions[r]->tets.size(); ++t)
+            for (int i = 0; i < 4; ++i) {
+                const Key k = key_of(regions[r]->tets[t], i);
+                faces[start[k.a + 1]++] = {k.b, k.c, std::uint32_t(t), std::uint16_t(r), std::uint8_t(i)};
+            }
+    // Matched within each bucket: exactly two faces with the same other nodes, of one region and two
+    // tets; a face with a repeated node matches nothing.
     for (std::size_t a = 0; a < nodes; ++a) {
-        const auto begin = faces.begin() + start[a], end = faces.begin() + start[a + 1];
-        std::sort(begin, end, [](const Face& x, const Face& y) {
-            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
+        Face* begin = faces.data() + start[a];
+        Face* end = faces.data() + start[a + 1];
+        small_stable_sort(begin, end, [](const Face& x, const Face& y) {
+            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.region != y.region ? x.region < y.region : x.tet < y.tet;
         });
-        for (auto i = begin; i != end;) {
-            auto j = i + 1;
+        for (Face* i = begin; i != end;) {
+            Face* j = i + 1;
             while (j != end && j->b == i->b && j->c == i->c) ++j;
-            if (j == i + 2 && i->tet != (i + 1)->tet && i->b != a && all[i->tet].region == all[(i + 1)->tet].region) {
-                const Tet &x = all[i->tet], &y = all[(i + 1)->tet];
-                FaceLinks& links = out[x.region];
-                links[x.index][i->corner] = y.index;
-                links[y.index][(i + 1)->corner] = x.index;
+            if (j == i + 2 && i->b != node_at[a] && i->b != i->c && i->region == (i + 1)->region && i->tet != (i + 1)->tet) {
+                FaceLinks& links = out[i->region];
+                links[i->tet][i->corner] = (i + 1)->tet;
+                links[(i + 1)->tet][(i + 1)->corner] = i->tet;
             }
             i = j;
         }
     }
     return out;
 }
-
-std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points) {
-    Box b{};
-    if (!points.empty()) b = {points[0], points[0]};
-    for (const Point& p : points)
-        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-    std::vector<std::uint64_t> keys;
-    io::resize_whole_huge(keys, points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        std::array<std::uint32_t, 3> q{};
-        for (int k = 0; k < 3; ++k) {
-            const double extent = b.hi[k] - b.lo[k];
-            const double t = extent > 0 ? (points[i][k] - b.lo[k]) / extent : 0;
-            q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);
-        }
-        keys[i] = morton_code(q[0], q[1], q[2]);
-    }
-    return keys;
-}
-
-std::vector<std::uint32_t> key_order(const std::vector<std::uint64_t>& keys) {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-    io::resize_whole_huge(keyed, keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) keyed[i] = {keys[i], std::uint32_t(i)};
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<std::uint32_t> out;
-    io::resize_whole_huge(out, keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) out[i] = keyed[i].second;
-    return out;
-}
-
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points) { return key_order(morton_keys(points)); }
 
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary) {
     const Point b = sub(x[1], x[0]), c = sub(x[2], x[0]), d = sub(x[3], x[0]), q = sub(p, x[0]);
@@ -174,38 +188,35 @@ double tet_volume(const std::array<Point, 4>& x) {
 TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::move(tets)) {
     const std::size_t n = tets_.tets.size();
     if (n == 0) return;
-    std::vector<Point> centre;
-    io::resize_whole_huge(centre, n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto x = tet_points(mesh, tets_.tets[i]);
-        Point lo = x[0], hi = x[0];
-        for (const Point& p : x)
-            for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-        centre[i] = mul(add(lo, hi), 0.5);
+    // The tets in Morton order of their box centres (ties by index), with their corners beside
+    // them: a query reads contiguous memory.
+    std::vector<std::uint32_t> order;
+    {
+        std::vector<Point> centre;
+        io::resize_whole_huge(centre, n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Box b = tet_box(tet_points(mesh, tets_.tets[i]));
+            centre[i] = mul(add(b.lo, b.hi), 0.5);
+        }
+        order = spatial_order(centre, &codes_);
     }
-    // The tets in Morton order of their box centres (ties by index), with their corners and boxes
-    // beside them: a query reads contiguous memory.
-    std::vector<std::uint64_t> keys = morton_keys(centre);
-    order_ = key_order(keys);
     RegionTets sorted;
     io::resize_whole_huge(sorted.tets, n), io::resize_whole_huge(sorted.cell, n);
-    io::resize_whole_huge(tet_box_, n), io::resize_whole_huge(corners_, n);
-    std::vector<std::uint64_t> sorted_keys;
-    io::resize_whole_huge(sorted_keys, n);
+    io::resize_whole_huge(corners_, n);
     for (std::size_t i = 0; i < n; ++i) {
-        sorted.tets[i] = tets_.tets[order_[i]];
-        sorted.cell[i] = tets_.cell[order_[i]];
+        sorted.tets[i] = tets_.tets[order[i]];
+        sorted.cell[i] = tets_.cell[order[i]];
         corners_[i] = tet_points(mesh, sorted.tets[i]);
-        Box& b = tet_box_[i];
-        b = {corners_[i][0], corners_[i][0]};
-        for (const Point& p : corners_[i])
-            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-        sorted_keys[i] = keys[order_[i]];
     }
     tets_ = std::move(sorted);
+}
+
+void TetLocator::build_tree() {
+    const std::size_t n = corners_.size();
+    if (n == 0 || !nodes_.empty()) return;
     // A node splits its range where the highest bit its first and last codes differ in changes
     // (an octree cell's halves), or in the middle when they are equal; nodes in depth-first order.
-    nodes_.reserve(2 * (n / kLeafSize + 1));
+    io::reserve_whole_huge(nodes_, 2 * n);  // a binary tree of n leaves at most: never moved
     nodes_.push_back({});
     struct Todo {
         std::uint32_t node, first, count;
@@ -219,49 +230,49 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::mov
             nodes_[t.node].count = t.count;
             continue;
         }
-        const std::uint64_t a = sorted_keys[t.first], z = sorted_keys[t.first + t.count - 1];
+        const std::uint32_t a = codes_[t.first], z = codes_[t.first + t.count - 1];
         std::uint32_t half = t.count / 2;
         if (a != z) {
-            const std::uint64_t bit = std::uint64_t(1) << (63 - __builtin_clzll(a ^ z));
-            const auto begin = sorted_keys.begin() + t.first, end = begin + t.count;
-            half = std::uint32_t(std::partition_point(begin, end, [&](std::uint64_t k) { return !(k & bit); }) - begin);
+            const std::uint32_t bit = std::uint32_t(1) << (31 - __builtin_clz(a ^ z));
+            const auto begin = codes_.begin() + t.first, end = begin + t.count;
+            half = std::uint32_t(std::partition_point(begin, end, [&](std::uint32_t k) { return !(k & bit); }) - begin);
         }
         const std::uint32_t left = std::uint32_t(nodes_.size());
         nodes_.push_back({});
         nodes_.push_back({});
-        nodes_[t.node].left = left;
-        nodes_[t.node].right = left + 1;
+        nodes_[t.node].first = left;
         todo.push_back({left + 1, t.first + half, t.count - half});
         todo.push_back({left, t.first, half});
     }
+    std::vector<std::uint32_t>().swap(codes_);
     // Boxes bottom-up: children come after their parent.
     auto grow = [](Box& b, const Box& c) {
         for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], c.lo[k]), b.hi[k] = std::max(b.hi[k], c.hi[k]);
     };
     for (std::size_t i = nodes_.size(); i-- > 0;) {
         Node& node = nodes_[i];
+        Box b;
         if (node.count) {
-            node.box = tet_box_[node.first];
-            for (std::uint32_t t = node.first + 1; t < node.first + node.count; ++t) grow(node.box, tet_box_[t]);
+            b = tet_box(corners_[node.first]);
+            for (std::uint32_t t = node.first + 1; t < node.first + node.count; ++t) grow(b, tet_box(corners_[t]));
         } else {
-            node.box = nodes_[node.left].box;
-            grow(node.box, nodes_[node.right].box);
+            b = nodes_[node.first].box();
+            grow(b, nodes_[node.first + 1].box());
         }
+        node.set_box(b);
     }
 }
 
-void TetLocator::link(const FaceLinks& links) {
-    const std::size_t n = order_.size();
-    if (links.size() != n) return;  // not this region's: no walks
-    std::vector<std::uint32_t> position;
-    io::resize_whole_huge(position, n);
-    for (std::size_t i = 0; i < n; ++i) position[order_[i]] = std::uint32_t(i);
-    io::resize_whole_huge(next_, n);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 4; ++k) {
-            const std::uint32_t t = links[order_[i]][k];
-            next_[i][k] = t == UINT32_MAX ? UINT32_MAX : position[t];
-        }
+void TetLocator::Node::set_box(const Box& b) {
+    for (int k = 0; k < 3; ++k) {
+        lo[k] = float(b.lo[k]), hi[k] = float(b.hi[k]);
+        if (double(lo[k]) > b.lo[k]) lo[k] = std::nextafter(lo[k], -std::numeric_limits<float>::infinity());
+        if (double(hi[k]) < b.hi[k]) hi[k] = std::nextafter(hi[k], std::numeric_limits<float>::infinity());
+    }
+}
+
+void TetLocator::link(FaceLinks links) {
+    if (links.size() == corners_.size()) next_ = std::move(links);  // else not this region's: no walks
 }
 
 Located TetLocator::locate(const Point& p, std::uint32_t start) const {
@@ -306,15 +317,15 @@ Located TetLocator::locate(const Point& p) const {
     int top = 1;
     while (top) {
         const Node& n = nodes_[stack[--top]];
-        if (box_distance2(n.box, p) > 0) continue;
+        if (box_distance2(n.box(), p) > 0) continue;
         if (n.count == 0) {
-            stack[top++] = n.left;
-            stack[top++] = n.right;
+            stack[top++] = n.first;
+            stack[top++] = n.first + 1;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
             std::array<double, 4> bary;
-            if (box_distance2(tet_box_[t], p) > 0 || !barycentric(corners_[t], p, bary)) continue;
+            if (!barycentric(corners_[t], p, bary)) continue;
             const double depth = *std::min_element(bary.begin(), bary.end());
             if (depth > deepest) deepest = depth, best = {t, bary, 0};
         }
@@ -326,15 +337,16 @@ Located TetLocator::locate(const Point& p) const {
     top = 1, stack[0] = 0;
     while (top) {
         const Node& n = nodes_[stack[--top]];
-        if (box_distance2(n.box, p) >= best.distance * best.distance) continue;
+        if (box_distance2(n.box(), p) >= best.distance * best.distance) continue;
         if (n.count == 0) {
-            const double dl = box_distance2(nodes_[n.left].box, p), dr = box_distance2(nodes_[n.right].box, p);
-            stack[top++] = dl < dr ? n.right : n.left;  // the nearer one on top
-            stack[top++] = dl < dr ? n.left : n.right;
+            const std::uint32_t left = n.first, right = n.first + 1;
+            const double dl = box_distance2(nodes_[left].box(), p), dr = box_distance2(nodes_[right].box(), p);
+            stack[top++] = dl < dr ? right : left;  // the nearer one on top
+            stack[top++] = dl < dr ? left : right;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
-            if (box_distance2(tet_box_[t], p) >= best.distance * best.distance) continue;
+            if (box_distance2(tet_box(corners_[t]), p) >= best.distance * best.distance) continue;
             std::array<double, 4> bary;
             const double d = distance(t, p, bary);
             if (d < best.distance || (d == best.distance && t < best.tet)) best = {t, bary, d};

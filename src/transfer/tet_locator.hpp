@@ -1,10 +1,11 @@
 // Point location in the old mesh for the field transfer: its cells split into tets, one bounding
 // volume hierarchy (BVH) per region tag, and the tets' face neighbours within the region. Built in
-// O(n log n); a query is O(log n) in practice, or a walk through the neighbours from a tet near
+// O(n) (radix sorts); a query is O(log n) in practice, or a walk through the neighbours from a tet near
 // the point (a few steps for the next point of a spatially coherent sequence). Queries are
 // read-only, so any number of threads may run them at once.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -20,31 +21,34 @@ struct RegionTets {
     std::vector<CellId> cell;
 };
 
+// The tets cell_tets splits a cell of type T into.
+constexpr int tet_count(CellType t) {
+    return t == CellType::tet ? 1 : t == CellType::hex ? 6 : t == CellType::wedge ? 3 : 2;
+}
+
 // Cell C as tets into OUT (hex: 6 around its 0-6 diagonal, wedge: 3, pyramid: 2); returns how many.
 int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out);
 
 // The cells of each region tag as tets (cell_tets).
 std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh);
 
-// Per tet, the tet across the face opposite each corner; UINT32_MAX: none (a boundary face, one
-// shared with another region's tet, or not matched: a hex's split face against a neighbour's other
-// diagonal). By region tag, indexed like tets_by_region's tets. O(#tets), sharing no state with
-// tets_by_region (the two can run at once).
-using FaceLinks = std::vector<std::array<std::uint32_t, 4>>;
-std::map<Tag, FaceLinks> face_links(const VolumeMesh& mesh);
-
 // The corners of tet T of MESH.
 inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<MeshVertexId, 4>& t) {
     return {mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]};
 }
 
-// The indices of POINTS along a Morton curve of their bounding box (ties by index): queries in
-// this order walk the same paths of a tree one after another.
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points);
-// The Morton codes of POINTS on a 1024^3 grid over their bounding box, and their indices sorted by
-// them (ties by index).
-std::vector<std::uint64_t> morton_keys(const std::vector<Point>& points);
-std::vector<std::uint32_t> key_order(const std::vector<std::uint64_t>& keys);
+// The indices of POINTS along a Morton curve of their bounding box (a 1024^3 grid; ties by index):
+// queries in this order walk the same paths of a tree one after another. SORTED_CODES, when given,
+// gets the codes in that order. An LSD radix sort: O(n).
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, std::vector<std::uint32_t>* sorted_codes = nullptr);
+
+// Per tet, the tet across the face opposite each corner; UINT32_MAX: none (a boundary face, one
+// shared with another region's tet, or not matched: a hex's split face against a neighbour's other
+// diagonal). For each of REGIONS (tets of MESH's nodes, one region each), indexed like its tets.
+// The faces are bucketed under their node first in a Morton order of MESH's nodes, so that the
+// buckets are visited through space and the links written near each other. O(#tets).
+using FaceLinks = std::vector<std::array<std::uint32_t, 4>>;
+std::vector<FaceLinks> face_links(const VolumeMesh& mesh, const std::vector<const RegionTets*>& regions);
 
 // Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
@@ -56,6 +60,14 @@ struct Box {
     Point lo{}, hi{};
 };
 
+// The bounding box of tet X.
+inline Box tet_box(const std::array<Point, 4>& x) {
+    Box b{x[0], x[0]};
+    for (int i = 1; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x[i][k]), b.hi[k] = std::max(b.hi[k], x[i][k]);
+    return b;
+}
+
 struct Located {
     std::uint32_t tet = UINT32_MAX;  // index in the region's tets; UINT32_MAX: the region is empty
     std::array<double, 4> bary{};    // of the point in that tet (outside it: some < 0)
@@ -64,9 +76,13 @@ struct Located {
 
 class TetLocator {
 public:
-    TetLocator(const VolumeMesh& mesh, RegionTets tets);  // keeps the corners, not MESH
-    // Takes the face neighbours of the tets (face_links' of this region, in RegionTets' order).
-    void link(const FaceLinks& links);
+    // TETS in Morton order of their boxes' centres, with their corners (keeps them, not MESH); no
+    // tree and no links yet.
+    TetLocator(const VolumeMesh& mesh, RegionTets tets);
+    // The tree over the tets (once, before any query).
+    void build_tree();
+    // Takes the face neighbours of the tets (face_links' of tets(), in its order).
+    void link(FaceLinks links);
 
     // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
     Located locate(const Point& p) const;
@@ -88,19 +104,20 @@ public:
 
 private:
     static constexpr int kMaxDepth = 96;  // 30 octree levels, then halves of equal codes: < 64
+    // 32 bytes: the box in floats, rounded outwards (so it holds the tets' double box).
     struct Node {
-        Box box;
-        std::uint32_t first = 0, count = 0;  // leaf: tets [first, first + count); inner: count 0
-        std::uint32_t left = 0, right = 0;   // children (inner nodes)
+        std::array<float, 3> lo{}, hi{};
+        std::uint32_t first = 0, count = 0;  // leaf: tets [first, first + count); inner (count 0): children first, first + 1
+        Box box() const { return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}; }
+        void set_box(const Box& b);
     };
     double distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const;
 
     RegionTets tets_;
-    std::vector<Box> tet_box_;
     std::vector<std::array<Point, 4>> corners_;
+    std::vector<std::uint32_t> codes_;  // the tets' Morton codes, until build_tree
     std::vector<Node> nodes_;
-    std::vector<std::uint32_t> order_;                 // per locator index, its index in RegionTets
-    std::vector<std::array<std::uint32_t, 4>> next_;  // link(): face neighbours, locator indices
+    FaceLinks next_;  // link(): face neighbours, locator indices
 };
 
 inline bool overlaps(const Box& a, const Box& b) {
@@ -116,14 +133,14 @@ void TetLocator::for_overlapping(const Box& box, Visit&& visit) const {
     int top = 1;
     while (top) {
         const Node& n = nodes_[stack[--top]];
-        if (!overlaps(n.box, box)) continue;
+        if (!overlaps(n.box(), box)) continue;
         if (n.count == 0) {
-            stack[top++] = n.left;
-            stack[top++] = n.right;
+            stack[top++] = n.first;
+            stack[top++] = n.first + 1;
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t)
-            if (overlaps(tet_box_[t], box)) visit(t);
+            if (overlaps(tet_box(corners_[t]), box)) visit(t);
     }
 }
 

@@ -15,14 +15,15 @@ namespace meshbrep {
 
 detail::Locators detail::build_locators(const VolumeMesh& mesh, unsigned threads) {
     Locators out;
-    std::map<Tag, FaceLinks> links;
+    for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets)));
+    std::vector<const RegionTets*> regions;
+    for (const auto& [tag, locator] : out) regions.push_back(&locator.tets());
+    std::vector<FaceLinks> links;
     run_both(
-        thread_count(threads),
-        [&] {
-            for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets)));
-        },
-        [&] { links = face_links(mesh); });
-    for (auto& [tag, locator] : out) locator.link(links[tag]);
+        thread_count(threads), [&] { for (auto& [tag, locator] : out) locator.build_tree(); },
+        [&] { links = face_links(mesh, regions); });
+    std::size_t i = 0;
+    for (auto& [tag, locator] : out) locator.link(std::move(links[i++]));
     return out;
 }
 
@@ -73,6 +74,9 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
 
     const unsigned threads = detail::thread_count(options.threads);
     const detail::Locators old_tets = detail::build_locators(old_mesh, threads);
+    std::vector<double> old_volume, new_volume;  // of every tet, for the report and the correction
+    detail::run_both(
+        threads, [&] { old_volume = detail::tet_volumes(old_mesh); }, [&] { new_volume = detail::tet_volumes(new_mesh); });
     for (CellId c : new_mesh.cell_ids())
         if (!old_tets.count(new_mesh.cell_tag[c]))
             throw InvalidInput("the new mesh has region tag " + std::to_string(new_mesh.cell_tag[c]) +
@@ -96,7 +100,7 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
             if (!chosen(name)) continue;
             const bool integer = is_integer_field(f);
             MeshField now = detail::interpolate_nodes(old_tets, sites, f, integer, threads);
-            detail::report_field(name, false, integer, old_mesh, f, new_mesh, now, threads, report.rows);
+            detail::report_field(name, false, integer, old_mesh, old_volume, f, new_mesh, new_volume, now, threads, report.rows);
             new_mesh.node_fields[name] = std::move(now);
         }
     }
@@ -106,8 +110,9 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
             if (!chosen(name)) continue;
             const bool integer = is_integer_field(f);
             MeshField now = detail::average_cells(samples, f, integer, threads);
-            if (!integer && options.cell_mode == CellTransfer::conservative) detail::correct_integrals(old_mesh, f, new_mesh, now);
-            detail::report_field(name, true, integer, old_mesh, f, new_mesh, now, threads, report.rows);
+            if (!integer && options.cell_mode == CellTransfer::conservative)
+                detail::correct_integrals(old_mesh, old_volume, f, new_mesh, new_volume, now);
+            detail::report_field(name, true, integer, old_mesh, old_volume, f, new_mesh, new_volume, now, threads, report.rows);
             new_mesh.cell_fields[name] = std::move(now);
         }
     }

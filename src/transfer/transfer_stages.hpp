@@ -13,7 +13,8 @@ namespace meshbrep::detail {
 
 using Locators = std::map<Tag, TetLocator>;
 
-// A locator per region of MESH, linked (face_links, found on a second thread beside the trees).
+// A locator per region of MESH, its tree built and its tets linked (face_links, on a second thread
+// beside the trees).
 Locators build_locators(const VolumeMesh& mesh, unsigned threads);
 
 // A new node's place in the old mesh: a tet of one of its regions (region tag, index in it).
@@ -31,13 +32,14 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite>& sites, const MeshField& old,
                             bool integer, unsigned threads);
 
-// Where each new cell takes its values, as weights over old cells (summing to 1 per new cell), and
+// Where each new cell takes its values, as weights over old tets (summing to 1 per new cell), and
 // the old cell holding its vertex centroid (the integer rule).
 struct CellSamples {
-    std::vector<std::size_t> first, last;  // per new cell: its range in cell / weight
-    std::vector<std::size_t> offsets;      // while sampling: the end of each cell's range
-    std::vector<CellId> cell;
+    std::vector<std::uint32_t> order;      // the new cells in the order they were sampled (Morton)
+    std::vector<std::size_t> first, last;  // per new cell: its range in tet / weight
+    std::vector<std::uint32_t> tet;        // an old tet: its position among every region's, Locators' order
     std::vector<double> weight;
+    std::vector<CellId> tet_cell;          // per old tet (that position), its old cell
     std::vector<CellId> centroid_cell;
 };
 
@@ -48,15 +50,19 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
 // (NaN when there is none), or the centroid cell's value for an integer field.
 MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads);
 
-// Per region and component, one constant added to the non-NaN values of NEW so that its integral
-// over the region is OLD's there.
-void correct_integrals(const VolumeMesh& old_mesh, const MeshField& old, const VolumeMesh& new_mesh, MeshField& now);
+// Every tet's |volume|, as cell_tets splits MESH's cells, cell after cell.
+std::vector<double> tet_volumes(const VolumeMesh& mesh);
 
-// Every cell's |volume| (the sum of its tets').
-std::vector<double> cell_volumes(const VolumeMesh& mesh);
+// Per region and component, one constant added to the non-NaN values of NOW so that its integral
+// over the region is OLD's there. The volumes: tet_volumes of either mesh.
+void correct_integrals(const VolumeMesh& old_mesh, const std::vector<double>& old_volume, const MeshField& old,
+                       const VolumeMesh& new_mesh, const std::vector<double>& new_volume, MeshField& now);
 
-// The report rows of one field (every component and region of either mesh).
-void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh, const MeshField& old,
-                  const VolumeMesh& new_mesh, const MeshField& now, unsigned threads, std::vector<FieldRegionReport>& rows);
+// The report rows of one field (every component and region of either mesh). The volumes:
+// tet_volumes of either mesh.
+void report_field(const std::string& name, bool cell, bool integer, const VolumeMesh& old_mesh,
+                  const std::vector<double>& old_volume, const MeshField& old, const VolumeMesh& new_mesh,
+                  const std::vector<double>& new_volume, const MeshField& now, unsigned threads,
+                  std::vector<FieldRegionReport>& rows);
 
 }  // namespace meshbrep::detail
