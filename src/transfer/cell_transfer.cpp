@@ -5,6 +5,7 @@
 // walks from its centroid's (else the tree); cells split over the threads. The 5-point rule's
 // samples go straight to their place (5 a tet); the overlaps are gathered per thread and joined in
 // chunk order.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -104,12 +105,12 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     CellSamples all;
     std::map<Tag, Region> regions;
     std::size_t old_count = 0;
-    for (const auto& [tag, locator] : old_tets) old_count += locator.tets().cell.size();
+    for (const auto& [tag, locator] : old_tets) old_count += locator.size();
     if (old_count >= UINT32_MAX) throw std::length_error("sample_cells: more than 2^32 - 1 old tets");
     io::reserve_whole_huge(all.tet_cell, old_count);
     for (const auto& [tag, locator] : old_tets) {
         regions[tag] = {&locator, std::uint32_t(all.tet_cell.size())};
-        all.tet_cell.insert(all.tet_cell.end(), locator.tets().cell.begin(), locator.tets().cell.end());
+        all.tet_cell.insert(all.tet_cell.end(), locator.cells().begin(), locator.cells().end());
     }
     std::vector<Point> centroids;
     io::resize_whole_huge(centroids, n);
@@ -119,8 +120,8 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         centroids[c.value] = mul(sum, 1.0 / double(new_mesh.cell_nodes[c].size()));
     }
     // Cells visited in a spatial order, so that neighbours' walks start near each other.
-    all.order = spatial_order(centroids);
-    io::resize_whole_huge(all.first, n), io::resize_whole_huge(all.last, n);
+    all.order = spatial_order(centroids, threads);
+    all.first = io::uninitialized_huge<std::size_t>(n), all.last = io::uninitialized_huge<std::size_t>(n);
     io::resize_whole_huge(all.centroid_cell, n);
     // VISIT(chunk, cell, region, hold, start, split, pieces) for each new cell in Morton order, the
     // cells chunked over the threads (BEGIN(chunk, first position, end position) first in each):
@@ -137,7 +138,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                 std::uint32_t& hint = cursor.hint();
                 const Located hold = r.locator->locate(centroids[c], hint);
                 if (hold.distance == 0) hint = hold.tet;
-                all.centroid_cell[c] = hold.tet == UINT32_MAX ? CellId() : r.locator->tets().cell[hold.tet];
+                all.centroid_cell[c] = hold.tet == UINT32_MAX ? CellId() : r.locator->cells()[hold.tet];
                 const int pieces = cell_tets(new_mesh, CellId(c), split);
                 visit(chunk, c, r, hold, hold.tet != UINT32_MAX ? hold.tet : hint, split, pieces);
             }
@@ -148,7 +149,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         // At most 5 samples a tet, at places fixed beforehand: positions in the Morton order.
         std::size_t room = 0;
         for (std::uint32_t c : all.order) all.first[c] = room, room += 5 * std::size_t(tet_count(new_mesh.cell_type[CellId(c)]));
-        io::resize_whole_huge(all.tet, room), io::resize_whole_huge(all.weight, room);
+        all.tet = io::uninitialized_huge<std::uint32_t>(room), all.weight = io::uninitialized_huge<double>(room);
         each_cell([](unsigned, std::size_t, std::size_t) {},
                   [&](unsigned, std::uint32_t c, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
                       std::size_t w = all.first[c];
@@ -197,17 +198,17 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         });
     std::size_t total = 0;
     for (const Part& p : part) total += p.tet.size();
-    io::reserve_whole_huge(all.tet, total);
-    io::reserve_whole_huge(all.weight, total);
+    all.tet = io::uninitialized_huge<std::uint32_t>(total), all.weight = io::uninitialized_huge<double>(total);
+    std::size_t base = 0;
     for (const Part& p : part) {
-        const std::size_t base = all.tet.size();
         for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {
             const std::size_t stop = p.ends[pos - p.begin];
             all.first[all.order[pos]] = base + start, all.last[all.order[pos]] = base + stop;
             start = stop;
         }
-        all.tet.insert(all.tet.end(), p.tet.begin(), p.tet.end());
-        all.weight.insert(all.weight.end(), p.weight.begin(), p.weight.end());
+        std::copy(p.tet.begin(), p.tet.end(), all.tet.get() + base);
+        std::copy(p.weight.begin(), p.weight.end(), all.weight.get() + base);
+        base += p.tet.size();
     }
     return all;
 }

@@ -35,7 +35,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     for (const auto& [tag, locator] : old_tets) every.push_back(tag);
 
     std::vector<NodeSite> sites(n);
-    const std::vector<std::uint32_t> order = spatial_order({new_mesh.points.begin(), new_mesh.points.end()});
+    const std::vector<std::uint32_t> order = spatial_order({new_mesh.points.begin(), new_mesh.points.end()}, threads);
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
         std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start
@@ -76,7 +76,9 @@ MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite
         for (std::size_t v = begin; v < end; ++v) {
             const NodeSite& s = sites[v];
             if (s.at.tet == UINT32_MAX) continue;
-            const auto& corners = old_tets.at(s.region).tets().tets[s.at.tet];
+            const TetLocator& loc = old_tets.at(s.region);
+            const std::array<MeshVertexId, 4> corners{loc.node(s.at.tet, 0), loc.node(s.at.tet, 1), loc.node(s.at.tet, 2),
+                                                      loc.node(s.at.tet, 3)};
             if (integer) {
                 const int i = int(std::max_element(s.at.bary.begin(), s.at.bary.end()) - s.at.bary.begin());
                 for (int c = 0; c < k; ++c) out.values[v * k + c] = old.values[std::size_t(corners[i].value) * k + c];

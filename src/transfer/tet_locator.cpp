@@ -10,6 +10,7 @@
 
 #include "meshbrep/spatial_order.hpp"
 #include "util/huge_pages.hpp"
+#include "util/parallel.hpp"
 #include "util/point_triangle.hpp"
 #include "util/radix_order.hpp"
 #include "util/small_sort.hpp"
@@ -34,9 +35,61 @@ double box_distance2(const Box& b, const Point& p) {
     return d2;
 }
 
+// The order of N items along a Morton curve of their points POINT_OF(i) (a 1024^3 grid over the
+// points' bounding box; ties by index), and their codes in that order when SORTED_CODES is given.
+// Two passes over the points (the box, then the codes), each split over THREADS, and a radix sort.
+template <class PointOf>
+std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsigned threads,
+                                        std::vector<std::uint32_t>* sorted_codes) {
+    const unsigned chunks = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(thread_count(threads), n / 65536)));
+    std::vector<Box> part(chunks, Box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
+    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+        Box& b = part[chunk];
+        for (std::size_t i = begin; i < end; ++i) {
+            const Point p = point_of(i);
+            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+        }
+    });
+    Box b = part[0];
+    for (const Box& x : part)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x.lo[k]), b.hi[k] = std::max(b.hi[k], x.hi[k]);
+    constexpr int kDigits = 3;  // 30-bit codes
+    std::vector<std::vector<std::uint32_t>> count(chunks, std::vector<std::uint32_t>(kDigits * kRadixBuckets, 0));
+    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
+    std::vector<std::uint32_t> codes;
+    if (sorted_codes) io::resize_whole_huge(codes, n);
+    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Point p = point_of(i);
+            std::array<std::uint32_t, 3> q{};
+            for (int k = 0; k < 3; ++k) {
+                const double extent = b.hi[k] - b.lo[k];
+                const double t = extent > 0 ? (p[k] - b.lo[k]) / extent : 0;
+                q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);  // NaN: 0
+            }
+            const std::uint64_t code = morton_code(q[0], q[1], q[2]);
+            keys[i] = code << 32 | i;
+            if (sorted_codes) codes[i] = std::uint32_t(code);
+            count_digits(code, kDigits, count[chunk].data());
+        }
+    });
+    for (unsigned c = 1; c < chunks; ++c)
+        for (std::size_t i = 0; i < count[0].size(); ++i) count[0][i] += count[c][i];
+    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count[0]);
+    if (sorted_codes) {
+        io::resize_whole_huge(*sorted_codes, n);
+        for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = codes[order[i]];
+    }
+    return order;
+}
+
 }  // namespace
 
-int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out) {
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, unsigned threads) {
+    return morton_order(points.size(), [&](std::size_t i) { return points[i]; }, threads, nullptr);
+}
+
+int split_cell(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out) {
     const auto nodes = mesh.cell_nodes[c];
     int count = 0;
     auto add = [&](const auto& split) {
@@ -74,95 +127,43 @@ std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
     return out;
 }
 
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, std::vector<std::uint32_t>* sorted_codes) {
-    const std::size_t n = points.size();
-    Box b{};
-    if (n) b = {points[0], points[0]};
-    for (const Point& p : points)
-        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-    auto code_of = [&](const Point& p) {
-        std::array<std::uint32_t, 3> q{};
-        for (int k = 0; k < 3; ++k) {
-            const double extent = b.hi[k] - b.lo[k];
-            const double t = extent > 0 ? (p[k] - b.lo[k]) / extent : 0;
-            q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);  // NaN: 0
-        }
-        return morton_code(q[0], q[1], q[2]);
-    };
-    constexpr int kDigits = 3;  // 30-bit codes
-    std::vector<std::uint32_t> count(kDigits * kRadixBuckets, 0);
-    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t code = code_of(points[i]);
-        keys[i] = code << 32 | i;
-        count_digits(code, kDigits, count.data());
-    }
-    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count);
-    if (sorted_codes) {  // computed again in order: cheaper than a gather from the keys
-        io::resize_whole_huge(*sorted_codes, n);
-        for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = std::uint32_t(code_of(points[order[i]]));
-    }
-    return order;
-}
-
-std::vector<FaceLinks> face_links(const VolumeMesh& mesh, const std::vector<const RegionTets*>& regions) {
-    if (regions.size() > 65536) throw std::length_error("face_links: more than 65536 regions");
-    std::vector<FaceLinks> out(regions.size());
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < regions.size(); ++r) {
-        io::resize_whole_huge(out[r], regions[r]->tets.size());
-        std::fill(out[r].begin(), out[r].end(), std::array<std::uint32_t, 4>{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
-        total += regions[r]->tets.size();
-    }
-    // Each node's rank along a Morton curve; a face goes under its node of least rank, with its
-    // other two nodes by id (so the two sides of a face agree on all three), its tet and corner.
-    const std::size_t nodes = mesh.points.size();
-    const std::vector<std::uint32_t> node_at = spatial_order({mesh.points.begin(), mesh.points.end()});
-    std::vector<std::uint32_t> rank;
-    io::resize_whole_huge(rank, nodes);
-    for (std::size_t i = 0; i < nodes; ++i) rank[node_at[i]] = std::uint32_t(i);
+FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes) {
+    FaceLinks out;
+    io::resize_whole_huge(out, tets.size());
+    std::fill(out.begin(), out.end(), std::array<std::uint32_t, 4>{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
+    // Each face under its least node, with its other two nodes, its tet and the corner opposite it.
     struct Face {
         std::uint32_t b, c, tet;
-        std::uint16_t region;
-        std::uint8_t corner;  // the tet's corner opposite the face
+        std::uint32_t corner;
     };
-    struct Key {
-        std::uint32_t a, b, c;  // a: the rank of the bucket's node
-    };
-    auto key_of = [&](const std::array<MeshVertexId, 4>& t, int i) {
-        std::uint32_t x = t[(i + 1) % 4].value, y = t[(i + 2) % 4].value, z = t[(i + 3) % 4].value;
-        if (rank[y] < rank[x]) std::swap(x, y);
-        if (rank[z] < rank[x]) std::swap(x, z);
-        return Key{rank[x], std::min(y, z), std::max(y, z)};
+    auto face_of = [&](const std::array<std::uint32_t, 4>& t, int i) {
+        return sorted3(t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4]);
     };
     std::vector<std::uint32_t> start(nodes + 2, 0);
-    for (const RegionTets* r : regions)
-        for (const auto& t : r->tets)
-            for (int i = 0; i < 4; ++i) ++start[key_of(t, i).a + 2];
+    for (const auto& t : tets)
+        for (int i = 0; i < 4; ++i) ++start[face_of(t, i)[0] + 2];
     for (std::size_t i = 0; i < nodes; ++i) start[i + 2] += start[i + 1];
     std::vector<Face> faces;
-    io::resize_whole_huge(faces, 4 * total);
-    for (std::size_t r = 0; r < regions.size(); ++r)
-        for (std::size_t t = 0; t < regions[r]->tets.size(); ++t)
-            for (int i = 0; i < 4; ++i) {
-                const Key k = key_of(regions[r]->tets[t], i);
-                faces[start[k.a + 1]++] = {k.b, k.c, std::uint32_t(t), std::uint16_t(r), std::uint8_t(i)};
-            }
-    // Matched within each bucket: exactly two faces with the same other nodes, of one region and two
-    // tets; a face with a repeated node matches nothing.
+    io::resize_whole_huge(faces, 4 * tets.size());
+    for (std::size_t t = 0; t < tets.size(); ++t)
+        for (int i = 0; i < 4; ++i) {
+            const auto f = face_of(tets[t], i);
+            faces[start[f[0] + 1]++] = {f[1], f[2], std::uint32_t(t), std::uint32_t(i)};
+        }
+    // Matched within each bucket: exactly two faces with the same other nodes, of two tets; a face
+    // with a repeated node matches nothing.
     for (std::size_t a = 0; a < nodes; ++a) {
         Face* begin = faces.data() + start[a];
         Face* end = faces.data() + start[a + 1];
         small_stable_sort(begin, end, [](const Face& x, const Face& y) {
-            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.region != y.region ? x.region < y.region : x.tet < y.tet;
+            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
         });
         for (Face* i = begin; i != end;) {
             Face* j = i + 1;
             while (j != end && j->b == i->b && j->c == i->c) ++j;
-            if (j == i + 2 && i->b != node_at[a] && i->b != i->c && i->region == (i + 1)->region && i->tet != (i + 1)->tet) {
-                FaceLinks& links = out[i->region];
-                links[i->tet][i->corner] = (i + 1)->tet;
-                links[(i + 1)->tet][(i + 1)->corner] = i->tet;
+            if (j == i + 2 && i->b != a && i->b != i->c && i->tet != (i + 1)->tet) {
+                out[i->tet][i->corner] = (i + 1)->tet;
+                out[(i + 1)->tet][(i + 1)->corner] = i->tet;
             }
             i = j;
         }
@@ -185,34 +186,35 @@ double tet_volume(const std::array<Point, 4>& x) {
     return std::abs(det(sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]))) / 6;
 }
 
-TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets) : tets_(std::move(tets)) {
-    const std::size_t n = tets_.tets.size();
+TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets, std::vector<std::uint32_t>& local_of, unsigned threads) {
+    const std::size_t n = tets.tets.size();
     if (n == 0) return;
-    // The tets in Morton order of their box centres (ties by index), with their corners beside
-    // them: a query reads contiguous memory.
-    std::vector<std::uint32_t> order;
-    {
-        std::vector<Point> centre;
-        io::resize_whole_huge(centre, n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const Box b = tet_box(tet_points(mesh, tets_.tets[i]));
-            centre[i] = mul(add(b.lo, b.hi), 0.5);
-        }
-        order = spatial_order(centre, &codes_);
-    }
-    RegionTets sorted;
-    io::resize_whole_huge(sorted.tets, n), io::resize_whole_huge(sorted.cell, n);
-    io::resize_whole_huge(corners_, n);
+    // The tets in Morton order of their box centres (ties by index), their nodes numbered as the
+    // tets first use them, the points beside them: a query reads memory near the last one's.
+    const std::vector<std::uint32_t> order = morton_order(
+        n,
+        [&](std::size_t i) {
+            const Box b = tet_box(tet_points(mesh, tets.tets[i]));
+            return mul(add(b.lo, b.hi), 0.5);
+        },
+        threads, &codes_);
+    io::resize_whole_huge(cell_, n), io::resize_whole_huge(local_, n);
+    local_of.resize(mesh.points.size(), UINT32_MAX);
     for (std::size_t i = 0; i < n; ++i) {
-        sorted.tets[i] = tets_.tets[order[i]];
-        sorted.cell[i] = tets_.cell[order[i]];
-        corners_[i] = tet_points(mesh, sorted.tets[i]);
+        const auto& t = tets.tets[order[i]];
+        cell_[i] = tets.cell[order[i]];
+        for (int k = 0; k < 4; ++k) {
+            std::uint32_t& l = local_of[t[k].value];
+            if (l == UINT32_MAX) l = std::uint32_t(mesh_node_.size()), mesh_node_.push_back(t[k]);
+            local_[i][k] = l;
+        }
     }
-    tets_ = std::move(sorted);
+    io::resize_whole_huge(points_, mesh_node_.size());
+    for (std::size_t v = 0; v < mesh_node_.size(); ++v) points_[v] = mesh.points[mesh_node_[v]], local_of[mesh_node_[v].value] = UINT32_MAX;
 }
 
 void TetLocator::build_tree() {
-    const std::size_t n = corners_.size();
+    const std::size_t n = local_.size();
     if (n == 0 || !nodes_.empty()) return;
     // A node splits its range where the highest bit its first and last codes differ in changes
     // (an octree cell's halves), or in the middle when they are equal; nodes in depth-first order.
@@ -253,8 +255,8 @@ void TetLocator::build_tree() {
         Node& node = nodes_[i];
         Box b;
         if (node.count) {
-            b = tet_box(corners_[node.first]);
-            for (std::uint32_t t = node.first + 1; t < node.first + node.count; ++t) grow(b, tet_box(corners_[t]));
+            b = tet_box(corners(node.first));
+            for (std::uint32_t t = node.first + 1; t < node.first + node.count; ++t) grow(b, tet_box(corners(t)));
         } else {
             b = nodes_[node.first].box();
             grow(b, nodes_[node.first + 1].box());
@@ -271,8 +273,8 @@ void TetLocator::Node::set_box(const Box& b) {
     }
 }
 
-void TetLocator::link(FaceLinks links) {
-    if (links.size() == corners_.size()) next_ = std::move(links);  // else not this region's: no walks
+void TetLocator::link() {
+    if (next_.empty()) next_ = face_links(local_, points_.size());
 }
 
 Located TetLocator::locate(const Point& p, std::uint32_t start) const {
@@ -280,7 +282,7 @@ Located TetLocator::locate(const Point& p, std::uint32_t start) const {
     std::uint32_t t = start;
     for (int step = 0; step <= kWalkSteps; ++step) {
         std::array<double, 4> bary;
-        if (!barycentric(corners_[t], p, bary)) break;
+        if (!barycentric(corners(t), p, bary)) break;
         int worst = 0;
         for (int i = 1; i < 4; ++i)
             if (bary[i] < bary[worst]) worst = i;
@@ -293,7 +295,7 @@ Located TetLocator::locate(const Point& p, std::uint32_t start) const {
 
 // Distance from P to tet T (0 inside), with P's barycentric coordinates in it.
 double TetLocator::distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const {
-    const auto& x = corners_[tet];
+    const auto x = corners(tet);
     if (!barycentric(x, p, bary)) {
         bary = {0.25, 0.25, 0.25, 0.25};  // a flat tet: its centroid's values, at its distance
         double d2 = std::numeric_limits<double>::infinity();
@@ -325,7 +327,7 @@ Located TetLocator::locate(const Point& p) const {
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
             std::array<double, 4> bary;
-            if (!barycentric(corners_[t], p, bary)) continue;
+            if (!barycentric(corners(t), p, bary)) continue;
             const double depth = *std::min_element(bary.begin(), bary.end());
             if (depth > deepest) deepest = depth, best = {t, bary, 0};
         }
@@ -346,7 +348,7 @@ Located TetLocator::locate(const Point& p) const {
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
-            if (box_distance2(tet_box(corners_[t]), p) >= best.distance * best.distance) continue;
+            if (box_distance2(tet_box(corners(t)), p) >= best.distance * best.distance) continue;
             std::array<double, 4> bary;
             const double d = distance(t, p, bary);
             if (d < best.distance || (d == best.distance && t < best.tet)) best = {t, bary, d};

@@ -27,7 +27,14 @@ constexpr int tet_count(CellType t) {
 }
 
 // Cell C as tets into OUT (hex: 6 around its 0-6 diagonal, wedge: 3, pyramid: 2); returns how many.
-int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out);
+// A tet in line; the other kinds by split_cell.
+int split_cell(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out);
+inline int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out) {
+    if (mesh.cell_type[c] != CellType::tet) return split_cell(mesh, c, out);
+    const auto nodes = mesh.cell_nodes[c];
+    out[0] = {nodes[0], nodes[1], nodes[2], nodes[3]};
+    return 1;
+}
 
 // The cells of each region tag as tets (cell_tets).
 std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh);
@@ -38,17 +45,15 @@ inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<
 }
 
 // The indices of POINTS along a Morton curve of their bounding box (a 1024^3 grid; ties by index):
-// queries in this order walk the same paths of a tree one after another. SORTED_CODES, when given,
-// gets the codes in that order. An LSD radix sort: O(n).
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, std::vector<std::uint32_t>* sorted_codes = nullptr);
+// queries in this order walk the same paths of a tree one after another. An LSD radix sort: O(n).
+std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, unsigned threads);
 
-// Per tet, the tet across the face opposite each corner; UINT32_MAX: none (a boundary face, one
-// shared with another region's tet, or not matched: a hex's split face against a neighbour's other
-// diagonal). For each of REGIONS (tets of MESH's nodes, one region each), indexed like its tets.
-// The faces are bucketed under their node first in a Morton order of MESH's nodes, so that the
-// buckets are visited through space and the links written near each other. O(#tets).
+// Per tet of TETS (corners numbered 0 .. NODES - 1), the tet across the face opposite each corner;
+// UINT32_MAX: none (a boundary face, or not matched: a hex's split face against a neighbour's
+// other diagonal). The faces are bucketed under their least node: with nodes numbered through
+// space, the buckets are visited through space and the links written near each other. O(#tets).
 using FaceLinks = std::vector<std::array<std::uint32_t, 4>>;
-std::vector<FaceLinks> face_links(const VolumeMesh& mesh, const std::vector<const RegionTets*>& regions);
+FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes);
 
 // Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
@@ -76,13 +81,15 @@ struct Located {
 
 class TetLocator {
 public:
-    // TETS in Morton order of their boxes' centres, with their corners (keeps them, not MESH); no
-    // tree and no links yet.
-    TetLocator(const VolumeMesh& mesh, RegionTets tets);
-    // The tree over the tets (once, before any query).
+    // TETS in Morton order of their boxes' centres, their nodes numbered 0, 1, ... in the order the
+    // tets first use them (so near each other in memory too), with copies of those nodes' points;
+    // keeps them, not MESH. No tree and no links yet. LOCAL_OF: scratch, UINT32_MAX for each of
+    // MESH's nodes (or empty) before and after. The sort on THREADS threads.
+    TetLocator(const VolumeMesh& mesh, RegionTets tets, std::vector<std::uint32_t>& local_of, unsigned threads);
+    // The tree over the tets; the tets' face neighbours (face_links). Once each, before any
+    // query; the two may run at once.
     void build_tree();
-    // Takes the face neighbours of the tets (face_links' of tets(), in its order).
-    void link(FaceLinks links);
+    void link();
 
     // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
     Located locate(const Point& p) const;
@@ -98,9 +105,15 @@ public:
     template <class Visit>
     void for_overlapping(const Box& box, Visit&& visit) const;
 
-    // The region's tets, in the locator's own order (tet indices are positions in it).
-    const RegionTets& tets() const { return tets_; }
-    const std::array<Point, 4>& corners(std::uint32_t tet) const { return corners_[tet]; }
+    // The region's tets, in the locator's own order (tet indices are positions in it): how many,
+    // the old cell of each, its corners, and the old mesh's node at corner I.
+    std::size_t size() const { return cell_.size(); }
+    const std::vector<CellId>& cells() const { return cell_; }
+    std::array<Point, 4> corners(std::uint32_t tet) const {
+        const auto& t = local_[tet];
+        return {points_[t[0]], points_[t[1]], points_[t[2]], points_[t[3]]};
+    }
+    MeshVertexId node(std::uint32_t tet, int i) const { return mesh_node_[local_[tet][i]]; }
 
 private:
     static constexpr int kMaxDepth = 96;  // 30 octree levels, then halves of equal codes: < 64
@@ -113,9 +126,11 @@ private:
     };
     double distance(std::uint32_t tet, const Point& p, std::array<double, 4>& bary) const;
 
-    RegionTets tets_;
-    std::vector<std::array<Point, 4>> corners_;
-    std::vector<std::uint32_t> codes_;  // the tets' Morton codes, until build_tree
+    std::vector<CellId> cell_;
+    std::vector<std::array<std::uint32_t, 4>> local_;  // per tet, its corners' local node numbers
+    std::vector<Point> points_;                        // per local node, its point
+    std::vector<MeshVertexId> mesh_node_;              // per local node, the old mesh's node
+    std::vector<std::uint32_t> codes_;                 // the tets' Morton codes, until build_tree
     std::vector<Node> nodes_;
     FaceLinks next_;  // link(): face neighbours, locator indices
 };
@@ -140,7 +155,7 @@ void TetLocator::for_overlapping(const Box& box, Visit&& visit) const {
             continue;
         }
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t)
-            if (overlaps(tet_box(corners_[t]), box)) visit(t);
+            if (overlaps(tet_box(corners(t)), box)) visit(t);
     }
 }
 

@@ -15,15 +15,11 @@ namespace meshbrep {
 
 detail::Locators detail::build_locators(const VolumeMesh& mesh, unsigned threads) {
     Locators out;
-    for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets)));
-    std::vector<const RegionTets*> regions;
-    for (const auto& [tag, locator] : out) regions.push_back(&locator.tets());
-    std::vector<FaceLinks> links;
+    std::vector<std::uint32_t> local_of;
+    for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets), local_of, threads));
     run_both(
         thread_count(threads), [&] { for (auto& [tag, locator] : out) locator.build_tree(); },
-        [&] { links = face_links(mesh, regions); });
-    std::size_t i = 0;
-    for (auto& [tag, locator] : out) locator.link(std::move(links[i++]));
+        [&] { for (auto& [tag, locator] : out) locator.link(); });
     return out;
 }
 

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "meshbrep/transfer.hpp"
 #include "transfer/tet_locator.hpp"
+#include "util/huge_pages.hpp"
 
 namespace meshbrep::detail {
 
@@ -34,13 +36,17 @@ MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite
 
 // Where each new cell takes its values, as weights over old tets (summing to 1 per new cell), and
 // the old cell holding its vertex centroid (the integer rule).
+// The big tables are left uninitialised until written, so that their pages are first touched by
+// the sampling threads.
 struct CellSamples {
-    std::vector<std::uint32_t> order;      // the new cells in the order they were sampled (Morton)
-    std::vector<std::size_t> first, last;  // per new cell: its range in tet / weight
-    std::vector<std::uint32_t> tet;        // an old tet: its position among every region's, Locators' order
-    std::vector<double> weight;
-    std::vector<CellId> tet_cell;          // per old tet (that position), its old cell
-    std::vector<CellId> centroid_cell;
+    template <class T>
+    using Table = std::unique_ptr<T[], io::FreeDeleter>;
+    std::vector<std::uint32_t> order;        // the new cells in the order they were sampled (Morton)
+    Table<std::size_t> first, last;          // per new cell: its range in tet / weight
+    Table<std::uint32_t> tet;                // an old tet: its position among every region's, Locators' order
+    Table<double> weight;
+    std::vector<CellId> tet_cell;            // per old tet (that position), its old cell
+    std::vector<CellId> centroid_cell;       // per new cell
 };
 
 // The 5-point rule (average) or the overlap volumes (conservative) of every new cell.
