@@ -119,11 +119,31 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         for (MeshVertexId v : new_mesh.cell_nodes[c]) sum = add(sum, new_mesh.points[v]);
         centroids[c.value] = mul(sum, 1.0 / double(new_mesh.cell_nodes[c].size()));
     }
-    // Cells visited in a spatial order, so that neighbours' walks start near each other.
+    // Cells visited in a spatial order, so that neighbours' walks start near each other; what the
+    // walks read of each gathered into that order first (a tight loop, whose cache misses overlap,
+    // instead of several in each walk's long one).
     all.order = spatial_order(centroids, threads);
+    std::vector<Point> centroid_at;
+    std::vector<Tag> tag_at;
+    std::vector<std::array<MeshVertexId, 4>> tet_at;  // a tet's nodes; other kinds: cell_tets
+    io::resize_whole_huge(centroid_at, n), io::resize_whole_huge(tag_at, n), io::resize_whole_huge(tet_at, n);
+    for_chunks(chunks, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
+        for (std::size_t pos = begin; pos < end; ++pos) {
+            const CellId c(all.order[pos]);
+            centroid_at[pos] = centroids[c.value];
+            tag_at[pos] = new_mesh.cell_tag[c];
+            if (new_mesh.cell_type[c] == CellType::tet) {
+                const auto nodes = new_mesh.cell_nodes[c];
+                tet_at[pos] = {nodes[0], nodes[1], nodes[2], nodes[3]};
+            } else {
+                tet_at[pos][0] = MeshVertexId();
+            }
+        }
+    });
+    std::vector<Point>().swap(centroids);
     all.first = io::uninitialized_huge<std::size_t>(n), all.last = io::uninitialized_huge<std::size_t>(n);
     io::resize_whole_huge(all.centroid_cell, n);
-    // VISIT(chunk, cell, region, hold, start, split, pieces) for each new cell in Morton order, the
+    // VISIT(chunk, position, region, hold, start, split, pieces) for each new cell in Morton order, the
     // cells chunked over the threads (BEGIN(chunk, first position, end position) first in each):
     // HOLD is where its centroid lies (found by a walk from the last one's), START the old tet the
     // walks to its other points start from, SPLIT its PIECES tets.
@@ -133,14 +153,15 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             RegionCursor cursor(regions);
             std::array<std::array<MeshVertexId, 4>, 6> split;
             for (std::size_t pos = begin; pos < end; ++pos) {
-                const std::uint32_t c = all.order[pos];
-                const Region& r = cursor.region(new_mesh.cell_tag[CellId(c)]);
+                const Region& r = cursor.region(tag_at[pos]);
                 std::uint32_t& hint = cursor.hint();
-                const Located hold = r.locator->locate(centroids[c], hint);
+                const Located hold = r.locator->locate(centroid_at[pos], hint);
                 if (hold.distance == 0) hint = hold.tet;
-                all.centroid_cell[c] = hold.tet == UINT32_MAX ? CellId() : r.locator->cells()[hold.tet];
-                const int pieces = cell_tets(new_mesh, CellId(c), split);
-                visit(chunk, c, r, hold, hold.tet != UINT32_MAX ? hold.tet : hint, split, pieces);
+                all.centroid_cell[pos] = hold.tet == UINT32_MAX ? CellId() : r.locator->cells()[hold.tet];
+                int pieces = 1;
+                if (tet_at[pos][0].valid()) split[0] = tet_at[pos];
+                else pieces = cell_tets(new_mesh, CellId(all.order[pos]), split);
+                visit(chunk, pos, r, hold, hold.tet != UINT32_MAX ? hold.tet : hint, split, pieces);
             }
         });
     };
@@ -148,15 +169,16 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     if (mode == CellTransfer::average) {
         // At most 5 samples a tet, at places fixed beforehand: positions in the Morton order.
         std::size_t room = 0;
-        for (std::uint32_t c : all.order) all.first[c] = room, room += 5 * std::size_t(tet_count(new_mesh.cell_type[CellId(c)]));
+        for (std::size_t pos = 0; pos < n; ++pos)
+            all.first[pos] = room, room += 5 * std::size_t(tet_at[pos][0].valid() ? 1 : tet_count(new_mesh.cell_type[CellId(all.order[pos])]));
         all.tet = io::uninitialized_huge<std::uint32_t>(room), all.weight = io::uninitialized_huge<double>(room);
         each_cell([](unsigned, std::size_t, std::size_t) {},
-                  [&](unsigned, std::uint32_t c, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
-                      std::size_t w = all.first[c];
+                  [&](unsigned, std::size_t pos, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
+                      std::size_t w = all.first[pos];
                       rule_samples(r, new_mesh, split, pieces, hold, start, [&](std::uint32_t t, double weight) {
                           all.tet[w] = t, all.weight[w] = weight, ++w;
                       });
-                      all.last[c] = w;
+                      all.last[pos] = w;
                   });
         return all;
     }
@@ -176,7 +198,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             io::reserve_whole_huge(out.tet, 5 * (end - begin));
             io::reserve_whole_huge(out.weight, 5 * (end - begin));
         },
-        [&](unsigned chunk, std::uint32_t, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
+        [&](unsigned chunk, std::size_t, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
             Part& out = part[chunk];
             const std::size_t first = out.tet.size();
             double covered = 0;
@@ -203,7 +225,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     for (const Part& p : part) {
         for (std::size_t pos = p.begin, start = 0; pos < p.end; ++pos) {
             const std::size_t stop = p.ends[pos - p.begin];
-            all.first[all.order[pos]] = base + start, all.last[all.order[pos]] = base + stop;
+            all.first[pos] = base + start, all.last[pos] = base + stop;
             start = stop;
         }
         std::copy(p.tet.begin(), p.tet.end(), all.tet.get() + base);
@@ -219,9 +241,10 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
     MeshField out{old.components, io::big_vector(n * k, std::numeric_limits<double>::quiet_NaN())};
     if (integer) {
         for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
-            for (std::size_t c = begin; c < end; ++c)
-                if (const CellId h = samples.centroid_cell[c]; h.valid())
-                    for (std::size_t j = 0; j < k; ++j) out.values[c * k + j] = old.values[std::size_t(h.value) * k + j];
+            for (std::size_t pos = begin; pos < end; ++pos)
+                if (const CellId h = samples.centroid_cell[pos]; h.valid())
+                    for (std::size_t j = 0; j < k; ++j)
+                        out.values[std::size_t(samples.order[pos]) * k + j] = old.values[std::size_t(h.value) * k + j];
         });
         return out;
     }
@@ -239,7 +262,7 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t c = samples.order[pos];
             std::fill(sum.begin(), sum.end(), 0.0), std::fill(weight.begin(), weight.end(), 0.0);
-            for (std::size_t i = samples.first[c]; i < samples.last[c]; ++i) {
+            for (std::size_t i = samples.first[pos]; i < samples.last[pos]; ++i) {
                 const double* v = by_tet.data() + std::size_t(samples.tet[i]) * k;
                 const double w = samples.weight[i];
                 for (std::size_t j = 0; j < k; ++j)

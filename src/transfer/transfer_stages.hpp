@@ -42,11 +42,11 @@ struct CellSamples {
     template <class T>
     using Table = std::unique_ptr<T[], io::FreeDeleter>;
     std::vector<std::uint32_t> order;        // the new cells in the order they were sampled (Morton)
-    Table<std::size_t> first, last;          // per new cell: its range in tet / weight
+    Table<std::size_t> first, last;          // per position in ORDER: its cell's range in tet / weight
     Table<std::uint32_t> tet;                // an old tet: its position among every region's, Locators' order
     Table<double> weight;
     std::vector<CellId> tet_cell;            // per old tet (that position), its old cell
-    std::vector<CellId> centroid_cell;       // per new cell
+    std::vector<CellId> centroid_cell;       // per position in ORDER
 };
 
 // The 5-point rule (average) or the overlap volumes (conservative) of every new cell.

@@ -84,7 +84,7 @@ TEST_CASE("a per-region constant cell field is untouched across an interface", "
     for (Tag t : old_mesh.cell_tag) eps.values.push_back(0.1 * t + 0.05);
     old_mesh.cell_fields["eps"] = eps;
     const CellTransfer mode = GENERATE(CellTransfer::average, CellTransfer::conservative);
-    VolumeMesh new_mesh = cube_grid(6, GridCells::tet5, halves);
+    VolumeMesh new_mesh = cube_grid(6, GENERATE(GridCells::tet5, GridCells::hex), halves);  // a hex: 6 tets' samples
     transfer_fields(old_mesh, new_mesh, options(mode));
     const MeshField& e = new_mesh.cell_fields.at("eps");
     for (CellId c : new_mesh.cell_ids()) CHECK(e.values[c.value] == Approx(0.1 * new_mesh.cell_tag[c] + 0.05).epsilon(1e-12));
@@ -92,12 +92,12 @@ TEST_CASE("a per-region constant cell field is untouched across an interface", "
 
 TEST_CASE("a smooth cell field keeps its integral per region", "[transfer]") {
     // sig = 100 x (the old cell's centroid), over two regions (grids of even n: the interface at
-    // x = 1/2 in both); the new mesh jittered.
+    // x = 1/2 in both); the new mesh jittered, of tets or of hexes.
     VolumeMesh old_mesh = cube_grid(6, GridCells::hex, halves);
     MeshField sig;
     for (CellId c : old_mesh.cell_ids()) sig.values.push_back(100 * test::centroid(old_mesh, c)[0]);
     old_mesh.cell_fields["sig"] = sig;
-    VolumeMesh a = cube_grid(8, GridCells::tet5, halves, jittered), b = a;
+    VolumeMesh a = cube_grid(8, GENERATE(GridCells::tet5, GridCells::hex), halves, jittered), b = a;
     const TransferReport average = transfer_fields(old_mesh, a, options(CellTransfer::average));
     const TransferReport conservative = transfer_fields(old_mesh, b, options(CellTransfer::conservative));
     for (Tag t : {1, 2}) {
