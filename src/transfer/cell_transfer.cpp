@@ -112,25 +112,23 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         regions[tag] = {&locator, std::uint32_t(all.tet_cell.size())};
         all.tet_cell.insert(all.tet_cell.end(), locator.cells().begin(), locator.cells().end());
     }
-    std::vector<Point> centroids;
-    io::resize_whole_huge(centroids, n);
-    for (CellId c : new_mesh.cell_ids()) {
+    // The vertex centroid of new cell C.
+    auto centroid = [&](CellId c) {
         Point sum{0, 0, 0};
-        for (MeshVertexId v : new_mesh.cell_nodes[c]) sum = add(sum, new_mesh.points[v]);
-        centroids[c.value] = mul(sum, 1.0 / double(new_mesh.cell_nodes[c].size()));
-    }
+        const auto nodes = new_mesh.cell_nodes[c];
+        for (MeshVertexId v : nodes) sum = add(sum, new_mesh.points[v]);
+        return mul(sum, 1.0 / double(nodes.size()));
+    };
     // Cells visited in a spatial order, so that neighbours' walks start near each other; what the
     // walks read of each gathered into that order first (a tight loop, whose cache misses overlap,
     // instead of several in each walk's long one).
-    all.order = spatial_order(centroids, threads);
-    std::vector<Point> centroid_at;
+    all.order = morton_order(n, [&](std::size_t c) { return centroid(CellId(std::uint32_t(c))); }, threads);
     std::vector<Tag> tag_at;
     std::vector<std::array<MeshVertexId, 4>> tet_at;  // a tet's nodes; other kinds: cell_tets
-    io::resize_whole_huge(centroid_at, n), io::resize_whole_huge(tag_at, n), io::resize_whole_huge(tet_at, n);
+    io::resize_whole_huge(tag_at, n), io::resize_whole_huge(tet_at, n);
     for_chunks(chunks, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
         for (std::size_t pos = begin; pos < end; ++pos) {
             const CellId c(all.order[pos]);
-            centroid_at[pos] = centroids[c.value];
             tag_at[pos] = new_mesh.cell_tag[c];
             if (new_mesh.cell_type[c] == CellType::tet) {
                 const auto nodes = new_mesh.cell_nodes[c];
@@ -140,7 +138,6 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             }
         }
     });
-    std::vector<Point>().swap(centroids);
     all.first = io::uninitialized_huge<std::size_t>(n), all.last = io::uninitialized_huge<std::size_t>(n);
     io::resize_whole_huge(all.centroid_cell, n);
     // VISIT(chunk, position, region, hold, start, split, pieces) for each new cell in Morton order, the
@@ -155,12 +152,19 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             for (std::size_t pos = begin; pos < end; ++pos) {
                 const Region& r = cursor.region(tag_at[pos]);
                 std::uint32_t& hint = cursor.hint();
-                const Located hold = r.locator->locate(centroid_at[pos], hint);
+                int pieces = 1;
+                Point at;
+                if (tet_at[pos][0].valid()) {
+                    split[0] = tet_at[pos];
+                    const auto x = tet_points(new_mesh, split[0]);
+                    at = mul(add(add(x[0], x[1]), add(x[2], x[3])), 0.25);
+                } else {
+                    pieces = cell_tets(new_mesh, CellId(all.order[pos]), split);
+                    at = centroid(CellId(all.order[pos]));
+                }
+                const Located hold = r.locator->locate(at, hint);
                 if (hold.distance == 0) hint = hold.tet;
                 all.centroid_cell[pos] = hold.tet == UINT32_MAX ? CellId() : r.locator->cells()[hold.tet];
-                int pieces = 1;
-                if (tet_at[pos][0].valid()) split[0] = tet_at[pos];
-                else pieces = cell_tets(new_mesh, CellId(all.order[pos]), split);
                 visit(chunk, pos, r, hold, hold.tet != UINT32_MAX ? hold.tet : hint, split, pieces);
             }
         });

@@ -35,59 +35,8 @@ double box_distance2(const Box& b, const Point& p) {
     return d2;
 }
 
-// The order of N items along a Morton curve of their points POINT_OF(i) (a 1024^3 grid over the
-// points' bounding box; ties by index), and their codes in that order when SORTED_CODES is given.
-// Two passes over the points (the box, then the codes), each split over THREADS, and a radix sort.
-template <class PointOf>
-std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsigned threads,
-                                        std::vector<std::uint32_t>* sorted_codes) {
-    const unsigned chunks = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(thread_count(threads), n / 65536)));
-    std::vector<Box> part(chunks, Box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
-    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
-        Box& b = part[chunk];
-        for (std::size_t i = begin; i < end; ++i) {
-            const Point p = point_of(i);
-            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
-        }
-    });
-    Box b = part[0];
-    for (const Box& x : part)
-        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x.lo[k]), b.hi[k] = std::max(b.hi[k], x.hi[k]);
-    constexpr int kDigits = 3;  // 30-bit codes
-    std::vector<std::vector<std::uint32_t>> count(chunks, std::vector<std::uint32_t>(kDigits * kRadixBuckets, 0));
-    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
-    std::vector<std::uint32_t> codes;
-    if (sorted_codes) io::resize_whole_huge(codes, n);
-    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            const Point p = point_of(i);
-            std::array<std::uint32_t, 3> q{};
-            for (int k = 0; k < 3; ++k) {
-                const double extent = b.hi[k] - b.lo[k];
-                const double t = extent > 0 ? (p[k] - b.lo[k]) / extent : 0;
-                q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);  // NaN: 0
-            }
-            const std::uint64_t code = morton_code(q[0], q[1], q[2]);
-            keys[i] = code << 32 | i;
-            if (sorted_codes) codes[i] = std::uint32_t(code);
-            count_digits(code, kDigits, count[chunk].data());
-        }
-    });
-    for (unsigned c = 1; c < chunks; ++c)
-        for (std::size_t i = 0; i < count[0].size(); ++i) count[0][i] += count[c][i];
-    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count[0]);
-    if (sorted_codes) {
-        io::resize_whole_huge(*sorted_codes, n);
-        for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = codes[order[i]];
-    }
-    return order;
-}
-
 }  // namespace
 
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, unsigned threads) {
-    return morton_order(points.size(), [&](std::size_t i) { return points[i]; }, threads, nullptr);
-}
 
 int split_cell(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVertexId, 4>, 6>& out) {
     const auto nodes = mesh.cell_nodes[c];
@@ -131,10 +80,11 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
     FaceLinks out;
     io::resize_whole_huge(out, tets.size());
     std::fill(out.begin(), out.end(), std::array<std::uint32_t, 4>{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
-    // Each face under its least node, with its other two nodes, its tet and the corner opposite it.
+    // Each face under its least node, with its other two nodes and its tet and the corner opposite
+    // it (4 tet + corner): 12 bytes.
+    if (tets.size() >= (std::size_t{1} << 30)) throw std::length_error("face_links: 2^30 tets or more in one region");
     struct Face {
-        std::uint32_t b, c, tet;
-        std::uint32_t corner;
+        std::uint32_t b, c, side;
     };
     auto face_of = [&](const std::array<std::uint32_t, 4>& t, int i) {
         return sorted3(t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4]);
@@ -148,7 +98,7 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
     for (std::size_t t = 0; t < tets.size(); ++t)
         for (int i = 0; i < 4; ++i) {
             const auto f = face_of(tets[t], i);
-            faces[start[f[0] + 1]++] = {f[1], f[2], std::uint32_t(t), std::uint32_t(i)};
+            faces[start[f[0] + 1]++] = {f[1], f[2], std::uint32_t(4 * t + i)};
         }
     // Matched within each bucket: exactly two faces with the same other nodes, of two tets; a face
     // with a repeated node matches nothing.
@@ -156,15 +106,13 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
         Face* begin = faces.data() + start[a];
         Face* end = faces.data() + start[a + 1];
         small_stable_sort(begin, end, [](const Face& x, const Face& y) {
-            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.tet < y.tet;
+            return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.side < y.side;
         });
         for (Face* i = begin; i != end;) {
             Face* j = i + 1;
             while (j != end && j->b == i->b && j->c == i->c) ++j;
-            if (j == i + 2 && i->b != a && i->b != i->c && i->tet != (i + 1)->tet) {
-                out[i->tet][i->corner] = (i + 1)->tet;
-                out[(i + 1)->tet][(i + 1)->corner] = i->tet;
-            }
+            const std::uint32_t x = i->side, y = (i + 1)->side;
+            if (j == i + 2 && i->b != a && i->b != i->c && x / 4 != y / 4) out[x / 4][x % 4] = y / 4, out[y / 4][y % 4] = x / 4;
             i = j;
         }
     }

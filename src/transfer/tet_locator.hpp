@@ -7,11 +7,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <vector>
 
 #include "meshbrep/mesh.hpp"
+#include "meshbrep/spatial_order.hpp"
+#include "util/huge_pages.hpp"
+#include "util/parallel.hpp"
+#include "util/radix_order.hpp"
 
 namespace meshbrep::detail {
 
@@ -44,9 +49,67 @@ inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<
     return {mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]};
 }
 
-// The indices of POINTS along a Morton curve of their bounding box (a 1024^3 grid; ties by index):
-// queries in this order walk the same paths of a tree one after another. An LSD radix sort: O(n).
-std::vector<std::uint32_t> spatial_order(const std::vector<Point>& points, unsigned threads);
+struct Box {
+    Point lo{}, hi{};
+};
+
+// The bounding box of tet X.
+inline Box tet_box(const std::array<Point, 4>& x) {
+    Box b{x[0], x[0]};
+    for (int i = 1; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x[i][k]), b.hi[k] = std::max(b.hi[k], x[i][k]);
+    return b;
+}
+
+// The order of N items along a Morton curve of their points POINT_OF(i) (a 1024^3 grid over the
+// points' bounding box; ties by index): queries in this order walk the same paths of a tree one
+// after another. Their codes in that order too when SORTED_CODES is given. Two passes over the
+// points (the box, then the codes), each split over THREADS, and an LSD radix sort: O(n).
+template <class PointOf>
+std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsigned threads,
+                                        std::vector<std::uint32_t>* sorted_codes = nullptr) {
+    const unsigned chunks = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(thread_count(threads), n / 65536)));
+    std::vector<Box> part(chunks, Box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
+    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+        Box& b = part[chunk];
+        for (std::size_t i = begin; i < end; ++i) {
+            const Point p = point_of(i);
+            for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], p[k]), b.hi[k] = std::max(b.hi[k], p[k]);
+        }
+    });
+    Box b = part[0];
+    for (const Box& x : part)
+        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x.lo[k]), b.hi[k] = std::max(b.hi[k], x.hi[k]);
+    constexpr int kDigits = 3;  // 30-bit codes
+    std::vector<std::vector<std::uint32_t>> count(chunks, std::vector<std::uint32_t>(kDigits * kRadixBuckets, 0));
+    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
+    std::vector<std::uint32_t> codes;
+    if (sorted_codes) io::resize_whole_huge(codes, n);
+    for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Point p = point_of(i);
+            std::array<std::uint32_t, 3> q{};
+            for (int k = 0; k < 3; ++k) {
+                const double extent = b.hi[k] - b.lo[k];
+                const double t = extent > 0 ? (p[k] - b.lo[k]) / extent : 0;
+                q[k] = std::uint32_t(std::clamp(t, 0.0, 1.0) * 1023);  // NaN: 0
+            }
+            const std::uint64_t code = morton_code(q[0], q[1], q[2]);
+            keys[i] = code << 32 | i;
+            if (sorted_codes) codes[i] = std::uint32_t(code);
+            count_digits(code, kDigits, count[chunk].data());
+        }
+    });
+    for (unsigned c = 1; c < chunks; ++c)
+        for (std::size_t i = 0; i < count[0].size(); ++i) count[0][i] += count[c][i];
+    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count[0]);
+    if (sorted_codes) {
+        io::resize_whole_huge(*sorted_codes, n);
+        for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = codes[order[i]];
+    }
+    return order;
+}
+
 
 // Per tet of TETS (corners numbered 0 .. NODES - 1), the tet across the face opposite each corner;
 // UINT32_MAX: none (a boundary face, or not matched: a hex's split face against a neighbour's
@@ -60,18 +123,6 @@ bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<doubl
 
 // |volume| of tet X.
 double tet_volume(const std::array<Point, 4>& x);
-
-struct Box {
-    Point lo{}, hi{};
-};
-
-// The bounding box of tet X.
-inline Box tet_box(const std::array<Point, 4>& x) {
-    Box b{x[0], x[0]};
-    for (int i = 1; i < 4; ++i)
-        for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x[i][k]), b.hi[k] = std::max(b.hi[k], x[i][k]);
-    return b;
-}
 
 struct Located {
     std::uint32_t tet = UINT32_MAX;  // index in the region's tets; UINT32_MAX: the region is empty
