@@ -97,6 +97,124 @@ double split_bound(const P3& p0, const P3& p1, const P3& p2, const T3& ta, const
     return worst;
 }
 
+// The triangles of B around each of their corners (by exact coordinates), for fan_bound.
+class Fans {
+public:
+    explicit Fans(const Triangles& b) : b_(b) {
+        for (std::size_t i = 0; i < b.size(); ++i)
+            for (int k = 0; k < 3; ++k) around_[key(b[i][k])].push_back(std::uint32_t(i));
+    }
+    const std::vector<std::uint32_t>* at(const P3& v) const {
+        const auto it = around_.find(key(v));
+        return it == around_.end() ? nullptr : &it->second;
+    }
+    const Triangles& triangles() const { return b_; }
+
+private:
+    using Key = std::array<double, 3>;
+    static Key key(const P3& p) { return {p.x(), p.y(), p.z()}; }
+    struct Hash {
+        std::size_t operator()(const Key& k) const {
+            std::size_t h = 0;
+            for (double v : k) h = h * 1000003u ^ std::hash<double>()(v);
+            return h;
+        }
+    };
+    const Triangles& b_;
+    std::unordered_map<Key, std::vector<std::uint32_t>, Hash> around_;
+};
+
+// An upper bound of d(., B) on the triangle (P0, P1, P2) from the fan of B's triangles around
+// their corner V: around the line through V along the fan's mean normal n, each fan triangle
+// spans an angular sector (its two edges at V seen along n); when the sectors tile the full turn
+// (V inside its TF; on its boundary, the gap left is given to the fan's end triangles), they cut
+// the triangle into convex parts, each inside one sector, and on the part in T's sector
+// d(., B) <= d(., T), convex, at most its value at the part's corners. Tight where the piece lies
+// over the fan, which one triangle or the edge between two bound only by the piece's size.
+// Infinity when the fan is folded over n or its sectors overlap.
+double fan_bound(const P3& p0, const P3& p1, const P3& p2, const P3& v, const Fans& fans) {
+    const std::vector<std::uint32_t>* ring = fans.at(v);
+    if (!ring) return INFINITY;
+    const Triangles& b = fans.triangles();
+    K::Vector_3 n(0, 0, 0);
+    for (std::uint32_t t : *ring) n = n + CGAL::normal(b[t][0], b[t][1], b[t][2]);
+    const double ln = std::sqrt(n.squared_length());
+    if (!(ln > 0)) return INFINITY;
+    n = n / ln;
+    for (std::uint32_t t : *ring)
+        if (!(CGAL::normal(b[t][0], b[t][1], b[t][2]) * n > 0)) return INFINITY;  // folded over n
+    // Each triangle's sector: from its edge to A to its edge to B, counterclockwise about n (the
+    // triangle's own orientation, which agrees with n), as angles in a plane across n.
+    const K::Vector_3 any = std::abs(n.x()) < 0.6 ? K::Vector_3(1, 0, 0) : K::Vector_3(0, 1, 0);
+    K::Vector_3 e1 = CGAL::cross_product(n, any);
+    e1 = e1 / std::sqrt(e1.squared_length());
+    const K::Vector_3 e2 = CGAL::cross_product(n, e1);
+    struct Sector {
+        double from, to;
+        std::uint32_t t;
+        K::Vector_3 a, b;  // the edges at V, across n
+    };
+    std::vector<Sector> sectors;
+    sectors.reserve(ring->size());
+    auto across = [&](const P3& q) {
+        const K::Vector_3 d = q - v;
+        return K::Vector_3(0, 0, 0) + e1 * (d * e1) + e2 * (d * e2);
+    };
+    constexpr double kTurn = 2 * M_PI;
+    for (std::uint32_t t : *ring) {
+        const T3& x = b[t];
+        const int i = x[0] == v ? 0 : x[1] == v ? 1 : 2;
+        const K::Vector_3 a = across(x[(i + 1) % 3]), c = across(x[(i + 2) % 3]);
+        const double from = std::atan2(a * e2, a * e1), to = std::atan2(c * e2, c * e1);
+        double width = to - from;
+        if (width < 0) width += kTurn;
+        if (!(width > 0 && width < M_PI)) return INFINITY;
+        sectors.push_back({from, from + width, t, a, c});
+    }
+    // The sectors tile the turn: sorted by their start, each ends where the next starts (the same
+    // corner gives the same angle, bit for bit), and the last where the first does, one turn on;
+    // but for one gap at most, where V is on its TF's boundary: the gap is cut into sectors under
+    // half a turn, the first half of them given to the triangle before it, the rest to the one after
+    // (any triangle of B bounds d(., B); these are the nearest to points there).
+    std::sort(sectors.begin(), sectors.end(), [](const Sector& x, const Sector& y) { return x.from < y.from; });
+    int gaps = 0;
+    const std::size_t fan = sectors.size();
+    for (std::size_t i = 0; i < fan; ++i) {
+        const Sector x = sectors[i], after = sectors[(i + 1) % fan];  // copies: the loop appends
+        const double next = i + 1 < fan ? after.from : after.from + kTurn;
+        if (std::abs(x.to - next) <= 1e-12) continue;
+        if (next < x.to || ++gaps > 1) return INFINITY;  // overlapping sectors, or two gaps
+        const double width = next - x.to;
+        const int parts = int(width / (0.9 * M_PI)) + 1;
+        K::Vector_3 from = x.b;
+        for (int j = 1; j <= parts; ++j) {
+            const double angle = x.to + width * j / parts;
+            const K::Vector_3 to = j == parts ? after.a : e1 * std::cos(angle) + e2 * std::sin(angle);
+            sectors.push_back({0, 0, 2 * j <= parts + 1 ? x.t : after.t, from, to});
+            from = to;
+        }
+    }
+    // Each part: the triangle clipped to the sector's two half-spaces (through V, containing n).
+    double worst = 0;
+    std::vector<P3> poly, next;
+    for (const Sector& x : sectors) {
+        poly.assign({p0, p1, p2});
+        for (const K::Vector_3 m : {CGAL::cross_product(n, x.a), CGAL::cross_product(x.b, n)}) {
+            next.clear();
+            for (std::size_t i = 0; i < poly.size(); ++i) {
+                const P3 &q = poly[i], &r = poly[(i + 1) % poly.size()];
+                const double sq = (q - v) * m, sr = (r - v) * m;
+                if (sq >= 0) next.push_back(q);
+                if ((sq > 0 && sr < 0) || (sq < 0 && sr > 0)) next.push_back(q + (r - q) * (sq / (sq - sr)));
+            }
+            poly.swap(next);
+            if (poly.empty()) break;
+        }
+        for (const P3& q : poly) worst = std::max(worst, dist(q, b[x.t]));
+    }
+    return worst;
+}
+
 // A point with its distance to B and the nearest point and triangle of B.
 struct Corner {
     P3 p;
@@ -153,6 +271,7 @@ double one_side(const Triangles& A, const Triangles& B, double eps, unsigned thr
     const double floor = kFloor * b_edge;
     Tree tree(B.begin(), B.end());
     tree.accelerate_distance_queries();
+    const Fans fans(B);
     const std::size_t blocks = (A.size() + kBlock - 1) / kBlock;
     const unsigned chunks = std::max(1u, std::min<unsigned>(detail::thread_count(threads), unsigned(blocks)));
     // Corners and centroid of each triangle of A, and the largest of their distances: the first
@@ -201,6 +320,17 @@ double one_side(const Triangles& A, const Triangles& B, double eps, unsigned thr
                     for (int a = 0; a < 4 && upper > kSlack * lower + eps; ++a)
                         for (int b = a + 1; b < 4 && upper > kSlack * lower + eps; ++b)
                             if (cand[a] != cand[b]) upper = std::min(upper, split_bound(s.k[0].p, s.k[1].p, s.k[2].p, *cand[a], *cand[b]));
+                    // A piece over a corner of B where several triangles meet: by the fan around
+                    // the candidates' corner nearest the piece's centroid.
+                    if (upper > kSlack * lower + eps) {
+                        const P3* v = nullptr;
+                        double best = INFINITY;
+                        for (const T3* tri : cand)
+                            for (int j = 0; j < 3; ++j)
+                                if (const double d2 = CGAL::to_double(CGAL::squared_distance((*tri)[j], cen.p)); d2 < best)
+                                    best = d2, v = &(*tri)[j];
+                        upper = std::min(upper, fan_bound(s.k[0].p, s.k[1].p, s.k[2].p, *v, fans));
+                    }
                     if (upper <= kSlack * lower + eps) continue;
                     if (upper <= floor) {  // too close to matter: counts as it is
                         left = std::max(left, upper);

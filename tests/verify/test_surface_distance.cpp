@@ -9,11 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "meshbrep/extract.hpp"
 #include "meshbrep/resurface.hpp"
 #include "meshbrep/surface_distance.hpp"
 #include "test_support.hpp"
+#include "util/point_triangle.hpp"
 
 using namespace meshbrep;
 
@@ -110,5 +112,82 @@ TEST_CASE("resurface: the deferred distance check equals the one in line", "[ver
         for (std::size_t r = 0; r < now.region_change.size(); ++r)
             CHECK(later.region_change[r].bound == now.region_change[r].bound);
         finish_distance(later);  // a second call does nothing
+    }
+}
+
+namespace {
+
+// The side of the unit cube a TF lies on: axis * 2 + (1 if at 1), from its first triangle.
+int side_of(const SurfaceMesh& m, const std::array<MeshVertexId, 3>& t) {
+    for (int k = 0; k < 3; ++k)
+        if (m.points[t[0]][k] == m.points[t[1]][k] && m.points[t[1]][k] == m.points[t[2]][k]) return 2 * k + (m.points[t[0]][k] == 1);
+    return -1;
+}
+
+// A bump on the side z = 1 of the unit cube (0 on its edges).
+void bump(SurfaceMesh& m, double height) {
+    for (auto& p : m.points)
+        if (p[2] == 1 && p[0] > 0 && p[0] < 1 && p[1] > 0 && p[1] < 1) p[2] += height * std::sin(M_PI * p[0]) * std::sin(M_PI * p[1]);
+}
+
+// The largest distance from A's points (corners and a grid of 45 points in each triangle) to
+// B's triangles, by brute force: a lower bound of the one-sided Hausdorff distance.
+double sampled(const std::vector<std::array<Point, 3>>& a, const std::vector<std::array<Point, 3>>& b) {
+    double worst = 0;
+    for (const auto& t : a)
+        for (int i = 0; i <= 8; ++i)
+            for (int j = 0; i + j <= 8; ++j) {
+                Point p{};
+                for (int k = 0; k < 3; ++k) p[k] = (t[0][k] * (8 - i - j) + t[1][k] * i + t[2][k] * j) / 8;
+                double d2 = INFINITY;
+                for (const auto& u : b) d2 = std::min(d2, point_triangle_dist2(p, u[0], u[1], u[2]));
+                worst = std::max(worst, std::sqrt(d2));
+            }
+    return worst;
+}
+
+}  // namespace
+
+// Two different triangulations of one cube (a 4 x 4 and a 9 x 9 grid a side), one side bumped in
+// both: where the triangles of one side meet at a corner inside a side of the other, the bound of
+// one triangle or of the edge between two is loose; the bound by the fan around that corner is
+// tight. The flat sides coincide (distance 0); on the bumped side the bound lies between the
+// brute-force sampled distance and 1.5 times it.
+TEST_CASE("face_distances: two triangulations of one surface, corners inside the other's sides", "[verify][distance]") {
+    auto old_r = extract_surface(test::box(4, 4, 4)), new_r = extract_surface(test::box(9, 9, 9));
+    REQUIRE(old_r.verify.ok());
+    REQUIRE(new_r.verify.ok());
+    Brep old = old_r.brep;
+    SurfaceMesh now = new_r.brep.mesh;
+    std::map<int, FaceId> old_side;
+    for (FaceId f : old.face_ids()) old_side[side_of(old.mesh, old.mesh.triangles[old.face_mesh_faces[f][0]])] = f;
+    REQUIRE(old_side.size() == 6);
+    IdVector<MeshFaceId, FaceId> new_face;
+    for (MeshFaceId t : now.triangle_ids()) new_face.push_back(old_side.at(side_of(now, now.triangles[t])));
+    bump(old.mesh, 0.1);
+    bump(now, 0.1);
+    const auto d = face_distances(old, now, new_face, 1);
+    for (const auto& [side, f] : old_side) {
+        INFO("side " << side);
+        if (side != 5) {
+            CHECK(d[f.value].hausdorff() <= 1e-11);
+            continue;
+        }
+        std::vector<std::array<Point, 3>> a, b;
+        for (MeshFaceId t : old.face_mesh_faces[f]) {
+            const auto& x = old.mesh.triangles[t];
+            a.push_back({old.mesh.points[x[0]], old.mesh.points[x[1]], old.mesh.points[x[2]]});
+        }
+        for (MeshFaceId t : now.triangle_ids())
+            if (new_face[t] == f) {
+                const auto& x = now.triangles[t];
+                b.push_back({now.points[x[0]], now.points[x[1]], now.points[x[2]]});
+            }
+        const double to_old = sampled(b, a), to_new = sampled(a, b);
+        INFO("sampled new -> old " << to_old << ", old -> new " << to_new);
+        CHECK(d[f.value].new_to_old >= to_old);
+        CHECK(d[f.value].old_to_new >= to_new);
+        CHECK(d[f.value].new_to_old <= 1.5 * to_old * 1.01);
+        CHECK(d[f.value].old_to_new <= 1.5 * to_new * 1.01);
     }
 }
