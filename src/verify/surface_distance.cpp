@@ -97,6 +97,17 @@ double split_bound(const P3& p0, const P3& p1, const P3& p2, const T3& ta, const
     return worst;
 }
 
+// A point by its exact coordinates, as a hash key.
+using PointKey = std::array<double, 3>;
+PointKey key(const P3& p) { return {p.x(), p.y(), p.z()}; }
+struct PointKeyHash {
+    std::size_t operator()(const PointKey& k) const {
+        std::size_t h = 0;
+        for (double v : k) h = h * 1000003u ^ std::hash<double>()(v);
+        return h;
+    }
+};
+
 // The triangles of B around each of their corners (by exact coordinates), for fan_bound.
 class Fans {
 public:
@@ -111,17 +122,8 @@ public:
     const Triangles& triangles() const { return b_; }
 
 private:
-    using Key = std::array<double, 3>;
-    static Key key(const P3& p) { return {p.x(), p.y(), p.z()}; }
-    struct Hash {
-        std::size_t operator()(const Key& k) const {
-            std::size_t h = 0;
-            for (double v : k) h = h * 1000003u ^ std::hash<double>()(v);
-            return h;
-        }
-    };
     const Triangles& b_;
-    std::unordered_map<Key, std::vector<std::uint32_t>, Hash> around_;
+    std::unordered_map<PointKey, std::vector<std::uint32_t>, PointKeyHash> around_;
 };
 
 // An upper bound of d(., B) on the triangle (P0, P1, P2) from the fan of B's triangles around
@@ -230,25 +232,17 @@ public:
     explicit Measurer(const Tree& tree) : tree_(tree) {}
 
     Corner at(const P3& p, const Tree::Point_and_primitive_id* hint) {
-        const Key key{p.x(), p.y(), p.z()};
-        if (const auto it = seen_.find(key); it != seen_.end()) return it->second;
+        const PointKey k = key(p);
+        if (const auto it = seen_.find(k); it != seen_.end()) return it->second;
         const auto hit = hint ? tree_.closest_point_and_primitive(p, *hint) : tree_.closest_point_and_primitive(p);
         const Corner c{p, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, hit.first))), hit};
-        seen_.emplace(key, c);
+        seen_.emplace(k, c);
         return c;
     }
 
 private:
-    using Key = std::array<double, 3>;
-    struct Hash {
-        std::size_t operator()(const Key& k) const {
-            std::size_t h = 0;
-            for (double v : k) h = h * 1000003u ^ std::hash<double>()(v);
-            return h;
-        }
-    };
     const Tree& tree_;
-    std::unordered_map<Key, Corner, Hash> seen_;
+    std::unordered_map<PointKey, Corner, PointKeyHash> seen_;
 };
 
 struct Piece {
