@@ -48,7 +48,10 @@ class RegionCursor {
 public:
     explicit RegionCursor(const std::map<Tag, Region>& regions) : regions_(regions) {}
     const Region& region(Tag tag) {
-        if (!current_ || tag != tag_) tag_ = tag, current_ = &regions_.at(tag), hint_ = &hints_.try_emplace(tag, UINT32_MAX).first->second;
+        if (!current_ || tag != tag_) {
+            tag_ = tag, current_ = &regions_.at(tag);
+            hint_ = &hints_.try_emplace(tag, UINT32_MAX).first->second;
+        }
         return *current_;
     }
     std::uint32_t& hint() { return *hint_; }
@@ -173,8 +176,10 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     if (mode == CellTransfer::average) {
         // At most 5 samples a tet, at places fixed beforehand: positions in the Morton order.
         std::size_t room = 0;
-        for (std::size_t pos = 0; pos < n; ++pos)
-            all.first[pos] = room, room += 5 * std::size_t(tet_at[pos][0].valid() ? 1 : tet_count(new_mesh.cell_type[CellId(all.order[pos])]));
+        for (std::size_t pos = 0; pos < n; ++pos) {
+            const int pieces = tet_at[pos][0].valid() ? 1 : tet_count(new_mesh.cell_type[CellId(all.order[pos])]);
+            all.first[pos] = room, room += 5 * std::size_t(pieces);
+        }
         all.tet = io::uninitialized_huge<std::uint32_t>(room), all.weight = io::uninitialized_huge<double>(room);
         each_cell([](unsigned, std::size_t, std::size_t) {},
                   [&](unsigned, std::size_t pos, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {

@@ -1,7 +1,7 @@
 // Point location in the old mesh for the field transfer: its cells split into tets, one bounding
 // volume hierarchy (BVH) per region tag, and the tets' face neighbours within the region. Built in
-// O(n) (radix sorts); a query is O(log n) in practice, or a walk through the neighbours from a tet near
-// the point (a few steps for the next point of a spatially coherent sequence). Queries are
+// O(n) (radix sorts); a query is O(log n) in practice, or a walk through the neighbours from a tet
+// near the point (a few steps for the next point of a spatially coherent sequence). Queries are
 // read-only, so any number of threads may run them at once.
 #pragma once
 
@@ -109,7 +109,6 @@ std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsig
     }
     return order;
 }
-
 
 // Per tet of TETS (corners numbered 0 .. NODES - 1), the tet across the face opposite each corner;
 // UINT32_MAX: none (a boundary face, or not matched: a hex's split face against a neighbour's
