@@ -111,8 +111,10 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
         for (Face* i = begin; i != end;) {
             Face* j = i + 1;
             while (j != end && j->b == i->b && j->c == i->c) ++j;
-            const std::uint32_t x = i->side, y = (i + 1)->side;
-            if (j == i + 2 && i->b != a && i->b != i->c && x / 4 != y / 4) out[x / 4][x % 4] = y / 4, out[y / 4][y % 4] = x / 4;
+            if (j == i + 2 && i->b != a && i->b != i->c) {  // (i + 1) read only when it is in the bucket
+                const std::uint32_t x = i->side, y = (i + 1)->side;
+                if (x / 4 != y / 4) out[x / 4][x % 4] = y / 4, out[y / 4][y % 4] = x / 4;
+            }
             i = j;
         }
     }
