@@ -35,7 +35,8 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     for (const auto& [tag, locator] : old_tets) every.push_back(tag);
 
     std::vector<NodeSite> sites(n);
-    const std::vector<std::uint32_t> order = morton_order(n, [&](std::size_t v) { return new_mesh.points[MeshVertexId(std::uint32_t(v))]; }, threads);
+    const std::vector<std::uint32_t> order =
+        morton_order(n, [&](std::size_t v) { return new_mesh.points[MeshVertexId(std::uint32_t(v))]; }, threads);
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
         std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start

@@ -138,13 +138,15 @@ double fan_bound(const P3& p0, const P3& p1, const P3& p2, const P3& v, const Fa
     const std::vector<std::uint32_t>* ring = fans.at(v);
     if (!ring) return INFINITY;
     const Triangles& b = fans.triangles();
+    std::vector<K::Vector_3> normal;
+    normal.reserve(ring->size());
     K::Vector_3 n(0, 0, 0);
-    for (std::uint32_t t : *ring) n = n + CGAL::normal(b[t][0], b[t][1], b[t][2]);
+    for (std::uint32_t t : *ring) normal.push_back(CGAL::normal(b[t][0], b[t][1], b[t][2])), n = n + normal.back();
     const double ln = std::sqrt(n.squared_length());
     if (!(ln > 0)) return INFINITY;
     n = n / ln;
-    for (std::uint32_t t : *ring)
-        if (!(CGAL::normal(b[t][0], b[t][1], b[t][2]) * n > 0)) return INFINITY;  // folded over n
+    for (const K::Vector_3& m : normal)
+        if (!(m * n > 0)) return INFINITY;  // folded over n
     // Each triangle's sector: from its edge to A to its edge to B, counterclockwise about n (the
     // triangle's own orientation, which agrees with n), as angles in a plane across n.
     const K::Vector_3 any = std::abs(n.x()) < 0.6 ? K::Vector_3(1, 0, 0) : K::Vector_3(0, 1, 0);
