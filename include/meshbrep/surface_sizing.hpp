@@ -1,8 +1,9 @@
-// Sizes for surface remeshing (DESIGN.md, "The remeshing loop"): one target edge length per TF
-// (CGAL remeshes each TF with one uniform length) and per TE (its resampling can be graded along
-// it), from a base size, per-region sizes, a Hausdorff bound from the old triangles' curvature and
-// a gradation bound between TFs that share a TE; and the TetGen volume bound of each region that
-// matches its size. O(#MF + #ME + #TE * passes of the gradation).
+// Sizes for surface remeshing (DESIGN.md, "The remeshing loop"): a target edge length per TF
+// (CGAL remeshes each TF with one uniform length), per TE (its resampling can be graded along it)
+// and, with a size field, per MV of the old mesh (the TF is then refined inside to the size at
+// each point); from a base size, per-region sizes, a Hausdorff bound from the
+// old triangles' curvature, a size field and a gradation bound; and the TetGen volume bound of
+// each region that matches its size. O((#MF + #ME) log #MV + #TE * passes of the gradation).
 #pragma once
 
 #include <limits>
@@ -21,7 +22,8 @@ struct SurfaceSizingOptions {
     double hausdorff = 0;                             // > 0: the new surface within this of the old
     double gradation = 2;                             // > 1: TFs sharing a TE differ by at most this factor
     // Per MV of the BRep's mesh, a size from a field (`--size-field`; empty: none; NaN: none at
-    // that MV): a TF is at most the smallest of its MVs', a TE's pieces at most its MVs'.
+    // that MV): the surface is refined to it near that MV (point_size), a TE's pieces at most its
+    // MVs'.
     std::vector<double> vertex_size;
 };
 
@@ -35,10 +37,16 @@ struct SurfaceSizes {
     IdVector<EdgeId, double> edge_cap;
     IdVector<VertexId, double> vertex_size;  // the smallest size of its TEs
     double gradation = 2;
+    // Per MV of the BRep's mesh, the edge length wanted there: the least of its TFs' sizes
+    // (regions, Hausdorff bound) and the size field's value, graded over the old surface
+    // (h(q) <= h(p) + |pq| ln G along its MEs). Empty without a size field; then each TF is
+    // remeshed to face_size. Else face_size is the largest point_size of the TF's MVs (at most G
+    // times its TEs' pieces: the coarse pass) and each TF is then refined to its points' sizes.
+    std::vector<double> point_size;
 
     // Why sizes went below the base or region size (counts of TFs), and the curvature found.
     std::size_t faces_by_hausdorff = 0, faces_by_gradation = 0, edges_by_hausdorff = 0;
-    std::size_t faces_by_field = 0;  // TFs the size field made finer
+    std::size_t faces_by_field = 0;  // TFs the size field made finer somewhere
     IdVector<FaceId, double> face_curvature;  // the largest 1 / R over the TF's inner MEs (0: flat)
     IdVector<EdgeId, double> edge_curvature;  // the largest 1 / R along the TE's chain (0: straight)
 };

@@ -58,8 +58,9 @@ void add_sizing_options(CLI::App* cmd, SizingArgs& args) {
                    "--region-max-volume for its tags, replace it");
     cmd->add_option("--size-field", args.size_field,
                     "NAME: a node field of the input (MSH $NodeData, VTU/VTK point data, one component, every "
-                    "value > 0) as the target edge length: each TF at most its nodes' smallest value, each TE's "
-                    "pieces at most their nodes', and inside a tet input TetGen's sizes interpolated from it "
+                    "value > 0) as the target edge length at each point, graded by --gradation: a TF is refined "
+                    "only where the field is small, each TE's pieces are at most its smallest value, and inside a "
+                    "tet input TetGen's sizes are interpolated from it "
                     "(-m with the input as background mesh); remeshes the surface (--size auto unless given)");
     args.keep_option =
         add_on_off(cmd, "--keep-volumes", args.keep_volumes,

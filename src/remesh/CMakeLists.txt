@@ -8,6 +8,9 @@ target_sources(meshbrep PRIVATE
   improve.cpp
   improve.hpp
   remesh.cpp
+  patch_mesh.hpp
+  refine_to_sizes.cpp
+  refine_to_sizes.hpp
   surface_remesh.cpp
   keep_volumes.cpp
   surface_sizing.cpp

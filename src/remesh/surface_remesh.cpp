@@ -43,9 +43,7 @@
 // Cost: O(#MF + #new MF) per TF up to the AABB queries of the projection (log factor).
 #include "meshbrep/surface_remesh.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
@@ -58,19 +56,14 @@
 #include <utility>
 
 #include "meshbrep/errors.hpp"
+#include "remesh/patch_mesh.hpp"
+#include "remesh/refine_to_sizes.hpp"
 
 namespace meshbrep {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using P3 = K::Point_3;
-using V3 = K::Vector_3;
-using Mesh = CGAL::Surface_mesh<P3>;
-using VD = Mesh::Vertex_index;
-using HD = Mesh::Halfedge_index;
-using ED = Mesh::Edge_index;
-using FD = Mesh::Face_index;
+using namespace patch;
 
 constexpr std::uint32_t kLocal = 1u << 31;  // a patch's own (inner) vertex: kLocal | index
 
@@ -289,6 +282,10 @@ private:
                                          .edge_is_constrained_map(ecm)
                                          .vertex_is_constrained_map(vcm)
                                          .protect_constraints(true));
+            if (!sizes_.point_size.empty()) {  // the constraints again: CGAL reuses removed edges' slots
+                if (std::string why = mark(); !why.empty()) throw InvalidInput(why);
+                refine_to_sizes(mesh, ecm, sized_patch(f));
+            }
             std::string why = mark();
             for (VD v : mesh.vertices())
                 if (gid[v] != kNone && mesh.point(v) != p3(gpoints_[gid[v]])) why = "a TE point moved";
@@ -318,6 +315,17 @@ private:
             for (VD v : CGAL::vertices_around_face(mesh.halfedge(t), mesh)) tri[k++] = ref[v.idx()];
             out.triangles.push_back(tri);
         }
+    }
+
+    // The old TF with the size wanted at each MV.
+    SizedPatch sized_patch(FaceId f) const {
+        SizedPatch out;
+        for (MeshFaceId t : brep_.face_mesh_faces[f]) {
+            const auto& tri = brep_.mesh.triangles[t];
+            out.triangles.push_back({brep_.mesh.points[tri[0]], brep_.mesh.points[tri[1]], brep_.mesh.points[tri[2]]});
+            out.sizes.push_back({sizes_.point_size[tri[0].value], sizes_.point_size[tri[1].value], sizes_.point_size[tri[2].value]});
+        }
+        return out;
     }
 
     // Would moving V onto W turn over a triangle around V (one not on the edge V-W)?
@@ -357,6 +365,8 @@ RemeshedSurface remesh_surface(const Brep& brep, const SurfaceRemeshOptions& opt
     if (bad(sizes.face_size) || bad(sizes.edge_size) || bad(sizes.vertex_size) ||
         std::any_of(sizes.edge_cap.begin(), sizes.edge_cap.end(), [](double c) { return !(c > 0); }))
         throw InvalidInput("surface remeshing: every size must be positive and finite");
+    if (!sizes.point_size.empty() && (sizes.point_size.size() != brep.mesh.num_vertices() || bad(sizes.point_size)))
+        throw InvalidInput("surface remeshing: the point sizes are not one positive size per MV of this BRep");
     RemeshedSurface out;
     std::vector<Point> gpoints;
 

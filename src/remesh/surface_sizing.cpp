@@ -24,10 +24,21 @@
 // its TFs and its cap, a TV the smallest size of its TEs. Along a TE the size grows from a finer TV
 // as h(s) = h_v + s ln G: pieces of equal share of the integral of ds / h then grow by a factor e^(ln G)
 // = G from one to the next (remesh_surface).
+//
+// Sizes inside a TF, from a size field. One size per TF would have to be the field's least over
+// it, and a solver's error indicator is small in a few places of a large face. So each MV of the
+// old mesh gets its own size, the least of its TFs' sizes (regions, Hausdorff bound) and the
+// field's value there, graded by Dijkstra's min-propagation along the MEs, h(q) <= h(p) + |pq| ln G
+// (the TE's rule). A TF is remeshed to the largest size of its MVs (at most G times its TEs'
+// pieces) and then refined inside to the size at each point (refine_to_sizes); a TE's pieces are
+// at most the smallest size along its chain. The Hausdorff bound stays one size per TF: the
+// curvature of one MV's MEs is too noisy on a deformed mesh to bound the distance by.
 #include "meshbrep/surface_sizing.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 
 #include "meshbrep/errors.hpp"
 #include "meshbrep/plc.hpp"
@@ -123,6 +134,48 @@ double chord_length(double d, double k) { return k > 0 ? std::sqrt(8 * d / k) : 
 // The largest edge of an equilateral triangle whose middle is at most D from a sphere of curvature K.
 double triangle_edge_length(double d, double k) { return k > 0 ? std::sqrt(6 * d / k) : kInf; }
 
+// The size at each MV before grading: the least over its TFs of their size (FACE_SIZE: the
+// regions' and the Hausdorff bound's), and the field's value there; into BY_FIELD, per MV, whether
+// the field is the least.
+std::vector<double> point_caps(const Brep& brep, const SurfaceSizingOptions& options, const IdVector<FaceId, double>& face_size,
+                               std::vector<char>& by_field) {
+    const SurfaceMesh& m = brep.mesh;
+    std::vector<double> h(m.num_vertices(), kInf);
+    for (FaceId f : brep.face_ids())
+        for (MeshFaceId t : brep.face_mesh_faces[f])
+            for (MeshVertexId v : m.triangles[t]) h[v.value] = std::min(h[v.value], face_size[f]);
+    by_field.assign(h.size(), 0);
+    for (std::size_t v = 0; v < h.size(); ++v) {
+        if (!std::isfinite(h[v])) h[v] = options.size;  // on no TF
+        const double field = v < options.vertex_size.size() ? options.vertex_size[v] : kInf;
+        if (positive_finite(field) && field < h[v]) h[v] = field, by_field[v] = 1;
+    }
+    return h;
+}
+
+// H graded along the MEs: h(q) <= h(p) + |pq| SLOPE, by Dijkstra from the smallest.
+void grade_points(const Brep& brep, double slope, std::vector<double>& h) {
+    const MeshEdges& me = brep.mesh_edges;
+    const auto& P = brep.mesh.points;
+    std::vector<std::vector<std::uint32_t>> around(h.size());
+    for (const auto& ends : me.ends) {
+        around[ends[0].value].push_back(ends[1].value);
+        around[ends[1].value].push_back(ends[0].value);
+    }
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (std::uint32_t v = 0; v < h.size(); ++v) queue.push({h[v], v});
+    while (!queue.empty()) {
+        const auto [hv, v] = queue.top();
+        queue.pop();
+        if (hv > h[v]) continue;  // a stale entry
+        for (std::uint32_t w : around[v]) {
+            const double hw = hv + slope * norm(sub(P[MeshVertexId(w)], P[MeshVertexId(v)]));
+            if (hw < h[w]) h[w] = hw, queue.push({hw, w});
+        }
+    }
+}
+
 }  // namespace
 
 double regular_tet_volume(double h) { return h * h * h / (6 * std::sqrt(2.0)); }
@@ -172,7 +225,7 @@ SurfaceSizes surface_sizes(const Brep& brep, const SurfaceSizingOptions& options
     s.edge_curvature = edge_curvatures(brep);
     const auto tfs = edge_faces(brep);
 
-    // The regions' sizes; then the Hausdorff bounds.
+    // The regions' sizes; then the Hausdorff bounds of the TEs.
     const auto rsize = region_sizes(brep, options);
     for (FaceId f : brep.face_ids()) {
         const RegionPair& rp = brep.face_regions[f];
@@ -186,42 +239,52 @@ SurfaceSizes surface_sizes(const Brep& brep, const SurfaceSizingOptions& options
             const double cap = kTargetOfEdge * triangle_edge_length(options.hausdorff, s.face_curvature[f]);
             if (cap < s.face_size[f]) s.face_size[f] = cap, ++s.faces_by_hausdorff;
         }
-        for (EdgeId e : brep.edge_ids()) {
-            s.edge_cap[e] = chord_length(options.hausdorff, s.edge_curvature[e]);
-        }
+        for (EdgeId e : brep.edge_ids()) s.edge_cap[e] = chord_length(options.hausdorff, s.edge_curvature[e]);
     }
 
-    // The size field: a TF at most its MVs' smallest, a TE's pieces at most its chain's.
     if (!options.vertex_size.empty()) {
-        auto at = [&](MeshVertexId v) {
-            const double h = v.value < options.vertex_size.size() ? options.vertex_size[v.value] : kInf;
-            return positive_finite(h) ? h : kInf;
-        };
+        // Sizes per point: a TF's coarse pass at its largest, a TE's pieces at its smallest.
+        std::vector<char> by_field;
+        s.point_size = point_caps(brep, options, s.face_size, by_field);
+        const std::vector<double> ungraded = s.point_size;
+        grade_points(brep, std::log(G), s.point_size);
         for (FaceId f : brep.face_ids()) {
-            double h = kInf;
+            double largest = 0;
+            bool field = false, graded = false;
             for (MeshFaceId t : brep.face_mesh_faces[f])
-                for (MeshVertexId v : brep.mesh.triangles[t]) h = std::min(h, at(v));
-            if (h < s.face_size[f]) s.face_size[f] = h, ++s.faces_by_field;
+                for (MeshVertexId v : brep.mesh.triangles[t]) {
+                    largest = std::max(largest, s.point_size[v.value]);
+                    field |= by_field[v.value] != 0;
+                    graded |= s.point_size[v.value] < ungraded[v.value];
+                }
+            if (largest > 0) s.face_size[f] = std::min(s.face_size[f], largest);
+            s.faces_by_field += field;
+            s.faces_by_gradation += graded;
         }
         for (EdgeId e : brep.edge_ids())
-            for (MeshVertexId v : brep.edge_chain[e]) s.edge_cap[e] = std::min(s.edge_cap[e], at(v));
-    }
-
-    // Gradation: TFs within G of their TEs' caps and of each other, to a fixed point (each pass
-    // only lowers sizes, and a size only falls to G times another, so it ends).
-    const IdVector<FaceId, double> before = s.face_size;
-    for (EdgeId e : brep.edge_ids())
-        for (FaceId f : tfs[e]) s.face_size[f] = std::min(s.face_size[f], G * s.edge_cap[e]);
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (EdgeId e : brep.edge_ids()) {
-            double low = kInf;
-            for (FaceId f : tfs[e]) low = std::min(low, s.face_size[f]);
-            for (FaceId f : tfs[e])
-                if (s.face_size[f] > G * low) s.face_size[f] = G * low, changed = true;
+            for (MeshVertexId v : brep.edge_chain[e]) s.edge_cap[e] = std::min(s.edge_cap[e], s.point_size[v.value]);
+        // The coarse pass at most G times its TEs' pieces: a TF's triangles far larger than the
+        // pieces of its boundary would be fans of needles there, which can cut through the TF
+        // across a sharp TE before they are refined.
+        for (EdgeId e : brep.edge_ids())
+            for (FaceId f : tfs[e]) s.face_size[f] = std::min(s.face_size[f], G * s.edge_cap[e]);
+    } else {
+        // Gradation: TFs within G of their TEs' caps and of each other, to a fixed point (each
+        // pass only lowers sizes, and a size only falls to G times another, so it ends).
+        const IdVector<FaceId, double> before = s.face_size;
+        for (EdgeId e : brep.edge_ids())
+            for (FaceId f : tfs[e]) s.face_size[f] = std::min(s.face_size[f], G * s.edge_cap[e]);
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (EdgeId e : brep.edge_ids()) {
+                double low = kInf;
+                for (FaceId f : tfs[e]) low = std::min(low, s.face_size[f]);
+                for (FaceId f : tfs[e])
+                    if (s.face_size[f] > G * low) s.face_size[f] = G * low, changed = true;
+            }
         }
+        for (FaceId f : brep.face_ids()) s.faces_by_gradation += s.face_size[f] < before[f];
     }
-    for (FaceId f : brep.face_ids()) s.faces_by_gradation += s.face_size[f] < before[f];
 
     for (EdgeId e : brep.edge_ids()) {
         double h = kInf;
