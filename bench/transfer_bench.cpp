@@ -63,14 +63,16 @@ int main(int argc, char** argv) {
     std::vector<double> build, locate, sample, carry, report, average, conservative;
     for (int r = 0; r < runs; ++r) {
         Stopwatch watch;
-        const detail::Locators loc = detail::build_locators(old_mesh, threads);
+        io::Scratch scratch;  // as transfer_fields: one for every stage
+        const detail::Locators loc = detail::build_locators(old_mesh, threads, scratch);
         build.push_back(watch.lap());
-        const auto sites = detail::locate_nodes(loc, new_mesh, threads);
+        const auto sites = detail::locate_nodes(loc, new_mesh, threads, scratch);
         locate.push_back(watch.lap());
-        const auto samples = detail::sample_cells(loc, new_mesh, CellTransfer::average, threads);
+        const auto samples = detail::sample_cells(loc, new_mesh, CellTransfer::average, threads, scratch);
         sample.push_back(watch.lap());
         const MeshField nu = detail::interpolate_nodes(loc, sites, u, false, threads);
-        const MeshField np = detail::average_cells(samples, p, false, threads), ns = detail::average_cells(samples, s, false, threads);
+        const MeshField np = detail::average_cells(samples, p, false, threads, scratch);
+        const MeshField ns = detail::average_cells(samples, s, false, threads, scratch);
         carry.push_back(watch.lap());
         std::vector<FieldRegionReport> rows;
         const std::vector<double> vo = detail::tet_volumes(old_mesh), vn = detail::tet_volumes(new_mesh);

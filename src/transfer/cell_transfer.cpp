@@ -102,7 +102,8 @@ std::vector<double> tet_volumes(const VolumeMesh& mesh) {
     return out;
 }
 
-CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads) {
+CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads,
+                         io::Scratch& scratch) {
     const std::size_t n = new_mesh.num_cells();
     const unsigned chunks = thread_count(threads);
     CellSamples all;
@@ -125,10 +126,10 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     // Cells visited in a spatial order, so that neighbours' walks start near each other; what the
     // walks read of each gathered into that order first (a tight loop, whose cache misses overlap,
     // instead of several in each walk's long one).
-    all.order = morton_order(n, [&](std::size_t c) { return centroid(CellId(std::uint32_t(c))); }, threads);
-    std::vector<Tag> tag_at;
-    std::vector<std::array<MeshVertexId, 4>> tet_at;  // a tet's nodes; other kinds: cell_tets
-    io::resize_whole_huge(tag_at, n), io::resize_whole_huge(tet_at, n);
+    const io::Scratch::Frame frame(scratch);
+    all.order = morton_order(n, [&](std::size_t c) { return centroid(CellId(std::uint32_t(c))); }, threads, scratch);
+    Tag* const tag_at = scratch.take<Tag>(n);
+    std::array<MeshVertexId, 4>* const tet_at = scratch.take<std::array<MeshVertexId, 4>>(n);  // other kinds: cell_tets
     for_chunks(chunks, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
         for (std::size_t pos = begin; pos < end; ++pos) {
             const CellId c(all.order[pos]);
@@ -244,7 +245,8 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
     return all;
 }
 
-MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads) {
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads,
+                        io::Scratch& scratch) {
     const std::size_t k = std::size_t(old.components);
     const std::size_t n = samples.centroid_cell.size();
     MeshField out{old.components, io::big_vector(n * k, std::numeric_limits<double>::quiet_NaN())};
@@ -259,8 +261,8 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
     }
     // The field per old tet in the locators' order, where the walks went: the samples read it
     // near each other instead of all over the old cells' order.
-    std::vector<double> by_tet;
-    io::resize_whole_huge(by_tet, samples.tet_cell.size() * k);
+    const io::Scratch::Frame frame(scratch);
+    double* const by_tet = scratch.take<double>(samples.tet_cell.size() * k);
     for_chunks(threads, samples.tet_cell.size(), 4096, [&](unsigned, std::size_t begin, std::size_t end) {
         for (std::size_t t = begin; t < end; ++t)
             for (std::size_t j = 0; j < k; ++j) by_tet[t * k + j] = old.values[std::size_t(samples.tet_cell[t].value) * k + j];
@@ -272,7 +274,7 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
             const std::size_t c = samples.order[pos];
             std::fill(sum.begin(), sum.end(), 0.0), std::fill(weight.begin(), weight.end(), 0.0);
             for (std::size_t i = samples.first[pos]; i < samples.last[pos]; ++i) {
-                const double* v = by_tet.data() + std::size_t(samples.tet[i]) * k;
+                const double* v = by_tet + std::size_t(samples.tet[i]) * k;
                 const double w = samples.weight[i];
                 for (std::size_t j = 0; j < k; ++j)
                     if (!std::isnan(v[j])) sum[j] += w * v[j], weight[j] += w;

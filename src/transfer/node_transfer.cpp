@@ -13,7 +13,8 @@
 
 namespace meshbrep::detail {
 
-std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads) {
+std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads,
+                                   io::Scratch& scratch) {
     // The region tags of the cells around each node: the one tag of a node inside a region (most of
     // them), and (node, tag) pairs, sorted, for the nodes of several.
     const std::size_t n = new_mesh.points.size();
@@ -36,7 +37,7 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
 
     std::vector<NodeSite> sites(n);
     const std::vector<std::uint32_t> order =
-        morton_order(n, [&](std::size_t v) { return new_mesh.points[MeshVertexId(std::uint32_t(v))]; }, threads);
+        morton_order(n, [&](std::size_t v) { return new_mesh.points[MeshVertexId(std::uint32_t(v))]; }, threads, scratch);
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<Tag> mine;
         std::map<Tag, std::uint32_t> last;  // per region, the tet the last node was found in: a walk's start

@@ -53,14 +53,14 @@ int split_cell(const VolumeMesh& mesh, CellId c, std::array<std::array<MeshVerte
     return count;
 }
 
-std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
+std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh, io::Scratch& scratch) {
     std::map<Tag, std::size_t> count;
     for (CellId c : mesh.cell_ids()) count[mesh.cell_tag[c]] += std::size_t(tet_count(mesh.cell_type[c]));
     std::map<Tag, RegionTets> out;
     for (const auto& [tag, n] : count) {
         RegionTets& r = out[tag];
-        io::reserve_whole_huge(r.tets, n);
-        io::reserve_whole_huge(r.cell, n);
+        r.tets = scratch.take<std::array<MeshVertexId, 4>>(n);
+        r.cell = scratch.take<CellId>(n);
     }
     std::array<std::array<MeshVertexId, 4>, 6> split;
     RegionTets* last = nullptr;
@@ -69,14 +69,14 @@ std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh) {
         if (!last || mesh.cell_tag[c] != last_tag) last_tag = mesh.cell_tag[c], last = &out[last_tag];
         RegionTets& r = *last;
         for (int i = 0, n = cell_tets(mesh, c, split); i < n; ++i) {
-            r.tets.push_back(split[i]);
-            r.cell.push_back(c);
+            r.tets[r.size] = split[i];
+            r.cell[r.size++] = c;
         }
     }
     return out;
 }
 
-FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes) {
+FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes, io::Scratch& scratch) {
     FaceLinks out;
     io::resize_whole_huge(out, tets.size());
     std::fill(out.begin(), out.end(), std::array<std::uint32_t, 4>{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX});
@@ -89,12 +89,13 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
     auto face_of = [&](const std::array<std::uint32_t, 4>& t, int i) {
         return sorted3(t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4]);
     };
-    std::vector<std::uint32_t> start(nodes + 2, 0);
+    const io::Scratch::Frame frame(scratch);
+    std::uint32_t* const start = scratch.take<std::uint32_t>(nodes + 2);
+    std::fill(start, start + nodes + 2, 0);
     for (const auto& t : tets)
         for (int i = 0; i < 4; ++i) ++start[face_of(t, i)[0] + 2];
     for (std::size_t i = 0; i < nodes; ++i) start[i + 2] += start[i + 1];
-    std::vector<Face> faces;
-    io::resize_whole_huge(faces, 4 * tets.size());
+    Face* const faces = scratch.take<Face>(4 * tets.size());
     for (std::size_t t = 0; t < tets.size(); ++t)
         for (int i = 0; i < 4; ++i) {
             const auto f = face_of(tets[t], i);
@@ -103,8 +104,8 @@ FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std:
     // Matched within each bucket: exactly two faces with the same other nodes, of two tets; a face
     // with a repeated node matches nothing.
     for (std::size_t a = 0; a < nodes; ++a) {
-        Face* begin = faces.data() + start[a];
-        Face* end = faces.data() + start[a + 1];
+        Face* begin = faces + start[a];
+        Face* end = faces + start[a + 1];
         small_stable_sort(begin, end, [](const Face& x, const Face& y) {
             return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.side < y.side;
         });
@@ -136,8 +137,9 @@ double tet_volume(const std::array<Point, 4>& x) {
     return std::abs(det(sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]))) / 6;
 }
 
-TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets, std::vector<std::uint32_t>& local_of, unsigned threads) {
-    const std::size_t n = tets.tets.size();
+TetLocator::TetLocator(const VolumeMesh& mesh, const RegionTets& tets, std::vector<std::uint32_t>& local_of,
+                       unsigned threads, io::Scratch& scratch) {
+    const std::size_t n = tets.size;
     if (n == 0) return;
     // The tets in Morton order of their box centres (ties by index), their nodes numbered as the
     // tets first use them, the points beside them: a query reads memory near the last one's.
@@ -147,7 +149,7 @@ TetLocator::TetLocator(const VolumeMesh& mesh, RegionTets tets, std::vector<std:
             const Box b = tet_box(tet_points(mesh, tets.tets[i]));
             return mul(add(b.lo, b.hi), 0.5);
         },
-        threads, &codes_);
+        threads, scratch, &codes_);
     io::resize_whole_huge(cell_, n), io::resize_whole_huge(local_, n);
     local_of.resize(mesh.points.size(), UINT32_MAX);
     for (std::size_t i = 0; i < n; ++i) {
@@ -223,8 +225,8 @@ void TetLocator::Node::set_box(const Box& b) {
     }
 }
 
-void TetLocator::link() {
-    if (next_.empty()) next_ = face_links(local_, points_.size());
+void TetLocator::link(io::Scratch& scratch) {
+    if (next_.empty()) next_ = face_links(local_, points_.size(), scratch);
 }
 
 Located TetLocator::locate(const Point& p, std::uint32_t start) const {

@@ -17,13 +17,16 @@
 #include "util/huge_pages.hpp"
 #include "util/parallel.hpp"
 #include "util/radix_order.hpp"
+#include "util/scratch.hpp"
 
 namespace meshbrep::detail {
 
-// One region's cells as tets: the four old nodes of each, and the old cell it came from.
+// One region's cells as tets: the four old nodes of each, and the old cell it came from (tables
+// in a Scratch).
 struct RegionTets {
-    std::vector<std::array<MeshVertexId, 4>> tets;
-    std::vector<CellId> cell;
+    std::array<MeshVertexId, 4>* tets = nullptr;
+    CellId* cell = nullptr;
+    std::size_t size = 0;
 };
 
 // The tets cell_tets splits a cell of type T into.
@@ -41,8 +44,8 @@ inline int cell_tets(const VolumeMesh& mesh, CellId c, std::array<std::array<Mes
     return 1;
 }
 
-// The cells of each region tag as tets (cell_tets).
-std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh);
+// The cells of each region tag as tets (cell_tets), in SCRATCH.
+std::map<Tag, RegionTets> tets_by_region(const VolumeMesh& mesh, io::Scratch& scratch);
 
 // The corners of tet T of MESH.
 inline std::array<Point, 4> tet_points(const VolumeMesh& mesh, const std::array<MeshVertexId, 4>& t) {
@@ -64,9 +67,10 @@ inline Box tet_box(const std::array<Point, 4>& x) {
 // The order of N items along a Morton curve of their points POINT_OF(i) (a 1024^3 grid over the
 // points' bounding box; ties by index): queries in this order walk the same paths of a tree one
 // after another. Their codes in that order too when SORTED_CODES is given. Two passes over the
-// points (the box, then the codes), each split over THREADS, and an LSD radix sort: O(n).
+// points (the box, then the codes), each split over THREADS, and an LSD radix sort: O(n). The
+// sort's keys in SCRATCH.
 template <class PointOf>
-std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsigned threads,
+std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsigned threads, io::Scratch& scratch,
                                         std::vector<std::uint32_t>* sorted_codes = nullptr) {
     const unsigned chunks = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(thread_count(threads), n / 65536)));
     std::vector<Box> part(chunks, Box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}});
@@ -82,9 +86,10 @@ std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsig
         for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x.lo[k]), b.hi[k] = std::max(b.hi[k], x.hi[k]);
     constexpr int kDigits = 3;  // 30-bit codes
     std::vector<std::vector<std::uint32_t>> count(chunks, std::vector<std::uint32_t>(kDigits * kRadixBuckets, 0));
-    const auto keys = io::uninitialized_huge<std::uint64_t>(n), tmp = io::uninitialized_huge<std::uint64_t>(n);
-    std::vector<std::uint32_t> codes;
-    if (sorted_codes) io::resize_whole_huge(codes, n);
+    const io::Scratch::Frame frame(scratch);
+    std::uint64_t* const keys = scratch.take<std::uint64_t>(n);
+    std::uint64_t* const tmp = scratch.take<std::uint64_t>(n);
+    std::uint32_t* const codes = sorted_codes ? scratch.take<std::uint32_t>(n) : nullptr;
     for_chunks(chunks, n, 1, [&](unsigned chunk, std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             const Point p = point_of(i);
@@ -102,7 +107,7 @@ std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsig
     });
     for (unsigned c = 1; c < chunks; ++c)
         for (std::size_t i = 0; i < count[0].size(); ++i) count[0][i] += count[c][i];
-    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys.get(), tmp.get(), n, kDigits, count[0]);
+    std::vector<std::uint32_t> order = radix_order<std::uint32_t>(keys, tmp, n, kDigits, count[0]);
     if (sorted_codes) {
         io::resize_whole_huge(*sorted_codes, n);
         for (std::size_t i = 0; i < n; ++i) (*sorted_codes)[i] = codes[order[i]];
@@ -113,9 +118,10 @@ std::vector<std::uint32_t> morton_order(std::size_t n, PointOf&& point_of, unsig
 // Per tet of TETS (corners numbered 0 .. NODES - 1), the tet across the face opposite each corner;
 // UINT32_MAX: none (a boundary face, or not matched: a hex's split face against a neighbour's
 // other diagonal). The faces are bucketed under their least node: with nodes numbered through
-// space, the buckets are visited through space and the links written near each other. O(#tets).
+// space, the buckets are visited through space and the links written near each other. O(#tets);
+// the buckets in SCRATCH.
 using FaceLinks = std::vector<std::array<std::uint32_t, 4>>;
-FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes);
+FaceLinks face_links(const std::vector<std::array<std::uint32_t, 4>>& tets, std::size_t nodes, io::Scratch& scratch);
 
 // Barycentric coordinates of P in tet X (they sum to 1; all >= 0 inside); false for a flat tet.
 bool barycentric(const std::array<Point, 4>& x, const Point& p, std::array<double, 4>& bary);
@@ -134,12 +140,13 @@ public:
     // TETS in Morton order of their boxes' centres, their nodes numbered 0, 1, ... in the order the
     // tets first use them (so near each other in memory too), with copies of those nodes' points;
     // keeps them, not MESH. No tree and no links yet. LOCAL_OF: scratch, UINT32_MAX for each of
-    // MESH's nodes (or empty) before and after. The sort on THREADS threads.
-    TetLocator(const VolumeMesh& mesh, RegionTets tets, std::vector<std::uint32_t>& local_of, unsigned threads);
-    // The tree over the tets; the tets' face neighbours (face_links). Once each, before any
-    // query; the two may run at once.
+    // MESH's nodes (or empty) before and after. The sort on THREADS threads, its keys in SCRATCH.
+    TetLocator(const VolumeMesh& mesh, const RegionTets& tets, std::vector<std::uint32_t>& local_of, unsigned threads,
+               io::Scratch& scratch);
+    // The tree over the tets; the tets' face neighbours (face_links, its buckets in SCRATCH). Once
+    // each, before any query; the two may run at once.
     void build_tree();
-    void link();
+    void link(io::Scratch& scratch);
 
     // The tet holding P (the one it lies deepest in, when on a face), else the nearest tet.
     Located locate(const Point& p) const;

@@ -13,13 +13,17 @@
 
 namespace meshbrep {
 
-detail::Locators detail::build_locators(const VolumeMesh& mesh, unsigned threads) {
+detail::Locators detail::build_locators(const VolumeMesh& mesh, unsigned threads, io::Scratch& scratch) {
     Locators out;
-    std::vector<std::uint32_t> local_of;
-    for (auto& [tag, tets] : tets_by_region(mesh)) out.emplace(tag, TetLocator(mesh, std::move(tets), local_of, threads));
+    {
+        const io::Scratch::Frame frame(scratch);
+        std::vector<std::uint32_t> local_of;
+        for (const auto& [tag, tets] : tets_by_region(mesh, scratch))
+            out.emplace(tag, TetLocator(mesh, tets, local_of, threads, scratch));
+    }
     run_both(
         thread_count(threads), [&] { for (auto& [tag, locator] : out) locator.build_tree(); },
-        [&] { for (auto& [tag, locator] : out) locator.link(); });
+        [&] { for (auto& [tag, locator] : out) locator.link(scratch); });
     return out;
 }
 
@@ -69,7 +73,8 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
     if (!nodes && !cells) return report;
 
     const unsigned threads = detail::thread_count(options.threads);
-    const detail::Locators old_tets = detail::build_locators(old_mesh, threads);
+    io::Scratch scratch;  // every stage's temporary tables
+    const detail::Locators old_tets = detail::build_locators(old_mesh, threads, scratch);
     std::vector<double> old_volume, new_volume;  // of every tet, for the report and the correction
     detail::run_both(
         threads, [&] { old_volume = detail::tet_volumes(old_mesh); }, [&] { new_volume = detail::tet_volumes(new_mesh); });
@@ -79,7 +84,7 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
                                " (cell " + std::to_string(c.value) + "), which the old mesh does not have");
 
     if (nodes) {
-        const std::vector<detail::NodeSite> sites = detail::locate_nodes(old_tets, new_mesh, threads);
+        const std::vector<detail::NodeSite> sites = detail::locate_nodes(old_tets, new_mesh, threads, scratch);
         const double limit = options.max_outside * diagonal(old_mesh);
         std::string far;
         std::size_t far_count = 0;
@@ -101,11 +106,11 @@ TransferReport transfer_fields(const VolumeMesh& old_mesh, VolumeMesh& new_mesh,
         }
     }
     if (cells) {
-        const detail::CellSamples samples = detail::sample_cells(old_tets, new_mesh, options.cell_mode, threads);
+        const detail::CellSamples samples = detail::sample_cells(old_tets, new_mesh, options.cell_mode, threads, scratch);
         for (const auto& [name, f] : old_mesh.cell_fields) {
             if (!chosen(name)) continue;
             const bool integer = is_integer_field(f);
-            MeshField now = detail::average_cells(samples, f, integer, threads);
+            MeshField now = detail::average_cells(samples, f, integer, threads, scratch);
             if (!integer && options.cell_mode == CellTransfer::conservative)
                 detail::correct_integrals(old_mesh, old_volume, f, new_mesh, new_volume, now);
             detail::report_field(name, true, integer, old_mesh, old_volume, f, new_mesh, new_volume, now, threads, report.rows);

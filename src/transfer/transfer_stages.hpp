@@ -10,14 +10,18 @@
 #include "meshbrep/transfer.hpp"
 #include "transfer/tet_locator.hpp"
 #include "util/huge_pages.hpp"
+#include "util/scratch.hpp"
 
 namespace meshbrep::detail {
 
 using Locators = std::map<Tag, TetLocator>;
 
+// The stages' temporary tables are taken from one io::Scratch, given back at the end of each stage,
+// so that the later stages reuse the pages the earlier ones touched.
+
 // A locator per region of MESH, its tree built and its tets linked (face_links, on a second thread
 // beside the trees).
-Locators build_locators(const VolumeMesh& mesh, unsigned threads);
+Locators build_locators(const VolumeMesh& mesh, unsigned threads, io::Scratch& scratch);
 
 // A new node's place in the old mesh: a tet of one of its regions (region tag, index in it).
 struct NodeSite {
@@ -27,7 +31,8 @@ struct NodeSite {
 
 // Each new node located among the old tets of the regions of its new cells (all regions for a
 // node on no cell): the first tet holding it, by ascending tag, else the nearest of them.
-std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads);
+std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& new_mesh, unsigned threads,
+                                   io::Scratch& scratch);
 
 // OLD (a node field of the old mesh) at the new nodes: barycentric, or the nearest corner's value
 // for an integer field.
@@ -50,11 +55,13 @@ struct CellSamples {
 };
 
 // The 5-point rule (average) or the overlap volumes (conservative) of every new cell.
-CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads);
+CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, CellTransfer mode, unsigned threads,
+                         io::Scratch& scratch);
 
 // OLD (a cell field of the old mesh) on the new cells: the weighted mean of the non-NaN values
 // (NaN when there is none), or the centroid cell's value for an integer field.
-MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads);
+MeshField average_cells(const CellSamples& samples, const MeshField& old, bool integer, unsigned threads,
+                        io::Scratch& scratch);
 
 // Every tet's |volume|, as cell_tets splits MESH's cells, cell after cell.
 std::vector<double> tet_volumes(const VolumeMesh& mesh);
