@@ -65,18 +65,17 @@ private:
 };
 
 // The 5-point rule on the PIECES tets SPLIT of a cell of MESH in region R, each point found by a
-// walk from old tet START; EMIT(global old tet, weight) for each point found. HOLD: where the
-// cell's centroid lies, which is a tet's first rule point.
+// walk from old tet START; EMIT(global old tet, weight) for each point, in the rule's order (tet
+// UINT32_MAX: not found). HOLD: where the cell's centroid lies, which is a tet's first rule point.
 template <class Emit>
 void rule_samples(const Region& r, const VolumeMesh& mesh, const std::array<std::array<MeshVertexId, 4>, 6>& split,
                   int pieces, const Located& hold, std::uint32_t start, Emit&& emit) {
     const TetLocator& loc = *r.locator;
+    auto global = [&](const Located& l) { return l.tet != UINT32_MAX ? r.offset + l.tet : UINT32_MAX; };
     if (pieces == 1) {
         const auto x = tet_points(mesh, split[0]);
-        if (hold.tet != UINT32_MAX) emit(r.offset + hold.tet, kRule[0].weight);
-        for (std::size_t q = 1; q < kRule.size(); ++q)
-            if (const Located l = loc.locate(at(x, kRule[q].bary), start); l.tet != UINT32_MAX)
-                emit(r.offset + l.tet, kRule[q].weight);
+        emit(global(hold), kRule[0].weight);
+        for (std::size_t q = 1; q < kRule.size(); ++q) emit(global(loc.locate(at(x, kRule[q].bary), start)), kRule[q].weight);
         return;
     }
     double total = 0;
@@ -84,8 +83,7 @@ void rule_samples(const Region& r, const VolumeMesh& mesh, const std::array<std:
     for (int i = 0; i < pieces; ++i) {
         const auto x = tet_points(mesh, split[i]);
         const double share = total > 0 ? tet_volume(x) / total : 1.0 / pieces;
-        for (const RulePoint& q : kRule)
-            if (const Located l = loc.locate(at(x, q.bary), start); l.tet != UINT32_MAX) emit(r.offset + l.tet, share * q.weight);
+        for (const RulePoint& q : kRule) emit(global(loc.locate(at(x, q.bary), start)), share * q.weight);
     }
 }
 
@@ -142,7 +140,6 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
             }
         }
     });
-    all.first = io::uninitialized_huge<std::size_t>(n), all.last = io::uninitialized_huge<std::size_t>(n);
     io::resize_whole_huge(all.centroid_cell, n);
     // VISIT(chunk, position, region, hold, start, split, pieces) for each new cell in Morton order, the
     // cells chunked over the threads (BEGIN(chunk, first position, end position) first in each):
@@ -174,6 +171,20 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
         });
     };
 
+    bool tets_only = true;
+    for (CellId c : new_mesh.cell_ids()) tets_only = tets_only && new_mesh.cell_type[c] == CellType::tet;
+    if (mode == CellTransfer::average && tets_only) {
+        // A tet's rule points in its 5 places: neither the weights nor the ranges are stored.
+        all.rule = true;
+        all.tet = io::uninitialized_huge<std::uint32_t>(kRule.size() * n);
+        each_cell([](unsigned, std::size_t, std::size_t) {},
+                  [&](unsigned, std::size_t pos, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
+                      std::uint32_t* t = all.tet.get() + kRule.size() * pos;
+                      rule_samples(r, new_mesh, split, pieces, hold, start, [&](std::uint32_t tet, double) { *t++ = tet; });
+                  });
+        return all;
+    }
+    all.first = io::uninitialized_huge<std::size_t>(n), all.last = io::uninitialized_huge<std::size_t>(n);
     if (mode == CellTransfer::average) {
         // At most 5 samples a tet, at places fixed beforehand: positions in the Morton order.
         std::size_t room = 0;
@@ -186,7 +197,7 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                   [&](unsigned, std::size_t pos, const Region& r, const Located& hold, std::uint32_t start, const auto& split, int pieces) {
                       std::size_t w = all.first[pos];
                       rule_samples(r, new_mesh, split, pieces, hold, start, [&](std::uint32_t t, double weight) {
-                          all.tet[w] = t, all.weight[w] = weight, ++w;
+                          if (t != UINT32_MAX) all.tet[w] = t, all.weight[w] = weight, ++w;
                       });
                       all.last[pos] = w;
                   });
@@ -223,8 +234,9 @@ CellSamples sample_cells(const Locators& old_tets, const VolumeMesh& new_mesh, C
                 for (std::size_t i = first; i < out.tet.size(); ++i) out.weight[i] /= covered;
             } else {  // outside the old cells: the rule
                 out.tet.resize(first), out.weight.resize(first);
-                rule_samples(r, new_mesh, split, pieces, hold, start,
-                             [&](std::uint32_t t, double weight) { out.tet.push_back(t), out.weight.push_back(weight); });
+                rule_samples(r, new_mesh, split, pieces, hold, start, [&](std::uint32_t t, double weight) {
+                    if (t != UINT32_MAX) out.tet.push_back(t), out.weight.push_back(weight);
+                });
             }
             out.ends.push_back(out.tet.size());
         });
@@ -270,14 +282,19 @@ MeshField average_cells(const CellSamples& samples, const MeshField& old, bool i
     // Cells in the order they were sampled; every component in one pass over a cell's samples.
     for_chunks(threads, n, 4096, [&](unsigned, std::size_t begin, std::size_t end) {
         std::vector<double> sum(k), weight(k);
+        auto add = [&](std::uint32_t t, double w) {
+            const double* v = by_tet + std::size_t(t) * k;
+            for (std::size_t j = 0; j < k; ++j)
+                if (!std::isnan(v[j])) sum[j] += w * v[j], weight[j] += w;
+        };
         for (std::size_t pos = begin; pos < end; ++pos) {
             const std::size_t c = samples.order[pos];
             std::fill(sum.begin(), sum.end(), 0.0), std::fill(weight.begin(), weight.end(), 0.0);
-            for (std::size_t i = samples.first[pos]; i < samples.last[pos]; ++i) {
-                const double* v = by_tet + std::size_t(samples.tet[i]) * k;
-                const double w = samples.weight[i];
-                for (std::size_t j = 0; j < k; ++j)
-                    if (!std::isnan(v[j])) sum[j] += w * v[j], weight[j] += w;
+            if (samples.rule) {
+                for (std::size_t q = 0; q < kRule.size(); ++q)
+                    if (const std::uint32_t t = samples.tet[kRule.size() * pos + q]; t != UINT32_MAX) add(t, kRule[q].weight);
+            } else {
+                for (std::size_t i = samples.first[pos]; i < samples.last[pos]; ++i) add(samples.tet[i], samples.weight[i]);
             }
             for (std::size_t j = 0; j < k; ++j)
                 if (weight[j] > 0) out.values[c * k + j] = sum[j] / weight[j];

@@ -46,6 +46,10 @@ MeshField interpolate_nodes(const Locators& old_tets, const std::vector<NodeSite
 struct CellSamples {
     template <class T>
     using Table = std::unique_ptr<T[], io::FreeDeleter>;
+    // RULE: the 5-point rule on new cells that are all tets; position POS's samples are then
+    // tet[5 POS + q], the old tet holding the rule's point q, with that point's weight (UINT32_MAX:
+    // none), and FIRST, LAST and WEIGHT are not made.
+    bool rule = false;
     std::vector<std::uint32_t> order;        // the new cells in the order they were sampled (Morton)
     Table<std::size_t> first, last;          // per position in ORDER: its cell's range in tet / weight
     Table<std::uint32_t> tet;                // an old tet: its position among every region's, Locators' order
