@@ -35,7 +35,8 @@ std::vector<NodeSite> locate_nodes(const Locators& old_tets, const VolumeMesh& n
     std::vector<Tag> every;
     for (const auto& [tag, locator] : old_tets) every.push_back(tag);
 
-    std::vector<NodeSite> sites(n);
+    std::vector<NodeSite> sites;
+    io::resize_whole_huge(sites, n);  // on huge pages: most of this stage's fresh memory
     const std::vector<std::uint32_t> order =
         morton_order(n, [&](std::size_t v) { return new_mesh.points[MeshVertexId(std::uint32_t(v))]; }, threads, scratch);
     for_chunks(thread_count(threads), n, 1024, [&](unsigned, std::size_t begin, std::size_t end) {
