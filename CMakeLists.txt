@@ -66,7 +66,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set_target_properties(meshbrep PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME meshbrep)
-set_target_properties(meshbrep_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The CLI finds libmeshbrep beside it in the build tree and in ../lib installed: one RUNPATH for
+# both, so that CMake does not pad a build RPATH with ':' for the install to overwrite (an empty
+# entry is the current directory to the loader).
+set_target_properties(meshbrep_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+  INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS meshbrep EXPORT meshbrepTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
