@@ -18,9 +18,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "util/stopwatch.hpp"
@@ -366,12 +366,31 @@ struct Channel {
     }
 };
 
+// Children that sent a complete result and are left to exit on their own: their exit (unmapping
+// TetGen's memory) need not hold the caller up. They are reaped without waiting before the next
+// fork and by later calls, not on a thread: a thread alive at a fork (one exiting holds the
+// allocator's locks on its way out) can leave the child's allocator locked for ever.
+std::mutex finished_mutex;
+std::vector<pid_t> finished;
+
+void reap_finished() {
+    const std::lock_guard<std::mutex> lock(finished_mutex);
+    std::erase_if(finished, [](pid_t pid) {
+        int st = 0;
+        pid_t r;
+        while ((r = ::waitpid(pid, &st, WNOHANG)) < 0 && errno == EINTR) {
+        }
+        return r != 0;  // reaped, or no longer ours to wait for
+    });
+}
+
 // Forks; the child runs TetGen (child_run never returns) with at most `memory_budget` bytes more
 // address space than it starts with (0: no limit), the parent gets the pid.
 pid_t fork_tetgen(const Plc& plc, const UsedPoints& u, const std::string& switches, std::uint64_t memory_budget,
                   Channel& ch) {
     std::fflush(stdout);
     std::fflush(stderr);
+    reap_finished();
     const pid_t pid = ::fork();
     if (pid < 0) {
         ::close(ch.fds[0]);
@@ -458,16 +477,15 @@ Received receive(Channel& ch, detail::TetgenRun& out,
     return r;
 }
 
-// The child's exit status. After a complete result its exit (unmapping TetGen's memory) need not
-// hold the caller up: it is reaped on a detached thread, and the status is 0.
+// The child's exit status; 0 after a complete result, whose exit is not waited for.
 int reap(pid_t pid, bool complete) {
     int status = 0;
     if (complete) {
-        std::thread([pid] {
-            int st = 0;
-            while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-            }
-        }).detach();
+        {
+            const std::lock_guard<std::mutex> lock(finished_mutex);
+            finished.push_back(pid);
+        }
+        reap_finished();
     } else {
         while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
